@@ -1,0 +1,27 @@
+# aperios_emu: the object runtime. libaperios.so holds the kernel (scheduler,
+# messages, virtual time, the mCOOP C API), the loader, the config parsers and
+# the runner; one copy per process, shared by the runner and every object.
+find_package(ZLIB REQUIRED)
+
+# Config parsers and /MS path mapping: pure code, no kernel state.
+add_library(aperios_config OBJECT src/config.cpp src/ms_path.cpp)
+target_include_directories(aperios_config PUBLIC include ${CMAKE_SOURCE_DIR}/openr_emu/include)
+aibo_target_warnings(aperios_config)
+
+add_library(aperios SHARED
+  src/kernel.cpp
+  src/mcoop.cpp
+  src/loader.cpp
+  src/runner.cpp
+  src/crash.cpp
+  $<TARGET_OBJECTS:aperios_config>)
+add_library(aibo::aperios ALIAS aperios)
+target_include_directories(aperios PUBLIC include ${CMAKE_SOURCE_DIR}/openr_emu/include)
+target_link_libraries(aperios PUBLIC ${CMAKE_DL_LIBS} PRIVATE ZLIB::ZLIB)
+aibo_target_warnings(aperios)
+
+add_subdirectory(stubgen)
+
+add_executable(aibo-robot app/aibo_robot.cpp)
+target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm)
+aibo_target_warnings(aibo-robot)

@@ -1,0 +1,1 @@
+# stubgen2 (placeholder)

@@ -1,0 +1,5 @@
+# AIBO_SANITIZE=ON builds everything, robot objects included, with ASan and UBSan.
+if(AIBO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

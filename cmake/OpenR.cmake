@@ -1,0 +1,1 @@
+# OpenR.cmake placeholder

@@ -1,0 +1,32 @@
+# openr_emu: the drop-in SDK. Sony's header names under include/, and the two
+# runtime libraries robot objects link with: libObjectComm.so (subjects,
+# observers, regions) and libOPENR.so (objects, logging, the OPENR:: API).
+
+# The OPENR:: API calls (primitives, design data, power, ...).
+add_library(openr_api OBJECT src/openr/openrapi.cpp)
+target_include_directories(openr_api PUBLIC include ${CMAKE_SOURCE_DIR}/aperios_emu/include)
+aibo_target_warnings(openr_api)
+
+add_library(OPENR SHARED
+  src/openr/oobject.cpp
+  src/openr/syslog.cpp
+  src/openr/designdata.cpp
+  src/openr/ms_files.cpp
+  $<TARGET_OBJECTS:openr_api>)
+add_library(aibo::openr ALIAS OPENR)
+target_include_directories(OPENR PUBLIC include)
+target_link_libraries(OPENR PUBLIC aibo::aperios)
+aibo_target_warnings(OPENR)
+
+add_library(ObjectComm SHARED
+  src/objcomm/rcregion.cpp
+  src/objcomm/osubject.cpp
+  src/objcomm/oobserver.cpp
+  src/objcomm/events.cpp)
+add_library(aibo::objectcomm ALIAS ObjectComm)
+target_include_directories(ObjectComm PUBLIC include)
+target_link_libraries(ObjectComm PUBLIC aibo::openr aibo::aperios)
+aibo_target_warnings(ObjectComm)
+
+# The SDK root: headers, tool wrappers, mkbin, stubgen2.
+add_subdirectory(sdk)

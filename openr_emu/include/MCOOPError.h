@@ -1,0 +1,36 @@
+// MCOOPError.h: status codes of the mCOOP metaspace API.
+#ifndef _MCOOPError_h_DEFINED
+#define _MCOOPError_h_DEFINED
+
+#include <Types.h>
+#include <SystemError.h>
+#include <MailerError.h>
+#include <DownloaderError.h>
+
+#ifdef __cplusplus
+const sError sRBOXALREADYUSED = SystemErrorBase + 9;
+const sError sRIDCANNOTBETREATED = SystemErrorBase + 10;
+const sError sRBOXWASCLEANED = SystemErrorBase + 12;
+const sError sREPLIERFAILED = SystemErrorBase + 13;
+const sError sNOTENOUGHSIZEOFMSG = SystemErrorBase + 14;
+const sError sTIMEOUT = SystemErrorBase + 18;
+const sError sMAILERNOTFOUND = SystemErrorBase + 19;
+const sError sALREADYATTACHEDSHAREDMEM = SystemErrorBase + 31;
+const sError sINVALIDSHAREDMEMID = SystemErrorBase + 32;
+const sError sINVALIDSHAREDMEMPROTECT = SystemErrorBase + 33;
+const sError sPERMISSIONDENIEDSHAREDMEM = SystemErrorBase + 34;
+const sError sNOTIMERAVAILABLE = SystemErrorBase + 70;
+const sError sRBOXCANNOTBECREATED = sTIDCANNOTBECREATED;
+const sError sINVALIDRID = sINVALIDTID;
+const sError sRIDNOTFOUND = sTIDNOTFOUND;
+const sError sINVALIDREPLY = sRBOXALREADYUSED;
+const sError sFULLMSGQENT = sFULLMSGQENTRY;
+const sError sFULLTEVENTMSGPOOL = sFULLEVENTENTRY;
+const sError sFULLREVENTENT = sFULLEVENTENTRY;
+const sError sSHMALREADYATTACHED = sALREADYATTACHEDSHAREDMEM;
+const sError sSHMINVALIDBLOCKID = sINVALIDSHAREDMEMID;
+const sError sSHMINVALIDPROTECT = sINVALIDSHAREDMEMPROTECT;
+const sError sSHMPERMISSIONDENIED = sPERMISSIONDENIEDSHAREDMEM;
+#endif
+
+#endif

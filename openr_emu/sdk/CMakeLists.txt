@@ -1,0 +1,1 @@
+# SDK root (placeholder)
