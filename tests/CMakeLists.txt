@@ -1,1 +1,5 @@
-# tests
+# The test suite: GoogleTest binaries mirroring the source folders, plus
+# integration tests that boot the sample robots' memory-stick trees.
+add_subdirectory(aperios_emu)
+add_subdirectory(openr_emu)
+add_subdirectory(integration)

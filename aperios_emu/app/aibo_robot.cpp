@@ -1,1 +1,107 @@
-// placeholder
+// aibo-robot: boots one robot's memory-stick tree and runs it.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <unistd.h>
+
+#include "aperios/crash.h"
+#include "aperios/runner.h"
+
+namespace {
+
+void Usage(FILE* out) {
+    std::fprintf(out,
+                 "usage: aibo-robot MS_DIR [options]\n"
+                 "Boots the OPEN-R objects of a memory-stick tree (MS_DIR/OPEN-R/MW/CONF/OBJECT.CFG)\n"
+                 "on the emulated ERS-210 and runs them in virtual time.\n\n"
+                 "options:\n"
+                 "  --duration SECONDS   stop after this much virtual time (default: until SIGINT)\n"
+                 "  --realtime           pace virtual time to the wall clock\n"
+                 "  --design NAME        robot design for [NAME] config sections (default ERS-210)\n"
+                 "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
+                 "  --trace FILE         write one line per dispatched message to FILE\n"
+                 "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+                 "  --help               this text\n\n"
+                 "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
+                 "crashed\n",
+                 static_cast<long long>(aperios::KernelOptions().message_cost),
+                 aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
+}
+
+bool ParseDouble(const char* text, double* value) {
+    char* end = nullptr;
+    *value = std::strtod(text, &end);
+    return end != text && *end == 0 && *value >= 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    aperios::RunnerOptions options;
+    bool print_hash = false;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        auto value = [&](const char* name) -> const char* {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "aibo-robot: %s needs a value\n", name);
+                std::exit(1);
+            }
+            return argv[++i];
+        };
+        double number = 0;
+        if (arg == "--help" || arg == "-h") {
+            Usage(stdout);
+            return 0;
+        } else if (arg == "--duration") {
+            const char* text = value("--duration");
+            if (!ParseDouble(text, &number)) {
+                std::fprintf(stderr, "aibo-robot: --duration: not a number of seconds: %s\n", text);
+                return 1;
+            }
+            options.duration_s = number;
+        } else if (arg == "--realtime") {
+            options.realtime = true;
+        } else if (arg == "--design") {
+            options.design = value("--design");
+        } else if (arg == "--message-cost") {
+            const char* text = value("--message-cost");
+            if (!ParseDouble(text, &number)) {
+                std::fprintf(stderr, "aibo-robot: --message-cost: not a number: %s\n", text);
+                return 1;
+            }
+            options.message_cost = static_cast<aperios::Micros>(number);
+        } else if (arg == "--trace") {
+            options.trace_file = value("--trace");
+        } else if (arg == "--trace-hash") {
+            print_hash = true;
+        } else if (!arg.empty() && arg[0] == '-') {
+            std::fprintf(stderr, "aibo-robot: unknown option %s\n", arg.c_str());
+            Usage(stderr);
+            return 1;
+        } else if (options.ms_dir.empty()) {
+            options.ms_dir = arg;
+        } else {
+            std::fprintf(stderr, "aibo-robot: more than one MS_DIR given\n");
+            return 1;
+        }
+    }
+    if (options.ms_dir.empty()) {
+        Usage(stderr);
+        return 1;
+    }
+    setvbuf(stdout, nullptr, _IOLBF, 0);
+    aperios::InstallCrashHandlers("aibo-robot");
+
+    aperios::Runner runner(options);
+    if (int status = runner.Boot(); status != 0) return status;
+    int status = runner.Run();
+    if (print_hash) {
+        std::fprintf(stderr, "trace hash %016llx after %llu messages\n",
+                     static_cast<unsigned long long>(runner.kernel().TraceHash()),
+                     static_cast<unsigned long long>(runner.kernel().DispatchCount()));
+    }
+    std::fflush(stdout);
+    // Objects' global destructors never run on the robot; skip them here too.
+    _exit(status);
+}

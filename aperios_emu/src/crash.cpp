@@ -1,1 +1,108 @@
-// placeholder
+// Crash reports: signal handlers and the terminate handler.
+#include "aperios/crash.h"
+
+#include <cxxabi.h>
+#include <execinfo.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <typeinfo>
+
+#include "aperios/kernel.h"
+
+namespace aperios {
+
+namespace {
+
+const char* g_program = "aibo-robot";
+
+void WriteAll(const char* text) {
+    size_t n = std::strlen(text);
+    while (n > 0) {
+        ssize_t w = write(STDERR_FILENO, text, n);
+        if (w <= 0) return;
+        text += w;
+        n -= static_cast<size_t>(w);
+    }
+}
+
+// Not strictly async-signal-safe (it formats with snprintf), but the process
+// is about to end and a readable report is worth the risk.
+[[noreturn]] void Report(const char* what) {
+    std::fflush(stdout);
+    char line[1024];
+    const Kernel* k = ActiveKernel();
+    const ObjectInfo* object = k != nullptr ? k->CurrentObject() : nullptr;
+    if (object != nullptr) {
+        std::snprintf(line, sizeof(line),
+                      "%s: object %s (%s, oid %08lx) crashed in entry %s: %s\n", g_program,
+                      object->name.c_str(), object->file.c_str(),
+                      static_cast<unsigned long>(
+                          reinterpret_cast<std::uintptr_t>(object->oid.GetAddress())),
+                      k->CurrentEntryName(), what);
+    } else {
+        std::snprintf(line, sizeof(line), "%s: crashed outside any robot object: %s\n", g_program,
+                      what);
+    }
+    WriteAll(line);
+    WriteAll("backtrace:\n");
+    void* frames[64];
+    int n = backtrace(frames, 64);
+    backtrace_symbols_fd(frames, n, STDERR_FILENO);
+    _exit(EXIT_OBJECT_CRASHED);
+}
+
+void OnSignal(int sig, siginfo_t* info, void*) {
+    char what[128];
+    if (sig == SIGSEGV || sig == SIGBUS) {
+        std::snprintf(what, sizeof(what), "%s at address %p", strsignal(sig), info->si_addr);
+    } else {
+        std::snprintf(what, sizeof(what), "%s", strsignal(sig));
+    }
+    Report(what);
+}
+
+void OnTerminate() {
+    char what[512] = "std::terminate called";
+    if (std::exception_ptr e = std::current_exception()) {
+        const std::type_info* type = abi::__cxa_current_exception_type();
+        int status = 0;
+        char* name = type ? abi::__cxa_demangle(type->name(), nullptr, nullptr, &status) : nullptr;
+        const char* type_name = name ? name : (type ? type->name() : "unknown");
+        try {
+            std::rethrow_exception(e);
+        } catch (const std::exception& ex) {
+            std::snprintf(what, sizeof(what), "uncaught exception %s: %s", type_name, ex.what());
+        } catch (...) {
+            std::snprintf(what, sizeof(what), "uncaught exception of type %s", type_name);
+        }
+        std::free(name);
+    }
+    Report(what);
+}
+
+}  // namespace
+
+void InstallCrashHandlers(const char* program) {
+    g_program = program;
+    // A stack overflow leaves no stack for the handler; give it its own.
+    static char alt_stack[64 * 1024];
+    stack_t ss;
+    ss.ss_sp = alt_stack;
+    ss.ss_size = sizeof(alt_stack);
+    ss.ss_flags = 0;
+    sigaltstack(&ss, nullptr);
+    struct sigaction sa;
+    std::memset(&sa, 0, sizeof(sa));
+    sa.sa_sigaction = OnSignal;
+    sa.sa_flags = SA_SIGINFO | SA_ONSTACK | SA_RESETHAND;
+    sigemptyset(&sa.sa_mask);
+    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) sigaction(sig, &sa, nullptr);
+    std::set_terminate(OnTerminate);
+}
+
+}  // namespace aperios

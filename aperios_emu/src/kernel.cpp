@@ -1,1 +1,291 @@
-// placeholder
+// The kernel: object table, message queue, timed events and virtual time.
+#include "aperios/kernel.h"
+
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <set>
+
+namespace aperios {
+
+namespace {
+
+Kernel* g_active_kernel = nullptr;
+
+std::size_t OidIndex(OID oid) {
+    return reinterpret_cast<std::uintptr_t>(oid.GetAddress()) - FIRST_OID;
+}
+
+}  // namespace
+
+Kernel* ActiveKernel() { return g_active_kernel; }
+void SetActiveKernel(Kernel* kernel) { g_active_kernel = kernel; }
+
+Kernel::Kernel(KernelOptions options) : m_options(options) {
+    m_console = [](std::string_view text) {
+        std::fwrite(text.data(), 1, text.size(), stdout);
+        std::fflush(stdout);
+    };
+}
+
+Kernel::~Kernel() {
+    for (Message* m : m_ready) delete m;
+    for (Message* m : m_free) delete m;
+    if (g_active_kernel == this) g_active_kernel = nullptr;
+}
+
+OID Kernel::AddObject(std::string name, std::string file) {
+    auto info = std::make_unique<ObjectInfo>();
+    info->oid = OID(reinterpret_cast<void*>(FIRST_OID + m_objects.size()));
+    info->name = std::move(name);
+    info->file = std::move(file);
+    OID oid = info->oid;
+    m_objects.push_back(std::move(info));
+    return oid;
+}
+
+void Kernel::SetEntry(OID oid, Selector selector, EntryFn fn, std::string name) {
+    ObjectInfo* info = Object(oid);
+    if (info == nullptr) return;
+    info->entries[selector] = fn;
+    info->entry_names[selector] = std::move(name);
+}
+
+void Kernel::RenameObject(OID oid, std::string name) {
+    if (ObjectInfo* info = Object(oid)) info->name = std::move(name);
+}
+
+ObjectInfo* Kernel::Object(OID oid) {
+    std::size_t index = OidIndex(oid);
+    return index < m_objects.size() ? m_objects[index].get() : nullptr;
+}
+
+const ObjectInfo* Kernel::Object(OID oid) const {
+    std::size_t index = OidIndex(oid);
+    return index < m_objects.size() ? m_objects[index].get() : nullptr;
+}
+
+std::vector<OID> Kernel::Objects() const {
+    std::vector<OID> oids;
+    for (const auto& info : m_objects) oids.push_back(info->oid);
+    return oids;
+}
+
+Kernel::Message* Kernel::NewMessage(OID dest, Selector selector, const void* msg, size_t size,
+                                    Micros due) {
+    Message* m;
+    if (m_free.empty()) {
+        m = new Message;
+    } else {
+        m = m_free.back();
+        m_free.pop_back();
+    }
+    m->due = due;
+    m->dest = dest;
+    m->selector = selector;
+    m->size = static_cast<std::uint32_t>(size);
+    if (size > sizeof(m->inline_data)) {
+        m->heap.assign(static_cast<const std::uint8_t*>(msg),
+                       static_cast<const std::uint8_t*>(msg) + size);
+    } else {
+        m->heap.clear();
+        if (size > 0) std::memcpy(m->inline_data, msg, size);
+    }
+    return m;
+}
+
+void Kernel::ReleaseMessage(Message* m) {
+    if (!m->heap.empty()) std::vector<std::uint8_t>().swap(m->heap);
+    m_free.push_back(m);
+}
+
+sError Kernel::Send(OID dest, Selector selector, const void* msg, size_t size) {
+    if (Object(dest) == nullptr) return sINVALIDOID;
+    m_ready.push_back(NewMessage(dest, selector, msg, size, m_now));
+    return sSUCCESS;
+}
+
+sError Kernel::Call(OID dest, Selector selector, const void* msg, size_t size, void* reply,
+                    size_t reply_size) {
+    if (Object(dest) == nullptr) return sINVALIDOID;
+    // The callee gets its own copy, as a message it may change freely.
+    Message* m = NewMessage(dest, selector, msg, size, m_now);
+    void* saved_buffer = m_reply_buffer;
+    size_t saved_size = m_reply_size;
+    bool saved_given = m_reply_given;
+    m_reply_buffer = reply;
+    m_reply_size = reply_size;
+    m_reply_given = false;
+    ++m_call_depth;
+    Dispatch(dest, selector, m->Data(), m->size);
+    --m_call_depth;
+    m_reply_buffer = saved_buffer;
+    m_reply_size = saved_size;
+    m_reply_given = saved_given;
+    ReleaseMessage(m);
+    return sSUCCESS;
+}
+
+sError Kernel::Reply(const void* msg, size_t size) {
+    if (m_call_depth == 0 || m_reply_given) return sINVALIDREPLY;
+    if (m_reply_buffer != nullptr && msg != nullptr) {
+        std::memcpy(m_reply_buffer, msg, size < m_reply_size ? size : m_reply_size);
+    }
+    m_reply_given = true;
+    return sSUCCESS;
+}
+
+longword Kernel::SetTimeEvent(Micros delay, Micros period, OID dest, Selector selector,
+                              const void* msg, size_t size) {
+    longword id = m_next_event_id++;
+    if (m_next_event_id == 0) m_next_event_id = 1;
+    TimedEvent event{dest, selector, period, {}};
+    if (size > 0) {
+        event.payload.assign(static_cast<const std::uint8_t*>(msg),
+                             static_cast<const std::uint8_t*>(msg) + size);
+    }
+    m_events.emplace(id, std::move(event));
+    m_timed.push(HeapItem{m_now + (delay < 0 ? 0 : delay), m_seq++, id});
+    return id;
+}
+
+bool Kernel::CancelEvent(longword event_id) { return m_events.erase(event_id) > 0; }
+
+void Kernel::ReleaseDueEvents(Micros horizon) {
+    while (!m_timed.empty() && m_timed.top().due <= horizon) {
+        HeapItem item = m_timed.top();
+        m_timed.pop();
+        auto it = m_events.find(item.id);
+        if (it == m_events.end()) continue;  // cancelled
+        TimedEvent& event = it->second;
+        m_ready.push_back(NewMessage(event.dest, event.selector, event.payload.data(),
+                                     event.payload.size(), item.due));
+        if (event.period > 0) {
+            m_timed.push(HeapItem{item.due + event.period, m_seq++, item.id});
+        } else {
+            m_events.erase(it);
+        }
+    }
+}
+
+std::optional<Micros> Kernel::NextDue() const {
+    if (!m_ready.empty()) return m_now;
+    // Cancelled events stay in the heap until they come up; skip them.
+    auto heap = m_timed;
+    while (!heap.empty()) {
+        if (m_events.count(heap.top().id) != 0) return heap.top().due;
+        heap.pop();
+    }
+    return std::nullopt;
+}
+
+bool Kernel::DispatchOne(Micros horizon) {
+    ReleaseDueEvents(m_now < horizon ? m_now : horizon);
+    if (m_ready.empty()) {
+        while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
+        if (m_timed.empty() || m_timed.top().due > horizon) return false;
+        if (m_timed.top().due > m_now) m_now = m_timed.top().due;
+        ReleaseDueEvents(m_now);
+        if (m_ready.empty()) return false;
+    }
+    Message* m = m_ready.front();
+    m_ready.pop_front();
+    Dispatch(m->dest, m->selector, m->Data(), m->size);
+    ReleaseMessage(m);
+    return true;
+}
+
+std::size_t Kernel::RunUntil(Micros horizon) {
+    std::size_t count = 0;
+    while (!m_stop_requested && DispatchOne(horizon)) ++count;
+    if (!m_stop_requested && m_now < horizon) m_now = horizon;
+    return count;
+}
+
+std::size_t Kernel::Drain() {
+    std::size_t count = 0;
+    while (!m_stop_requested && DispatchOne(m_now)) ++count;
+    return count;
+}
+
+void Kernel::HashBytes(const void* data, size_t size) {
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    for (size_t i = 0; i < size; ++i) {
+        m_trace_hash ^= p[i];
+        m_trace_hash *= 1099511628211ULL;
+    }
+}
+
+void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
+    ObjectInfo* info = Object(dest);
+    if (info == nullptr) return;
+    auto entry = info->entries.find(selector);
+    if (entry == info->entries.end()) {
+        static std::set<std::pair<std::size_t, Selector>> reported;
+        if (reported.insert({OidIndex(dest), selector}).second) {
+            std::fprintf(stderr,
+                         "aperios: object %s has no entry for selector %u; message dropped\n",
+                         info->name.c_str(), selector);
+        }
+        return;
+    }
+    ++m_dispatch_count;
+    std::uint64_t record[4] = {static_cast<std::uint64_t>(m_now), OidIndex(dest), selector, size};
+    HashBytes(record, sizeof(record));
+    if (m_trace) {
+        char line[256];
+        std::snprintf(line, sizeof(line), "%" PRId64 ".%06" PRId64 " %s %s %zu\n",
+                      m_now / 1000000, m_now % 1000000, info->name.c_str(),
+                      info->entry_names[selector].c_str(), size);
+        m_trace(line);
+    }
+    OID saved_current = m_current;
+    const char* saved_entry = m_current_entry;
+    m_current = dest;
+    m_current_entry = info->entry_names[selector].c_str();
+    entry->second(data);
+    m_current = saved_current;
+    m_current_entry = saved_entry;
+    m_now += m_options.message_cost;
+}
+
+OStatus Kernel::RegisterService(const std::string& name, const OServiceEntry& entry) {
+    auto [it, inserted] = m_services.emplace(name, entry);
+    if (!inserted) return oALREADY_EXIST;
+    return oSUCCESS;
+}
+
+std::optional<OServiceEntry> Kernel::FindService(const std::string& name) const {
+    auto it = m_services.find(name);
+    if (it == m_services.end()) return std::nullopt;
+    return it->second;
+}
+
+std::vector<std::string> Kernel::ServiceNames() const {
+    std::vector<std::string> names;
+    for (const auto& [name, entry] : m_services) names.push_back(name);
+    return names;
+}
+
+void Kernel::ConsoleWrite(std::string_view text) {
+    HashBytes(text.data(), text.size());
+    if (m_console) m_console(text);
+}
+
+MemoryRegionID Kernel::NewRegion(size_t size, void** base) {
+    MemoryRegionID id = m_next_region++;
+    auto memory = std::make_unique<std::uint8_t[]>(size > 0 ? size : 1);
+    std::memset(memory.get(), 0, size);
+    *base = memory.get();
+    m_regions.emplace(id, std::move(memory));
+    return id;
+}
+
+bool Kernel::DeleteRegion(MemoryRegionID id) { return m_regions.erase(id) > 0; }
+
+void* Kernel::RegionBase(MemoryRegionID id) const {
+    auto it = m_regions.find(id);
+    return it == m_regions.end() ? nullptr : it->second.get();
+}
+
+}  // namespace aperios

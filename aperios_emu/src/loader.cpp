@@ -1,1 +1,159 @@
-// placeholder
+// The object loader: gzip, memfd, dlopen, ObjectEntryTable.
+#include "aperios/loader.h"
+
+#include <ObjectEntryTable.h>
+#include <dlfcn.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+namespace aperios {
+
+namespace {
+
+bool ReadFile(const std::filesystem::path& path, std::vector<unsigned char>* bytes) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return true;
+}
+
+bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* out,
+            std::string* error) {
+    z_stream z;
+    std::memset(&z, 0, sizeof(z));
+    if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) {
+        *error = "cannot start zlib";
+        return false;
+    }
+    z.next_in = const_cast<unsigned char*>(in.data());
+    z.avail_in = static_cast<uInt>(in.size());
+    out->resize(in.size() * 4 + 4096);
+    int rc = Z_OK;
+    while (rc == Z_OK) {
+        if (z.total_out == out->size()) out->resize(out->size() * 2);
+        z.next_out = out->data() + z.total_out;
+        z.avail_out = static_cast<uInt>(out->size() - z.total_out);
+        rc = inflate(&z, Z_NO_FLUSH);
+        if (rc == Z_BUF_ERROR && z.avail_in == 0) break;
+        if (rc == Z_BUF_ERROR) rc = Z_OK;
+    }
+    out->resize(z.total_out);
+    inflateEnd(&z);
+    if (rc != Z_STREAM_END) {
+        *error = std::string("corrupt or truncated gzip data (") + (z.msg ? z.msg : "zlib") + ")";
+        return false;
+    }
+    return true;
+}
+
+const char* const STUB_PREFIXES[][2] = {
+    {"_controlstub", "Control"}, {"_readystub", "Ready"},     {"_connectstub", "Connect"},
+    {"_notifystub", "Notify"},   {"_hookstub", "Hook"},
+};
+
+}  // namespace
+
+std::string EntryName(Selector selector, const char* symbol) {
+    static const char* const HOOKS[] = {"Init", "Start", "Stop", "Destroy"};
+    if (selector < 4) return HOOKS[selector];
+    if (symbol == nullptr || *symbol == 0) return "selector " + std::to_string(selector);
+    std::string s = symbol;
+    for (const auto& prefix : STUB_PREFIXES) {
+        size_t n = std::strlen(prefix[0]);
+        if (s.compare(0, n, prefix[0]) == 0) return std::string(prefix[1]) + "[" + s.substr(n) + "]";
+    }
+    // Extra entries are _<Func>stub.
+    if (s.size() > 5 && s[0] == '_' && s.compare(s.size() - 4, 4, "stub") == 0) {
+        return s.substr(1, s.size() - 5);
+    }
+    return s;
+}
+
+LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
+                      const std::string& robot_path) {
+    LoadResult result;
+    std::vector<unsigned char> bytes;
+    if (!ReadFile(host_file, &bytes)) {
+        result.error = "cannot read " + host_file.string();
+        return result;
+    }
+    if (bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b) {
+        std::vector<unsigned char> inflated;
+        if (!Gunzip(bytes, &inflated, &result.error)) return result;
+        bytes.swap(inflated);
+    }
+    if (bytes.size() < 4 || std::memcmp(bytes.data(), "\x7f" "ELF", 4) != 0) {
+        result.error = host_file.string() + " is not an object built by mkbin (no ELF header)";
+        return result;
+    }
+
+    std::string stem = host_file.stem().string();
+    int fd = memfd_create(stem.c_str(), MFD_CLOEXEC);
+    if (fd < 0) {
+        result.error = std::string("memfd_create failed: ") + std::strerror(errno);
+        return result;
+    }
+    size_t written = 0;
+    while (written < bytes.size()) {
+        ssize_t n = write(fd, bytes.data() + written, bytes.size() - written);
+        if (n <= 0) {
+            close(fd);
+            result.error = std::string("cannot stage object: ") + std::strerror(errno);
+            return result;
+        }
+        written += static_cast<size_t>(n);
+    }
+
+    OID oid = kernel.AddObject(stem, robot_path);
+    OID saved = kernel.Current();
+    kernel.SetCurrent(oid);
+    int flags = RTLD_NOW | RTLD_LOCAL;
+#if !defined(__SANITIZE_ADDRESS__)
+    // The sanitizer runtimes refuse RTLD_DEEPBIND; RTLD_LOCAL alone still
+    // keeps objects apart, since no object's symbols enter the global scope.
+    flags |= RTLD_DEEPBIND;
+#endif
+    std::string fd_path = "/proc/self/fd/" + std::to_string(fd);
+    void* handle = dlopen(fd_path.c_str(), flags);
+    kernel.SetCurrent(saved);
+    close(fd);
+    if (handle == nullptr) {
+        result.error = std::string("cannot load: ") + dlerror();
+        return result;
+    }
+
+    if (auto* ocf_name = static_cast<const char*>(dlsym(handle, "aibo_ocf_name"))) {
+        kernel.RenameObject(oid, ocf_name);
+    }
+    auto* table = static_cast<ObjectEntry*>(dlsym(handle, "ObjectEntryTable"));
+    if (table == nullptr) {
+        result.error = "has no ObjectEntryTable (build it with stubgen2, or write its stub)";
+        return result;
+    }
+    const int MAX_ENTRIES = 4096;
+    int count = 0;
+    for (; count < MAX_ENTRIES && table[count].selector != UNDEF; ++count) {
+        Dl_info info;
+        const char* symbol = nullptr;
+        void* address = reinterpret_cast<void*>(table[count].entry);
+        if (dladdr(address, &info) != 0) symbol = info.dli_sname;
+        kernel.SetEntry(oid, table[count].selector, reinterpret_cast<EntryFn>(table[count].entry),
+                        EntryName(table[count].selector, symbol));
+    }
+    if (count == MAX_ENTRIES) {
+        result.error = "ObjectEntryTable has no {UNDEF, ENTRY_UNDEF} end";
+        return result;
+    }
+    result.ok = true;
+    result.oid = oid;
+    return result;
+}
+
+}  // namespace aperios

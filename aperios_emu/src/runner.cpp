@@ -1,1 +1,226 @@
-// placeholder
+// The runner: boot, wire, run, shut down.
+#include "aperios/runner.h"
+
+#include <OPENR/OPENRMessages.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <thread>
+
+#include "aperios/config.h"
+#include "aperios/loader.h"
+#include "aperios/ms_path.h"
+
+namespace aperios {
+
+namespace {
+
+volatile sig_atomic_t g_interrupted = 0;
+
+const char* HookName(Selector hook) {
+    static const char* const NAMES[] = {"DoInit", "DoStart", "DoStop", "DoDestroy"};
+    return hook < 4 ? NAMES[hook] : "hook";
+}
+
+}  // namespace
+
+void Runner::Interrupt() { g_interrupted = 1; }
+
+Runner::Runner(RunnerOptions options)
+    : m_options(std::move(options)), m_kernel(KernelOptions{m_options.message_cost}) {
+    SetActiveKernel(&m_kernel);
+}
+
+Runner::~Runner() {
+    if (ActiveKernel() == &m_kernel) SetActiveKernel(nullptr);
+    SetProcessMsRoot(std::nullopt);
+}
+
+void Runner::Error(const std::string& message) {
+    std::fprintf(stderr, "%s\n", message.c_str());
+    ++m_error_count;
+}
+
+OStatus Runner::CallHook(OID oid, Selector hook, OReason reason) {
+    OReasonMessage msg(reason);
+    OStatusMessage reply(oSUCCESS);
+    m_kernel.Call(oid, hook, &msg, sizeof(msg), &reply, sizeof(reply));
+    if (reply.status != oSUCCESS) {
+        const ObjectInfo* info = m_kernel.Object(oid);
+        std::fprintf(stderr, "aibo-robot: %s: %s returned status %u\n",
+                     info ? info->name.c_str() : "?", HookName(hook), reply.status);
+    }
+    return reply.status;
+}
+
+void Runner::HookAll(Selector hook, OReason reason) {
+    for (OID oid : m_objects) {
+        CallHook(oid, hook, reason);
+        m_kernel.Drain();
+    }
+}
+
+int Runner::Boot() {
+    // Accept the MS folder itself, or a folder holding MS/.
+    m_ms_root = m_options.ms_dir;
+    if (!std::filesystem::is_directory(m_ms_root / "OPEN-R") &&
+        std::filesystem::is_directory(m_ms_root / "MS" / "OPEN-R")) {
+        m_ms_root /= "MS";
+    }
+    SetProcessMsRoot(m_ms_root);
+    MsPath ms(m_ms_root);
+
+    auto conf = [&](const char* name) { return ms.Resolve(std::string("/MS/OPEN-R/MW/CONF/") + name); };
+    std::optional<std::filesystem::path> object_cfg = conf("OBJECT.CFG");
+    if (!object_cfg) {
+        Error((m_ms_root / "OPEN-R/MW/CONF/OBJECT.CFG").string() +
+              ": error: not found (is " + m_options.ms_dir.string() + " a memory-stick tree?)");
+        return EXIT_BAD_INPUT;
+    }
+
+    auto read = [](const std::filesystem::path& path) { return ReadTextFile(path).value_or(""); };
+    Parsed<ObjectCfgEntry> objects =
+        ParseObjectCfg(read(*object_cfg), object_cfg->string(), m_options.design);
+    for (const Diagnostic& d : objects.errors) Error(d.ToString());
+
+    Parsed<ConnectEntry> connects;
+    if (auto connect_cfg = conf("CONNECT.CFG")) {
+        connects = ParseConnectCfg(read(*connect_cfg), connect_cfg->string(), m_options.design);
+        for (const Diagnostic& d : connects.errors) Error(d.ToString());
+    }
+
+    std::map<std::string, std::string> design_db;
+    if (auto design_cfg = conf("DESIGNDB.CFG")) {
+        Parsed<DesignEntry> designs =
+            ParseDesignDb(read(*design_cfg), design_cfg->string(), m_options.design);
+        for (const Diagnostic& d : designs.errors) Error(d.ToString());
+        for (const DesignEntry& e : designs.entries) {
+            if (!ms.Resolve(e.path)) {
+                std::fprintf(stderr, "%s:%d: warning: %s is not on the memory stick\n",
+                             design_cfg->string().c_str(), e.line, e.path.c_str());
+            }
+            design_db[e.keyword] = e.path;
+        }
+    }
+    m_kernel.SetDesignDb(design_db);
+
+    // Every object file must be there before any is loaded.
+    std::vector<std::filesystem::path> files;
+    for (const ObjectCfgEntry& e : objects.entries) {
+        std::optional<std::filesystem::path> file = ms.Resolve(e.path);
+        if (!file || !std::filesystem::is_regular_file(*file)) {
+            Error(object_cfg->string() + ":" + std::to_string(e.line) + ": error: object file " +
+                  e.path + " not found in " + m_ms_root.string());
+        }
+        files.push_back(file.value_or(std::filesystem::path()));
+    }
+    if (m_error_count > 0) return EXIT_BAD_INPUT;
+
+    for (size_t i = 0; i < objects.entries.size(); ++i) {
+        LoadResult loaded = LoadObject(m_kernel, files[i], objects.entries[i].path);
+        if (!loaded.ok) {
+            Error(object_cfg->string() + ":" + std::to_string(objects.entries[i].line) +
+                  ": error: " + objects.entries[i].path + ": " + loaded.error);
+            continue;
+        }
+        m_objects.push_back(loaded.oid);
+    }
+    if (m_error_count > 0) return EXIT_BAD_INPUT;
+
+    HookAll(oentryINIT, oreasonBOOT);
+
+    // The wiring is checked against what the objects registered in DoInit.
+    std::vector<std::string> services = m_kernel.ServiceNames();
+    auto find = [&](const ServiceName& name, const ConnectEntry& e, const std::string& file)
+        -> std::optional<OServiceEntry> {
+        std::string full = name.ToString();
+        std::optional<OServiceEntry> entry = m_kernel.FindService(full);
+        if (!entry) {
+            std::string hint = ClosestName(full, services);
+            Error(file + ":" + std::to_string(e.line) + ": error: no object registers service " +
+                  full + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+        }
+        return entry;
+    };
+    std::string connect_file =
+        conf("CONNECT.CFG").value_or(m_ms_root / "OPEN-R/MW/CONF/CONNECT.CFG").string();
+    for (const ConnectEntry& e : connects.entries) {
+        std::optional<OServiceEntry> subject = find(e.subject, e, connect_file);
+        std::optional<OServiceEntry> observer = find(e.observer, e, connect_file);
+        if (subject && observer) {
+            m_connections.push_back(Connection{*subject, *observer, e.subject.ToString()});
+        }
+    }
+    if (m_error_count > 0) {
+        std::fprintf(stderr, "aibo-robot: %d error(s); no object was started\n", m_error_count);
+        return EXIT_BAD_INPUT;
+    }
+
+    for (const Connection& c : m_connections) {
+        OConnectMessage msg(oconnectcmdCONNECT);
+        msg.entry = c.subject;
+        std::snprintf(msg.subName, sizeof(msg.subName), "%s", c.subject_name.c_str());
+        m_kernel.Send(c.observer.oid, c.observer.selector, &msg, sizeof(msg));
+        m_kernel.Drain();
+    }
+    return 0;
+}
+
+int Runner::Run() {
+    if (!m_options.trace_file.empty()) {
+        m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
+        if (!*m_trace) {
+            std::fprintf(stderr, "aibo-robot: cannot write trace %s\n", m_options.trace_file.c_str());
+            return EXIT_BAD_INPUT;
+        }
+        std::ofstream* out = m_trace.get();
+        m_kernel.SetTraceSink([out](std::string_view line) { out->write(line.data(), line.size()); });
+    }
+
+    struct sigaction sa {};
+    sa.sa_handler = [](int) { Interrupt(); };
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+
+    HookAll(oentrySTART, oreasonBOOT);
+
+    const Micros end = m_options.duration_s
+                           ? static_cast<Micros>(*m_options.duration_s * 1e6)
+                           : std::numeric_limits<Micros>::max();
+    const auto wall_start = std::chrono::steady_clock::now();
+    while (!g_interrupted && !m_kernel.StopRequested()) {
+        std::optional<Micros> next = m_kernel.NextDue();
+        if (!next || *next > end) {
+            if (m_options.duration_s) {
+                m_kernel.RunUntil(end);
+                break;
+            }
+            // Nothing will ever happen again: idle, as the robot would, until told to stop.
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            continue;
+        }
+        if (m_options.realtime) {
+            auto wall = std::chrono::steady_clock::now() - wall_start;
+            Micros ahead =
+                *next - std::chrono::duration_cast<std::chrono::microseconds>(wall).count();
+            if (ahead > 0) {
+                std::this_thread::sleep_for(std::chrono::microseconds(ahead < 20000 ? ahead : 20000));
+                continue;
+            }
+        }
+        m_kernel.DispatchOne(end);
+    }
+    m_kernel.ClearStop();
+
+    HookAll(oentrySTOP, oreasonSHUTDOWN);
+    HookAll(oentryDESTROY, oreasonSHUTDOWN);
+    if (m_trace) m_trace->flush();
+    return 0;
+}
+
+}  // namespace aperios

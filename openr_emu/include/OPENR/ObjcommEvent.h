@@ -65,6 +65,7 @@ private:
     int nData_;
     int nNotify_;
     RCRegion* data_[MAX_NUM_DATA];
+    const void* base_[MAX_NUM_DATA];
 
 public:
     ONotifyEvent() : obsIndex_(0), subjectInfo_(), nData_(0), nNotify_(0) {}
@@ -73,7 +74,10 @@ public:
     void SetSubjectInfo(const OSubjectInfo& s) { subjectInfo_ = s; }
     void SetNumOfData(int n) { nData_ = n; }
     void SetNumOfNotify(int n) { nNotify_ = n; }
-    void SetData(int index, RCRegion* r) { data_[index] = r; }
+    void SetData(int index, RCRegion* r) {
+        data_[index] = r;
+        base_[index] = r ? r->Base() : 0;
+    }
 
     int ObsIndex() const { return obsIndex_; }
     const OSubjectInfo& SenderID() const { return subjectInfo_; }

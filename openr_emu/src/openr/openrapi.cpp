@@ -1,1 +1,858 @@
-// placeholder
+// openrapi.cpp: the OPENR:: system calls (OPENRAPI.h) and the out-of-line
+// members of the SDK's value classes: OFbkImage, OPowerStatus, OBootCondition,
+// OTime, OCalendarTime, the command values, and the ODataArchive:: calls.
+//
+// Calls the virtual body, camera, sound or power model will provide later go
+// through openr::Unsupported(), which logs one warning per call the first
+// time it is made and returns the status OPENRAPI.h documents for that call.
+// FindDesignData and DeleteDesignData live in designdata.cpp.
+#include <OPENR/OPENRAPI.h>
+
+#include <OPENR/OCalendarTime.h>
+#include <OPENR/ODataArchive.h>
+#include <OPENR/OFbkImage.h>
+#include <OPENR/OSyslog.h>
+#include <OPENR/OTime.h>
+
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace openr {
+namespace {
+
+// Logs "<call> is not emulated yet" the first time call is made, and returns
+// status. Every call the emulator does not provide yet goes through here.
+OStatus Unsupported(const char* call, OStatus status) {
+    static std::mutex mutex;
+    static std::set<std::string> warned;
+    bool first = false;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        first = warned.insert(call).second;
+    }
+    if (first) osyslog(osyslogWARNING, "%s is not emulated yet", call);
+    return status;
+}
+
+// Seconds from 1970-01-01 to 2000-01-01 00:00 UTC, where the robot's clock starts.
+const time_t kUnixSecondsAt2000 = 946684800;
+const long kSecondsPerDay = 86400;
+
+bool ValidTimeDif(sbyte time_dif) {
+    return time_dif == otimeTIME_DIF_UNDEF || (time_dif >= -12 && time_dif <= 12);
+}
+
+// The offset of a time difference in seconds (an undefined one counts as UTC).
+long TimeDifSeconds(sbyte time_dif) {
+    return time_dif == otimeTIME_DIF_UNDEF ? 0 : 3600L * time_dif;
+}
+
+// Days from 2000-01-01 to the Gregorian date year-month-day.
+long DaysFromCivil(long year, int month, int day) {
+    year -= month <= 2 ? 1 : 0;
+    const long era = (year >= 0 ? year : year - 399) / 400;
+    const long year_of_era = year - era * 400;
+    const long day_of_year = (153L * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
+    const long day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+    const long days_from_1970 = era * 146097 + day_of_era - 719468;
+    return days_from_1970 - 10957; // 10957 days from 1970-01-01 to 2000-01-01
+}
+
+// The Gregorian date that is days after 2000-01-01.
+void CivilFromDays(long days, long* year, int* month, int* day) {
+    const long z = days + 10957 + 719468;
+    const long era = (z >= 0 ? z : z - 146096) / 146097;
+    const long day_of_era = z - era * 146097;
+    const long year_of_era =
+        (day_of_era - day_of_era / 1460 + day_of_era / 36524 - day_of_era / 146096) / 365;
+    const long day_of_year = day_of_era - (365 * year_of_era + year_of_era / 4 - year_of_era / 100);
+    const long mp = (5 * day_of_year + 2) / 153;
+    *day = (int)(day_of_year - (153 * mp + 2) / 5 + 1);
+    *month = (int)(mp < 10 ? mp + 3 : mp - 9);
+    *year = year_of_era + era * 400 + (*month <= 2 ? 1 : 0);
+}
+
+int DaysInMonth(int year, int month) {
+    static const int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (month == 2 && LeapYear(year)) return 29;
+    return kDays[month - 1];
+}
+
+// 0 (Sunday) .. 6 for the date days after 2000-01-01, a Saturday.
+int DayOfWeek(long days) {
+    return (int)(((days + ocldtSTART_DAY_OF_THE_WEEK) % 7 + 7) % 7);
+}
+
+// The host time zone's offset from UTC at when, in whole hours, -12..12.
+sbyte HostTimeDifference(time_t when) {
+    struct tm local;
+    if (localtime_r(&when, &local) == NULL) return 0;
+    long hours = local.tm_gmtoff / 3600;
+    if (hours < -12) hours = -12;
+    if (hours > 12) hours = 12;
+    return (sbyte)hours;
+}
+
+// How many bands a camera layer has per row: 6 (YCrCb + HPF), 3 (YCrCb),
+// 1 (CDT), or 0 when that cannot be told. The type decides; a layer of unknown
+// type is judged by its size.
+int BandsOfLayer(const OFbkImageInfo& info) {
+    if (info.type == odataFBK_YCrCb_HPF) return 6;
+    if (info.type == odataFBK_YCrCb) return 3;
+    if (info.type == odataFBK_CDT) return 1;
+    const unsigned long pixels = (unsigned long)info.width * info.height;
+    if (pixels == 0 || info.dataSize % pixels != 0) return 0;
+    const unsigned long bands = info.dataSize / pixels;
+    return (bands == 1 || bands == 3 || bands == 6) ? (int)bands : 0;
+}
+
+// Which band of a row a YCrCb band is, or -1.
+int BandIndex(OFbkImageBand band) {
+    switch (band) {
+    case ofbkimageBAND_Y: return 0;
+    case ofbkimageBAND_Cr: return 1;
+    case ofbkimageBAND_Cb: return 2;
+    case ofbkimageBAND_Y_LH: return 3;
+    case ofbkimageBAND_Y_HL: return 4;
+    case ofbkimageBAND_Y_HH: return 5;
+    default: return -1;
+    }
+}
+
+// The joint gain setters: no joint's ID can be valid yet, and "every opened
+// joint" (oprimitiveID_UNDEF) is not supported yet.
+OStatus JointGainCall(const char* call, OPrimitiveID primitive_id) {
+    return Unsupported(call, primitive_id == oprimitiveID_UNDEF ? oNOT_SUPPORTED
+                                                                : oINVALID_PRIMITIVE_ID);
+}
+
+void ClearGains(word* pg, word* ig, word* dg, word* ps, word* is, word* ds) {
+    word* gains[6] = {pg, ig, dg, ps, is, ds};
+    for (int n = 0; n < 6; ++n) {
+        if (gains[n] != NULL) *gains[n] = 0;
+    }
+}
+
+} // namespace
+} // namespace openr
+
+using openr::Unsupported;
+
+// ---------------------------------------------------------------------------
+// Command values
+// ---------------------------------------------------------------------------
+void OJointCommandValue::Set(slongword val, byte kp, byte ki, byte kd) {
+    value = val;
+    p = kp;
+    i = ki;
+    d = kd;
+}
+
+void ORawJointCommandValue::Set(word sig, byte kp, byte ki, byte kd) {
+    signal = sig;
+    p = kp;
+    i = ki;
+    d = kd;
+}
+
+// ---------------------------------------------------------------------------
+// OFbkImage
+// ---------------------------------------------------------------------------
+OFbkImage::OFbkImage(OFbkImageInfo* info, byte* data, OFbkImageBand band)
+    : image_(0), width_(0), height_(0), skip_(0) {
+    if (info == NULL || data == NULL || info->width == 0 || info->height == 0) return;
+    const int bands = openr::BandsOfLayer(*info);
+    const int width = (int)info->width;
+    const int height = (int)info->height;
+    const unsigned long needed = (unsigned long)bands * info->width * info->height;
+    if (bands == 0 || (info->dataSize != 0 && info->dataSize < needed)) return;
+
+    int index;
+    if (bands == 1) {
+        if (band != ofbkimageBAND_CDT) return;
+        index = 0;
+    } else {
+        index = openr::BandIndex(band);
+        if (index < 0 || index >= bands) return;
+    }
+    image_ = data + index * width;
+    width_ = width;
+    height_ = height;
+    skip_ = (bands - 1) * width;
+}
+
+OFbkImage::~OFbkImage() {}
+
+OFbkImage& OFbkImage::operator=(const OFbkImage& fbk_image) {
+    image_ = fbk_image.image_;
+    width_ = fbk_image.width_;
+    height_ = fbk_image.height_;
+    skip_ = fbk_image.skip_;
+    return *this;
+}
+
+longword OFbkImage::GetTagInfo() {
+    if (image_ == 0) return 0;
+    const byte* tag = image_ + (width_ + skip_) * (height_ - 1);
+    return (longword)tag[0] | ((longword)tag[1] << 8) | ((longword)tag[2] << 16) |
+           ((longword)tag[3] << 24);
+}
+
+// ---------------------------------------------------------------------------
+// OPowerStatus and OBootCondition
+// ---------------------------------------------------------------------------
+OPowerStatus::OPowerStatus()
+    : robotStatus(0), batteryStatus(0), remainingCapacity(0), temperature(0),
+      fullyChargedCapacity(0), voltage(0), current(0), timeDif(0), volume(0) {}
+
+OPowerStatus::OPowerStatus(longword rs, word bs, word rc, word tmpr, word fc, word vlt, word crnt,
+                           sbyte td, byte vlm)
+    : robotStatus(rs), batteryStatus(bs), remainingCapacity(rc), temperature(tmpr),
+      fullyChargedCapacity(fc), voltage(vlt), current((sword)crnt), timeDif(td), volume(vlm) {}
+
+OPowerStatus::OPowerStatus(const OPowerStatus& ps)
+    : robotStatus(ps.robotStatus), batteryStatus(ps.batteryStatus),
+      remainingCapacity(ps.remainingCapacity), temperature(ps.temperature),
+      fullyChargedCapacity(ps.fullyChargedCapacity), voltage(ps.voltage), current(ps.current),
+      timeDif(ps.timeDif), volume(ps.volume) {}
+
+void OPowerStatus::Set(longword rs, word bs, word rc, word tp, sbyte td, byte v) {
+    robotStatus = rs;
+    batteryStatus = bs;
+    remainingCapacity = rc;
+    temperature = tp;
+    timeDif = td;
+    volume = v;
+}
+
+OPowerStatus& OPowerStatus::operator=(const OPowerStatus& ps) {
+    robotStatus = ps.robotStatus;
+    batteryStatus = ps.batteryStatus;
+    remainingCapacity = ps.remainingCapacity;
+    temperature = ps.temperature;
+    fullyChargedCapacity = ps.fullyChargedCapacity;
+    voltage = ps.voltage;
+    current = ps.current;
+    timeDif = ps.timeDif;
+    volume = ps.volume;
+    return *this;
+}
+
+void OPowerStatus::Print() const {
+    osysprint("[OPowerStatus]\n");
+    osysprint("  robotStatus          : 0x%08x\n", robotStatus);
+    osysprint("  batteryStatus        : 0x%04x\n", (unsigned)batteryStatus);
+    osysprint("  remainingCapacity    : %u %%\n", (unsigned)remainingCapacity);
+    osysprint("  temperature          : %u (0.1 K)\n", (unsigned)temperature);
+    osysprint("  fullyChargedCapacity : %u mAh\n", (unsigned)fullyChargedCapacity);
+    osysprint("  voltage              : %u mV\n", (unsigned)voltage);
+    osysprint("  current              : %d mA\n", (int)current);
+    osysprint("  timeDif              : %d\n", (int)timeDif);
+    osysprint("  volume               : %u\n", (unsigned)volume);
+}
+
+void OPowerStatus::PrintDetail() const {
+    struct Bit {
+        longword mask;
+        const char* name;
+    };
+    static const Bit kRobotBits[] = {
+        {orsbPAUSE, "PAUSE"},
+        {orsbMOTOR_POWER, "MOTOR_POWER"},
+        {orsbVIBRATION_DETECT, "VIBRATION_DETECT"},
+        {orsbEX_PORT_CONNECTED, "EX_PORT_CONNECTED"},
+        {orsbSTATION_CONNECTED, "STATION_CONNECTED"},
+        {orsbEX_POWER_CONNECTED, "EX_POWER_CONNECTED"},
+        {orsbBATTERY_CONNECTED, "BATTERY_CONNECTED"},
+        {orsbBATTERY_CHARGING, "BATTERY_CHARGING"},
+        {orsbBATTERY_CAPACITY_FULL, "BATTERY_CAPACITY_FULL"},
+        {orsbBATTERY_CAPACITY_LOW, "BATTERY_CAPACITY_LOW"},
+        {orsbBATTERY_OVER_CURRENT, "BATTERY_OVER_CURRENT"},
+        {orsbBATTERY_OVER_TEMP_DISCHARGING, "BATTERY_OVER_TEMP_DISCHARGING"},
+        {orsbBATTERY_OVER_TEMP_CHARGING, "BATTERY_OVER_TEMP_CHARGING"},
+        {orsbBATTERY_ERROR_OF_CHARGING, "BATTERY_ERROR_OF_CHARGING"},
+        {orsbERROR_OF_PLUNGER, "ERROR_OF_PLUNGER"},
+        {orsbOPEN_R_POWER_GOOD, "OPEN_R_POWER_GOOD"},
+        {orsbERROR_OF_FAN, "ERROR_OF_FAN"},
+        {orsbDATA_STREAM_FROM_STATION, "DATA_STREAM_FROM_STATION"},
+        {orsbREGISTER_UPDATED_BY_STATION, "REGISTER_UPDATED_BY_STATION"},
+        {orsbRTC_ERROR, "RTC_ERROR"},
+        {orsbRTC_OVERFLOW, "RTC_OVERFLOW"},
+        {orsbRTC_RESET, "RTC_RESET"},
+        {orsbRTC_SET, "RTC_SET"},
+        {orsbSPECIAL_MODE, "SPECIAL_MODE"},
+        {orsbBMN_DEBUG_MODE, "BMN_DEBUG_MODE"},
+        {orsbCHARGER_STATUS, "CHARGER_STATUS"},
+        {orsbPLUNGER, "PLUNGER"},
+        {orsbSUSPENDED, "SUSPENDED"},
+        {orsbSPECIAL_DATA_READ_REQ, "SPECIAL_DATA_READ_REQ"},
+    };
+    static const Bit kBatteryBits[] = {
+        {obsbFULLY_DISCHARGED, "FULLY_DISCHARGED"},
+        {obsbFULLY_CHARGED, "FULLY_CHARGED"},
+        {obsbDISCHARGING, "DISCHARGING"},
+        {obsbINITIALIZED, "INITIALIZED"},
+        {obsbREMAINING_TIME_ALARM, "REMAINING_TIME_ALARM"},
+        {obsbREMAINING_CAPACITY_ALARM, "REMAINING_CAPACITY_ALARM"},
+        {obsbTERMINATED_DISCHARGING_ALARM, "TERMINATED_DISCHARGING_ALARM"},
+        {obsbOVER_TEMP_ALARM, "OVER_TEMP_ALARM"},
+        {obsbTERMINATED_CHARGING_ALARM, "TERMINATED_CHARGING_ALARM"},
+        {obsbOVER_CHARGED_ALARM, "OVER_CHARGED_ALARM"},
+    };
+    Print();
+    osysprint("[robotStatus]\n");
+    for (size_t n = 0; n < sizeof(kRobotBits) / sizeof(kRobotBits[0]); ++n) {
+        if (robotStatus & kRobotBits[n].mask) osysprint("  %s\n", kRobotBits[n].name);
+    }
+    osysprint("[batteryStatus] error code %u\n", (unsigned)(batteryStatus & obsbERROR_CODE_MASK));
+    for (size_t n = 0; n < sizeof(kBatteryBits) / sizeof(kBatteryBits[0]); ++n) {
+        if (batteryStatus & kBatteryBits[n].mask) osysprint("  %s\n", kBatteryBits[n].name);
+    }
+}
+
+OBootCondition::OBootCondition()
+    : bitmap(0), bootTime(0), bootTimeType(obcbttRELATIVE), vibrationLevel(0) {}
+
+OBootCondition::OBootCondition(word bm)
+    : bitmap(bm), bootTime(0), bootTimeType(obcbttRELATIVE), vibrationLevel(0) {}
+
+OBootCondition::OBootCondition(word bm, time_t bt, longword btt)
+    : bitmap(bm), bootTime(bt), bootTimeType(btt), vibrationLevel(0) {}
+
+OBootCondition::OBootCondition(word bm, time_t bt, longword btt, byte vl)
+    : bitmap(bm), bootTime(bt), bootTimeType(btt), vibrationLevel(vl) {}
+
+OBootCondition::OBootCondition(const OBootCondition& bc)
+    : bitmap(bc.bitmap), bootTime(bc.bootTime), bootTimeType(bc.bootTimeType),
+      vibrationLevel(bc.vibrationLevel) {}
+
+OBootCondition& OBootCondition::operator=(const OBootCondition& bc) {
+    bitmap = bc.bitmap;
+    bootTime = bc.bootTime;
+    bootTimeType = bc.bootTimeType;
+    vibrationLevel = bc.vibrationLevel;
+    return *this;
+}
+
+// ---------------------------------------------------------------------------
+// OTime
+// ---------------------------------------------------------------------------
+OTime::OTime() : clock_(0), timeDif_(otimeTIME_DIF_UNDEF) {}
+
+OTime::OTime(time_t clock, sbyte timeDif) : clock_(clock), timeDif_(otimeTIME_DIF_UNDEF) {
+    if (openr::ValidTimeDif(timeDif)) timeDif_ = timeDif;
+}
+
+OTime::OTime(const OTime& time) : clock_(time.clock_), timeDif_(time.timeDif_) {}
+
+OTime& OTime::operator=(const OTime& time) {
+    clock_ = time.clock_;
+    timeDif_ = time.timeDif_;
+    return *this;
+}
+
+bool OTime::operator<(const OTime& rhs) const { return clock_ < rhs.clock_; }
+bool OTime::operator<=(const OTime& rhs) const { return clock_ <= rhs.clock_; }
+bool OTime::operator>(const OTime& rhs) const { return clock_ > rhs.clock_; }
+bool OTime::operator>=(const OTime& rhs) const { return clock_ >= rhs.clock_; }
+bool OTime::operator==(const OTime& rhs) const { return clock_ == rhs.clock_; }
+
+OStatus OTime::Set(time_t clock, sbyte timeDif) {
+    if (!openr::ValidTimeDif(timeDif)) return oINVALID_ARG;
+    clock_ = clock;
+    timeDif_ = timeDif;
+    return oSUCCESS;
+}
+
+OStatus OTime::SetClock(time_t clock) {
+    clock_ = clock;
+    return oSUCCESS;
+}
+
+OStatus OTime::SetLocalTime(time_t localTime) {
+    clock_ = localTime - openr::TimeDifSeconds(timeDif_);
+    return oSUCCESS;
+}
+
+OStatus OTime::SetTimeDif(sbyte timeDif) {
+    if (!openr::ValidTimeDif(timeDif)) return oINVALID_ARG;
+    timeDif_ = timeDif;
+    return oSUCCESS;
+}
+
+time_t OTime::GetClock() const { return clock_; }
+time_t OTime::GetLocalTime() const { return clock_ + openr::TimeDifSeconds(timeDif_); }
+sbyte OTime::GetTimeDif() const { return timeDif_; }
+
+// ---------------------------------------------------------------------------
+// OCalendarTime
+// ---------------------------------------------------------------------------
+namespace openr {
+namespace {
+
+// value brought into lo..hi (for printing fixed-width fields).
+int Clamp(int value, int lo, int hi) { return value < lo ? lo : (value > hi ? hi : value); }
+
+// The local seconds since 2000 that the fields of t name.
+long long LocalSeconds(const OCalendarTime& t) {
+    const long days = DaysFromCivil(otimeSTART_YEAR + (long)t.year_, t.month_, t.day_);
+    return (long long)days * kSecondsPerDay + 3600LL * t.hour_ + 60LL * t.min_ + t.sec_;
+}
+
+// The instant (UTC seconds since 2000) that t names.
+long long Instant(const OCalendarTime& t) {
+    return LocalSeconds(t) - TimeDifSeconds(t.timeDif_);
+}
+
+} // namespace
+} // namespace openr
+
+OCalendarTime::OCalendarTime()
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
+      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {}
+
+OCalendarTime::OCalendarTime(time_t clock, sbyte timeDif)
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
+      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {
+    SetTime(clock, timeDif);
+}
+
+OCalendarTime::OCalendarTime(const OTime& time)
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
+      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {
+    SetTime(time);
+}
+
+OCalendarTime::OCalendarTime(const OCalendarTime& t)
+    : year_(t.year_), month_(t.month_), day_(t.day_), hour_(t.hour_), min_(t.min_),
+      sec_(t.sec_), dow_(t.dow_), timeDif_(t.timeDif_) {}
+
+OCalendarTime& OCalendarTime::operator=(const OCalendarTime& t) {
+    year_ = t.year_;
+    month_ = t.month_;
+    day_ = t.day_;
+    hour_ = t.hour_;
+    min_ = t.min_;
+    sec_ = t.sec_;
+    dow_ = t.dow_;
+    timeDif_ = t.timeDif_;
+    return *this;
+}
+
+bool OCalendarTime::operator<(const OCalendarTime& rhs) const {
+    return openr::Instant(*this) < openr::Instant(rhs);
+}
+bool OCalendarTime::operator<=(const OCalendarTime& rhs) const {
+    return openr::Instant(*this) <= openr::Instant(rhs);
+}
+bool OCalendarTime::operator>(const OCalendarTime& rhs) const {
+    return openr::Instant(*this) > openr::Instant(rhs);
+}
+bool OCalendarTime::operator>=(const OCalendarTime& rhs) const {
+    return openr::Instant(*this) >= openr::Instant(rhs);
+}
+bool OCalendarTime::operator==(const OCalendarTime& rhs) const {
+    return openr::Instant(*this) == openr::Instant(rhs);
+}
+
+OStatus OCalendarTime::SetTime(time_t clock, sbyte timeDif) {
+    if (!openr::ValidTimeDif(timeDif)) return oINVALID_ARG;
+    const long long local = (long long)clock + openr::TimeDifSeconds(timeDif);
+    if (local < 0) return oINVALID_ARG;
+    const long days = (long)(local / openr::kSecondsPerDay);
+    const long seconds_of_day = (long)(local % openr::kSecondsPerDay);
+    long year = 0;
+    openr::CivilFromDays(days, &year, &month_, &day_);
+    year_ = (int)(year - otimeSTART_YEAR);
+    hour_ = (int)(seconds_of_day / 3600);
+    min_ = (int)(seconds_of_day / 60 % 60);
+    sec_ = (int)(seconds_of_day % 60);
+    dow_ = openr::DayOfWeek(days);
+    timeDif_ = timeDif;
+    return oSUCCESS;
+}
+
+OStatus OCalendarTime::SetTime(const OTime& time) { return SetTime(time.clock_, time.timeDif_); }
+
+OStatus OCalendarTime::GetTime(time_t* clock, sbyte* timeDif) const {
+    if (clock == NULL || timeDif == NULL) return oINVALID_ARG;
+    if (!ProperDate()) return oFAIL;
+    *clock = (time_t)openr::Instant(*this);
+    *timeDif = timeDif_;
+    return oSUCCESS;
+}
+
+OStatus OCalendarTime::GetTime(OTime* time) const {
+    if (time == NULL) return oINVALID_ARG;
+    time_t clock = 0;
+    sbyte time_dif = 0;
+    const OStatus status = GetTime(&clock, &time_dif);
+    if (status != oSUCCESS) return status;
+    time->clock_ = clock;
+    time->timeDif_ = time_dif;
+    return oSUCCESS;
+}
+
+bool OCalendarTime::ProperDate() const {
+    if (year_ < 0 || month_ < 1 || month_ > 12) return false;
+    if (day_ < 1 || day_ > openr::DaysInMonth(otimeSTART_YEAR + year_, month_)) return false;
+    if (hour_ < 0 || hour_ > 23 || min_ < 0 || min_ > 59 || sec_ < 0 || sec_ > 59) return false;
+    return openr::ValidTimeDif(timeDif_);
+}
+
+OStatus OCalendarTime::CorrectDayOfTheWeek() {
+    if (!ProperDate()) return oFAIL;
+    dow_ = openr::DayOfWeek(openr::DaysFromCivil(otimeSTART_YEAR + year_, month_, day_));
+    return oSUCCESS;
+}
+
+void OCalendarTime::Print() const {
+    char text[32];
+    Sprint(text);
+    osysprint("%s\n", text);
+}
+
+void OCalendarTime::Sprint(char* str) const {
+    if (str == NULL) return;
+    using openr::Clamp;
+    std::snprintf(str, 20, "%04d/%02d/%02d %02d:%02d:%02d", Clamp(otimeSTART_YEAR + year_, 0, 9999),
+                  Clamp(month_, 0, 99), Clamp(day_, 0, 99), Clamp(hour_, 0, 99), Clamp(min_, 0, 99),
+                  Clamp(sec_, 0, 99));
+}
+
+void OCalendarTime::RFC2822(char* str) const {
+    static const char* const kDays[7] = {"Sun", "Mon", "Tue", "Wed", "Thu", "Fri", "Sat"};
+    static const char* const kMonths[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
+                                            "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+    if (str == NULL) return;
+    int dow = dow_;
+    if (ProperDate()) dow = openr::DayOfWeek(openr::DaysFromCivil(otimeSTART_YEAR + year_, month_, day_));
+    const char* day_name = (dow >= 0 && dow < 7) ? kDays[dow] : "???";
+    const char* month_name = (month_ >= 1 && month_ <= 12) ? kMonths[month_ - 1] : "???";
+    // RFC 2822 writes an unknown local offset as -0000.
+    const bool unknown = timeDif_ == otimeTIME_DIF_UNDEF;
+    const char sign = (unknown || timeDif_ < 0) ? '-' : '+';
+    const int hours = unknown ? 0 : (timeDif_ < 0 ? -timeDif_ : timeDif_);
+    using openr::Clamp;
+    std::snprintf(str, 32, "%.3s, %02d %.3s %04d %02d:%02d:%02d %c%02d00", day_name,
+                  Clamp(day_, 0, 99), month_name, Clamp(otimeSTART_YEAR + year_, 0, 9999),
+                  Clamp(hour_, 0, 99), Clamp(min_, 0, 99), Clamp(sec_, 0, 99), sign,
+                  Clamp(hours, 0, 99));
+}
+
+// ---------------------------------------------------------------------------
+// ODataArchive
+// ---------------------------------------------------------------------------
+namespace ODataArchive {
+
+OStatus Load(char* path, ODataArchiveID* odaID) {
+    if (odaID != NULL) *odaID = odaID_UNDEF;
+    return Unsupported("ODataArchive::Load", oNOT_SUPPORTED);
+}
+
+OStatus New(MemoryRegionID memID, void* oda, ODataArchiveID* odaID) {
+    if (odaID != NULL) *odaID = odaID_UNDEF;
+    return Unsupported("ODataArchive::New", oNOT_SUPPORTED);
+}
+
+OStatus Delete(ODataArchiveID odaID) { return Unsupported("ODataArchive::Delete", oNOT_SUPPORTED); }
+
+int Find(ODataArchiveID odaID, char* name) {
+    Unsupported("ODataArchive::Find", oNOT_SUPPORTED);
+    return -1;
+}
+
+int Find(ODataArchiveID odaID, ODataArchiveMagic magic, char* name) {
+    Unsupported("ODataArchive::Find", oNOT_SUPPORTED);
+    return -1;
+}
+
+int GetNumFiles(ODataArchiveID odaID) {
+    Unsupported("ODataArchive::GetNumFiles", oNOT_SUPPORTED);
+    return -1;
+}
+
+MemoryRegionID GetMemoryRegionID(ODataArchiveID odaID) {
+    Unsupported("ODataArchive::GetMemoryRegionID", oNOT_SUPPORTED);
+    return 0;
+}
+
+ODataArchiveMagic GetMagic(ODataArchiveID odaID, int index) {
+    Unsupported("ODataArchive::GetMagic", oNOT_SUPPORTED);
+    return odamagicUNDEF;
+}
+
+char* GetName(ODataArchiveID odaID, int index) {
+    Unsupported("ODataArchive::GetName", oNOT_SUPPORTED);
+    return NULL;
+}
+
+int GetSize(ODataArchiveID odaID, int index) {
+    Unsupported("ODataArchive::GetSize", oNOT_SUPPORTED);
+    return -1;
+}
+
+byte* GetData(ODataArchiveID odaID, int index) {
+    Unsupported("ODataArchive::GetData", oNOT_SUPPORTED);
+    return NULL;
+}
+
+int GetOffset(ODataArchiveID odaID, int index) {
+    Unsupported("ODataArchive::GetOffset", oNOT_SUPPORTED);
+    return -1;
+}
+
+OStatus SetData(ODataArchiveID odaID, int index, byte* data) {
+    return Unsupported("ODataArchive::SetData", oNOT_SUPPORTED);
+}
+
+OStatus Save(ODataArchiveID odaID, char* path) {
+    return Unsupported("ODataArchive::Save", oNOT_SUPPORTED);
+}
+
+} // namespace ODataArchive
+
+// ---------------------------------------------------------------------------
+// OPENR:: calls
+// ---------------------------------------------------------------------------
+namespace OPENR {
+
+OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID) {
+    const char* call = "OPENR::OpenPrimitive";
+    if (primitiveID == NULL) return Unsupported(call, oINVALID_ARG);
+    *primitiveID = oprimitiveID_UNDEF;
+    if (locator == NULL) return Unsupported(call, oINVALID_ARG);
+    return Unsupported(call, oNOT_FOUND);
+}
+
+OStatus ClosePrimitive(OPrimitiveID primitiveID) {
+    return Unsupported("OPENR::ClosePrimitive", oINVALID_PRIMITIVE_ID);
+}
+
+OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
+                         size_t paramSize, void* result, size_t resultSize) {
+    return Unsupported("OPENR::ControlPrimitive", oINVALID_PRIMITIVE_ID);
+}
+
+OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
+                             OCommandVectorData** baseAddr) {
+    const char* call = "OPENR::NewCommandVectorData";
+    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    *memID = 0;
+    *baseAddr = NULL;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus DeleteCommandVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::DeleteCommandVectorData", oNOT_SUPPORTED);
+}
+
+OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,
+                           OSoundVectorData** baseAddr) {
+    const char* call = "OPENR::NewSoundVectorData";
+    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    *memID = 0;
+    *baseAddr = NULL;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus DeleteSoundVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::DeleteSoundVectorData", oINVALID_ARG);
+}
+
+OStatus EnableJointGain(OPrimitiveID primitiveID) {
+    return openr::JointGainCall("OPENR::EnableJointGain", primitiveID);
+}
+
+OStatus DisableJointGain(OPrimitiveID primitiveID) {
+    return openr::JointGainCall("OPENR::DisableJointGain", primitiveID);
+}
+
+OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps, word is,
+                     word ds) {
+    return openr::JointGainCall("OPENR::SetJointGain", primitiveID);
+}
+
+OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps,
+                                 word is, word ds) {
+    return openr::JointGainCall("OPENR::RegisterDefaultJointGain", primitiveID);
+}
+
+OStatus GetJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps, word* is,
+                     word* ds) {
+    openr::ClearGains(pg, ig, dg, ps, is, ds);
+    return Unsupported("OPENR::GetJointGain", oINVALID_PRIMITIVE_ID);
+}
+
+OStatus GetDefaultJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps,
+                            word* is, word* ds) {
+    openr::ClearGains(pg, ig, dg, ps, is, ds);
+    return Unsupported("OPENR::GetDefaultJointGain", oFAIL);
+}
+
+OStatus SetDefaultJointGain(OPrimitiveID primitiveID) {
+    return openr::JointGainCall("OPENR::SetDefaultJointGain", primitiveID);
+}
+
+OStatus GetJointValue(OPrimitiveID primitiveID, OJointValue* value) {
+    if (value != NULL) {
+        *value = OJointValue(0, 0, 0, 0, 0);
+        value->padding[0] = 0;
+    }
+    return Unsupported("OPENR::GetJointValue", oINVALID_PRIMITIVE_ID);
+}
+
+OStatus GetSensorValue(OPrimitiveID primitiveID, OSensorValue* value) {
+    if (value != NULL) std::memset(value, 0, sizeof(*value));
+    return Unsupported("OPENR::GetSensorValue", oINVALID_PRIMITIVE_ID);
+}
+
+OStatus NewSyncKey(OVRSyncKey* key) {
+    const char* call = "OPENR::NewSyncKey";
+    if (key == NULL) return Unsupported(call, oINVALID_ARG);
+    *key = ovrsynckeyUNDEF;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus CancelSyncKey(OVRSyncKey key) {
+    return Unsupported("OPENR::CancelSyncKey", oINVALID_SYNC_KEY);
+}
+
+OStatus DivideSyncKey(OVRSyncKey key, OVRSyncKey* key1, OVRSyncKey* key2) {
+    const char* call = "OPENR::DivideSyncKey";
+    if (key1 == NULL || key2 == NULL) return Unsupported(call, oINVALID_ARG);
+    *key1 = ovrsynckeyUNDEF;
+    *key2 = ovrsynckeyUNDEF;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus NewCdtVectorData(MemoryRegionID* memID, OCdtVectorData** baseAddr) {
+    const char* call = "OPENR::NewCdtVectorData";
+    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    *memID = 0;
+    *baseAddr = NULL;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus DeleteCdtVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::DeleteCdtVectorData", oNOT_SUPPORTED);
+}
+
+OStatus SetCdtVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::SetCdtVectorData", oNOT_SUPPORTED);
+}
+
+OStatus SetMotorPower(OPower power) { return Unsupported("OPENR::SetMotorPower", oNOT_SUPPORTED); }
+
+OStatus Shutdown(const OBootCondition& bootCondition) {
+    return Unsupported("OPENR::Shutdown", oNOT_SUPPORTED);
+}
+
+OStatus GetBootCondition(OBootCondition* bootCondition) {
+    const char* call = "OPENR::GetBootCondition";
+    if (bootCondition == NULL) return Unsupported(call, oINVALID_ARG);
+    *bootCondition = OBootCondition();
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus GetPowerStatus(OPowerStatus* powerStatus) {
+    const char* call = "OPENR::GetPowerStatus";
+    if (powerStatus == NULL) return Unsupported(call, oINVALID_ARG);
+    *powerStatus = OPowerStatus();
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus ObservePowerStatus(const OPowerStatus& notifyStatus, const OServiceEntry& entry) {
+    return Unsupported("OPENR::ObservePowerStatus", oNOT_SUPPORTED);
+}
+
+OStatus UnobservePowerStatus(const OServiceEntry& entry) {
+    return Unsupported("OPENR::UnobservePowerStatus",
+                       entry.IsValid() ? oNOT_SUPPORTED : oINVALID_ARG);
+}
+
+OStatus GetRobotDesign(char* robotDesign) {
+    if (robotDesign == NULL) return oINVALID_ARG;
+    std::strcpy(robotDesign, "ERS-210");
+    return oSUCCESS;
+}
+
+OStatus GetMemoryStickStatus(OMemoryStickStatus* status) {
+    const char* call = "OPENR::GetMemoryStickStatus";
+    if (status == NULL) return Unsupported(call, oINVALID_ARG);
+    *status = omemorystickUNDEF;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus Fatal(OFatal fatal) { return Unsupported("OPENR::Fatal", oNOT_SUPPORTED); }
+
+OStatus SetTime(const OTime& time) { return Unsupported("OPENR::SetTime", oNOT_SUPPORTED); }
+
+OStatus GetTime(OTime* time) {
+    if (time == NULL) return oINVALID_ARG;
+    const time_t now = std::time(NULL);
+    return time->Set(now - openr::kUnixSecondsAt2000, openr::HostTimeDifference(now));
+}
+
+OStatus SetTimeDifference(sbyte timeDifference) {
+    return Unsupported("OPENR::SetTimeDifference", oNOT_SUPPORTED);
+}
+
+OStatus GetTimeDifference(sbyte* timeDifference) {
+    if (timeDifference == NULL) return oINVALID_ARG;
+    *timeDifference = openr::HostTimeDifference(std::time(NULL));
+    return oSUCCESS;
+}
+
+OStatus SetVolumeSwitch(OVolumeSwitch volSW) {
+    return Unsupported("OPENR::SetVolumeSwitch", oNOT_SUPPORTED);
+}
+
+OStatus GetVolumeSwitch(OVolumeSwitch* volSW) {
+    const char* call = "OPENR::GetVolumeSwitch";
+    if (volSW == NULL) return Unsupported(call, oINVALID_ARG);
+    *volSW = ovolumeSW0;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus RequireMWInfo(MWIID mwiID) { return Unsupported("OPENR::RequireMWInfo", oNOT_SUPPORTED); }
+
+OStatus CancelMWInfo(MWIID mwiID) { return Unsupported("OPENR::CancelMWInfo", oNOT_SUPPORTED); }
+
+OStatus IsMWInfoRequired(MWIID mwiID, bool* required) {
+    const char* call = "OPENR::IsMWInfoRequired";
+    if (required == NULL) return Unsupported(call, oINVALID_ARG);
+    *required = false;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus NewSensorFrameVectorData(size_t numSensors, MemoryRegionID* memID,
+                                 OSensorFrameVectorData** baseAddr) {
+    const char* call = "OPENR::NewSensorFrameVectorData";
+    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    *memID = 0;
+    *baseAddr = NULL;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus DeleteSensorFrameVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::DeleteSensorFrameVectorData", oNOT_SUPPORTED);
+}
+
+OStatus NewFbkImageVectorData(MemoryRegionID* memID, OFbkImageVectorData** baseAddr) {
+    const char* call = "OPENR::NewFbkImageVectorData";
+    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    *memID = 0;
+    *baseAddr = NULL;
+    return Unsupported(call, oNOT_SUPPORTED);
+}
+
+OStatus DeleteFbkImageVectorData(MemoryRegionID memID) {
+    return Unsupported("OPENR::DeleteFbkImageVectorData", oNOT_SUPPORTED);
+}
+
+} // namespace OPENR

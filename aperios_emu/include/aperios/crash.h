@@ -1,0 +1,16 @@
+// What happens when a robot object crashes.
+//
+// A segfault, bus error, illegal instruction, floating-point trap or abort()
+// inside an object, or an exception no handler takes, ends the run with one
+// report on stderr: which object, which of its entries, what happened, and a
+// backtrace; then the process exits with EXIT_OBJECT_CRASHED.
+#pragma once
+
+namespace aperios {
+
+constexpr int EXIT_OBJECT_CRASHED = 3;
+
+// Installs the handlers for the process; program prefixes the report.
+void InstallCrashHandlers(const char* program);
+
+}  // namespace aperios

@@ -1,0 +1,205 @@
+// The Aperios kernel as the emulator runs it: objects, their entry tables,
+// messages between them, and virtual time.
+//
+// Every object is single-threaded and runs one message to completion, as on
+// the robot. The kernel runs every object on one thread, taking messages in a
+// fixed order (time, then the order they were sent), so the same tree with the
+// same inputs gives the same run. Time is virtual: it advances by a fixed cost
+// per dispatched message and jumps to the next timed event when nothing else
+// is due, so a run is as fast as the host allows and repeatable.
+//
+// The mCOOP C API (Send, Call, GetSystemTime, ...) that robot objects call acts
+// on the process's active kernel (SetActiveKernel); tests may make their own
+// kernel, activate it, and pump it by hand.
+#pragma once
+
+#include <MCOOP.h>
+#include <OPENR/OPENR.h>
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <queue>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace aperios {
+
+// Virtual time in microseconds since boot.
+using Micros = std::int64_t;
+
+// An object's entry: Aperios passes the message as the only argument.
+using EntryFn = void (*)(void*);
+
+struct KernelOptions {
+    // Virtual time one dispatched message costs. Without a cost, two objects
+    // that answer each other at once would stop the clock.
+    Micros message_cost = 10;
+};
+
+// One object the kernel can deliver messages to.
+struct ObjectInfo {
+    OID oid;
+    std::string name;  // for people: the .ocf name, else the file's stem
+    std::string file;  // where it came from: its OBJECT.CFG path, or "<system>"
+    std::unordered_map<Selector, EntryFn> entries;
+    std::unordered_map<Selector, std::string> entry_names;
+};
+
+class Kernel {
+public:
+    explicit Kernel(KernelOptions options = {});
+    ~Kernel();
+    Kernel(const Kernel&) = delete;
+    Kernel& operator=(const Kernel&) = delete;
+
+    // --- objects
+    OID AddObject(std::string name, std::string file);
+    void SetEntry(OID oid, Selector selector, EntryFn fn, std::string name);
+    void RenameObject(OID oid, std::string name);
+    ObjectInfo* Object(OID oid);
+    const ObjectInfo* Object(OID oid) const;
+    std::vector<OID> Objects() const;
+
+    // --- messages. Send queues; Call runs the callee's entry at once and
+    // returns what it passed to Reply().
+    sError Send(OID dest, Selector selector, const void* msg, size_t size);
+    sError Call(OID dest, Selector selector, const void* msg, size_t size, void* reply,
+                size_t reply_size);
+    sError Reply(const void* msg, size_t size);
+
+    // --- time
+    Micros Now() const { return m_now; }
+    // Schedules msg for dest after delay, then every period (0: once).
+    // Returns the event's ID, never 0.
+    longword SetTimeEvent(Micros delay, Micros period, OID dest, Selector selector,
+                          const void* msg, size_t size);
+    bool CancelEvent(longword event_id);
+    // Blocks the running object, and with it the whole (single-threaded) robot.
+    void Advance(Micros dt) { m_now += dt; }
+
+    // --- scheduling
+    // Runs the next message due at or before horizon; false if there is none.
+    bool DispatchOne(Micros horizon);
+    // Runs every message due at or before horizon; then, if horizon is past
+    // the clock, moves the clock there. Stops early on RequestStop().
+    std::size_t RunUntil(Micros horizon);
+    // Runs what is due now, without moving the clock to later events.
+    std::size_t Drain();
+    // The due time of the next message or event, if there is one.
+    std::optional<Micros> NextDue() const;
+    void RequestStop() { m_stop_requested = true; }
+    void ClearStop() { m_stop_requested = false; }
+    bool StopRequested() const { return m_stop_requested; }
+
+    // --- the running object and entry (the loader sets the object while an
+    // object's global constructors run, so WhoAmI works there too)
+    OID Current() const { return m_current; }
+    void SetCurrent(OID oid) { m_current = oid; }
+    const ObjectInfo* CurrentObject() const { return Object(m_current); }
+    const char* CurrentEntryName() const { return m_current_entry; }
+
+    // --- the service registry behind RegisterServiceEntry and CONNECT.CFG
+    OStatus RegisterService(const std::string& name, const OServiceEntry& entry);
+    std::optional<OServiceEntry> FindService(const std::string& name) const;
+    std::vector<std::string> ServiceNames() const;
+
+    // --- the design database (DESIGNDB.CFG): keyword to robot path
+    void SetDesignDb(std::map<std::string, std::string> keyword_to_path) {
+        m_design_db = std::move(keyword_to_path);
+    }
+    std::optional<std::string> DesignDataPath(const std::string& keyword) const {
+        auto it = m_design_db.find(keyword);
+        if (it == m_design_db.end()) return std::nullopt;
+        return it->second;
+    }
+
+    // --- the robot's console (OSYSPRINT, OSYSLOG): stdout unless redirected
+    void ConsoleWrite(std::string_view text);
+    void SetConsole(std::function<void(std::string_view)> sink) { m_console = std::move(sink); }
+
+    // --- shared memory regions (NewSharedMemoryRegion)
+    MemoryRegionID NewRegion(size_t size, void** base);
+    bool DeleteRegion(MemoryRegionID id);
+    void* RegionBase(MemoryRegionID id) const;
+
+    // --- trace: a hash of every dispatch (time, object, entry, size) and of
+    // the console output; equal hashes mean equal runs.
+    std::uint64_t TraceHash() const { return m_trace_hash; }
+    std::uint64_t DispatchCount() const { return m_dispatch_count; }
+    // Writes one line per dispatch: time, object, entry, message size.
+    void SetTraceSink(std::function<void(std::string_view)> sink) { m_trace = std::move(sink); }
+
+private:
+    struct Message {
+        Micros due = 0;
+        OID dest;
+        Selector selector = 0;
+        std::uint32_t size = 0;
+        std::vector<std::uint8_t> heap;  // only for messages larger than inline
+        alignas(16) std::uint8_t inline_data[512];
+        void* Data() { return heap.empty() ? inline_data : heap.data(); }
+    };
+    struct TimedEvent {
+        OID dest;
+        Selector selector;
+        Micros period;
+        std::vector<std::uint8_t> payload;
+    };
+    struct HeapItem {
+        Micros due;
+        std::uint64_t seq;
+        longword id;
+        bool operator>(const HeapItem& o) const {
+            return due != o.due ? due > o.due : seq > o.seq;
+        }
+    };
+
+    Message* NewMessage(OID dest, Selector selector, const void* msg, size_t size, Micros due);
+    void ReleaseMessage(Message* m);
+    void ReleaseDueEvents(Micros horizon);
+    void Dispatch(OID dest, Selector selector, void* data, size_t size);
+    void HashBytes(const void* data, size_t size);
+
+    KernelOptions m_options;
+    Micros m_now = 0;
+    std::vector<std::unique_ptr<ObjectInfo>> m_objects;
+    std::deque<Message*> m_ready;
+    std::vector<Message*> m_free;
+    std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> m_timed;
+    std::unordered_map<longword, TimedEvent> m_events;
+    longword m_next_event_id = 1;
+    std::uint64_t m_seq = 0;
+
+    OID m_current;
+    const char* m_current_entry = "";
+    void* m_reply_buffer = nullptr;
+    size_t m_reply_size = 0;
+    bool m_reply_given = false;
+    int m_call_depth = 0;
+    bool m_stop_requested = false;
+
+    std::map<std::string, OServiceEntry> m_services;
+    std::map<std::string, std::string> m_design_db;
+    std::map<MemoryRegionID, std::unique_ptr<std::uint8_t[]>> m_regions;
+    MemoryRegionID m_next_region = 1;
+
+    std::function<void(std::string_view)> m_console;
+    std::function<void(std::string_view)> m_trace;
+    std::uint64_t m_trace_hash = 1469598103934665603ULL;
+    std::uint64_t m_dispatch_count = 0;
+};
+
+// The kernel the mCOOP API acts on; null until one is activated.
+Kernel* ActiveKernel();
+void SetActiveKernel(Kernel* kernel);
+
+// The first OID the kernel hands out; the robot's are of this form too.
+constexpr std::uintptr_t FIRST_OID = 0x80000040;
+
+}  // namespace aperios

@@ -1,0 +1,31 @@
+// Loading a robot object (a .BIN) into the process.
+//
+// A .BIN is a shared object, gzipped or not (Sony-style Makefiles install it
+// with gzip). The loader inflates it into an anonymous in-memory file and opens
+// it with RTLD_LOCAL | RTLD_DEEPBIND, so every object keeps its own Self, stubs
+// and globals even where names clash; then it reads ObjectEntryTable.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "aperios/kernel.h"
+
+namespace aperios {
+
+struct LoadResult {
+    bool ok = false;
+    OID oid;
+    std::string error;  // why it failed, for a person
+};
+
+// Loads host_file as the object listed as robot_path, registers it with the
+// kernel and its entries; the object's global constructors run here.
+LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
+                      const std::string& robot_path);
+
+// The readable name of an entry: Init, Start, Stop, Destroy, or the stub's
+// symbol (e.g. _notifystub0 is "Notify[0]").
+std::string EntryName(Selector selector, const char* symbol);
+
+}  // namespace aperios

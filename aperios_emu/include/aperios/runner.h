@@ -1,0 +1,70 @@
+// The runner: boots a memory-stick tree the way the robot's system does.
+//
+// Boot reads OBJECT.CFG, CONNECT.CFG and DESIGNDB.CFG, loads every object, runs
+// DoInit on all of them, checks the wiring against the services they
+// registered, and connects subjects to observers. Any bad input (a missing
+// object file, a malformed line, an unknown service, a data-name mismatch, a
+// duplicate object) is reported as FILE:LINE: error: ... and Boot fails before
+// any object is started. Run then calls DoStart on all objects, dispatches
+// messages in virtual time until the duration is over, SIGINT arrives or an
+// object asks for shutdown, and ends with DoStop and DoDestroy on all objects.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aperios/kernel.h"
+
+namespace aperios {
+
+constexpr int EXIT_BAD_INPUT = 2;
+
+struct RunnerOptions {
+    std::filesystem::path ms_dir;        // the folder that stands for /MS
+    std::optional<double> duration_s;    // virtual seconds; none: until SIGINT
+    std::string design = "ERS-210";      // selects [ERS-210] sections
+    bool realtime = false;               // pace virtual time to the wall clock
+    Micros message_cost = KernelOptions().message_cost;
+    std::string trace_file;              // one line per dispatch, if set
+};
+
+class Runner {
+public:
+    explicit Runner(RunnerOptions options);
+    ~Runner();
+
+    // 0 on success, EXIT_BAD_INPUT with the errors printed on stderr.
+    int Boot();
+    // Starts the objects and runs them; returns the process exit status.
+    int Run();
+
+    Kernel& kernel() { return m_kernel; }
+
+    // Makes Run end cleanly, as SIGINT does; safe to call from a signal handler.
+    static void Interrupt();
+
+private:
+    struct Connection {
+        OServiceEntry subject;
+        OServiceEntry observer;
+        std::string subject_name;
+    };
+
+    void Error(const std::string& message);
+    OStatus CallHook(OID oid, Selector hook, OReason reason);
+    void HookAll(Selector hook, OReason reason);
+
+    RunnerOptions m_options;
+    Kernel m_kernel;
+    std::filesystem::path m_ms_root;
+    std::vector<OID> m_objects;
+    std::vector<Connection> m_connections;
+    std::unique_ptr<std::ofstream> m_trace;
+    int m_error_count = 0;
+};
+
+}  // namespace aperios

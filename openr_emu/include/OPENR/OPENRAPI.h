@@ -1,0 +1,174 @@
+// OPENRAPI.h: the OPENR:: system calls of an OPEN-R object (Level2 API):
+// primitives, data vectors, joint gains, power, design data, robot design
+// and calendar time.
+//
+// What the emulator does today, call by call, is noted below. A call marked
+// "not emulated yet" logs one warning the first time it is called
+//     [oid:...,prio:2] OPENR::Name is not emulated yet
+// and returns the status given; where an output pointer is null it returns
+// oINVALID_ARG instead. Until the virtual body exists no primitive can be
+// opened, so a call that names a primitive ID fails as the Level2 reference
+// documents for an invalid ID (oINVALID_PRIMITIVE_ID); outputs are cleared
+// (IDs to their _UNDEF value, pointers to 0, gains and values to 0) so that a
+// program that ignores the status does not run on garbage.
+#ifndef _OPENRAPI_h_DEFINED
+#define _OPENRAPI_h_DEFINED
+
+#include <Types.h>
+#include <OPENR/OPENR.h>
+#include <OPENR/ODataFormats.h>
+#include <OPENR/OPrimitiveControl.h>
+#include <OPENR/OPower.h>
+#include <OPENR/OTime.h>
+#include <OPENR/MWInformationTypes.h>
+
+namespace OPENR {
+
+// ---- Primitives ----------------------------------------------------------
+
+// Not emulated yet: sets *primitiveID = oprimitiveID_UNDEF and returns
+// oNOT_FOUND (no primitive exists); oINVALID_ARG for a null locator.
+OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID);
+// Not emulated yet: oINVALID_PRIMITIVE_ID.
+OStatus ClosePrimitive(OPrimitiveID primitiveID);
+// Not emulated yet: oINVALID_PRIMITIVE_ID.
+OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
+                         size_t paramSize, void* result, size_t resultSize);
+
+// ---- Data vectors in shared memory ---------------------------------------
+
+// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
+                             OCommandVectorData** baseAddr);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus DeleteCommandVectorData(MemoryRegionID memID);
+
+// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,
+                           OSoundVectorData** baseAddr);
+// Not emulated yet: oINVALID_ARG (no memID can name a sound vector).
+OStatus DeleteSoundVectorData(MemoryRegionID memID);
+
+// ---- Joint gains (oprimitiveID_UNDEF: every opened joint) ------------------
+
+// Not emulated yet: oINVALID_PRIMITIVE_ID for a joint's ID, oNOT_SUPPORTED
+// for oprimitiveID_UNDEF.
+OStatus EnableJointGain(OPrimitiveID primitiveID);
+// Not emulated yet: as EnableJointGain.
+OStatus DisableJointGain(OPrimitiveID primitiveID);
+// Not emulated yet: as EnableJointGain.
+OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps, word is,
+                     word ds);
+// Not emulated yet: as EnableJointGain.
+OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps,
+                                 word is, word ds);
+// Not emulated yet: oINVALID_PRIMITIVE_ID; the gains it can are set to 0.
+OStatus GetJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps, word* is,
+                     word* ds);
+// Not emulated yet: oFAIL (the only failure documented); the gains it can
+// are set to 0.
+OStatus GetDefaultJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps,
+                            word* is, word* ds);
+// Not emulated yet: as EnableJointGain.
+OStatus SetDefaultJointGain(OPrimitiveID primitiveID);
+
+// ---- Direct reads --------------------------------------------------------
+
+// Not emulated yet: oINVALID_PRIMITIVE_ID; *value is cleared.
+OStatus GetJointValue(OPrimitiveID primitiveID, OJointValue* value);
+// Not emulated yet: oINVALID_PRIMITIVE_ID; *value is cleared.
+OStatus GetSensorValue(OPrimitiveID primitiveID, OSensorValue* value);
+
+// ---- Synchronization keys (at most ovrsynckeyMAX_NUM_KEY) ----------------
+
+// Not emulated yet: *key = ovrsynckeyUNDEF, oNOT_SUPPORTED.
+OStatus NewSyncKey(OVRSyncKey* key);
+// Not emulated yet: oINVALID_SYNC_KEY (no key can have been issued).
+OStatus CancelSyncKey(OVRSyncKey key);
+// Not emulated yet: *key1 = *key2 = ovrsynckeyUNDEF, oNOT_SUPPORTED.
+OStatus DivideSyncKey(OVRSyncKey key, OVRSyncKey* key1, OVRSyncKey* key2);
+
+// ---- Color detection tables ----------------------------------------------
+
+// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+OStatus NewCdtVectorData(MemoryRegionID* memID, OCdtVectorData** baseAddr);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus DeleteCdtVectorData(MemoryRegionID memID);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus SetCdtVectorData(MemoryRegionID memID);
+
+// ---- Power ---------------------------------------------------------------
+
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus SetMotorPower(OPower power);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus Shutdown(const OBootCondition& bootCondition);
+// Not emulated yet: oNOT_SUPPORTED; *bootCondition is reset to OBootCondition().
+OStatus GetBootCondition(OBootCondition* bootCondition);
+// Not emulated yet: oNOT_SUPPORTED; *powerStatus is reset to OPowerStatus().
+OStatus GetPowerStatus(OPowerStatus* powerStatus);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus ObservePowerStatus(const OPowerStatus& notifyStatus, const OServiceEntry& entry);
+// Not emulated yet: oINVALID_ARG for an invalid entry, else oNOT_SUPPORTED.
+OStatus UnobservePowerStatus(const OServiceEntry& entry);
+
+// ---- Design data and the robot -------------------------------------------
+
+// Looks keyword up in DESIGNDB.CFG and loads the file it names (or, for
+// odesignkeywordCPUINFO, an OCPUInfo). oNOT_FOUND, oDESIGNDATA_SIZE_ZERO,
+// oNO_MEMORY or oFAIL on failure.
+OStatus FindDesignData(const char* keyword, ODesignDataID* dataID, byte** data, size_t* size);
+// Frees what FindDesignData loaded; oINVALID_ARG for an unknown dataID.
+OStatus DeleteDesignData(ODesignDataID dataID);
+// Copies "ERS-210" (at most orobotdesignNAME_MAX + 1 bytes) to robotDesign;
+// oSUCCESS, or oINVALID_ARG for a null pointer.
+OStatus GetRobotDesign(char* robotDesign);
+// Not emulated yet: *status = omemorystickUNDEF, oNOT_SUPPORTED.
+OStatus GetMemoryStickStatus(OMemoryStickStatus* status);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus Fatal(OFatal fatal);
+
+// ---- Calendar time -------------------------------------------------------
+
+// Not emulated yet (the host's clock is not set): oNOT_SUPPORTED.
+OStatus SetTime(const OTime& time);
+// The host's calendar time, whole seconds since 2000-01-01 00:00 UTC, with
+// the host's time difference (see GetTimeDifference); oSUCCESS.
+OStatus GetTime(OTime* time);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus SetTimeDifference(sbyte timeDifference);
+// The host time zone's offset from UTC in whole hours, clamped to -12..12;
+// oSUCCESS.
+OStatus GetTimeDifference(sbyte* timeDifference);
+
+// ---- Volume switch -------------------------------------------------------
+
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus SetVolumeSwitch(OVolumeSwitch volSW);
+// Not emulated yet: *volSW = ovolumeSW0, oNOT_SUPPORTED.
+OStatus GetVolumeSwitch(OVolumeSwitch* volSW);
+
+// ---- Level1: middleware information --------------------------------------
+
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus RequireMWInfo(MWIID mwiID);
+// Not emulated yet: oNOT_SUPPORTED.
+OStatus CancelMWInfo(MWIID mwiID);
+// Not emulated yet: *required = false, oNOT_SUPPORTED.
+OStatus IsMWInfoRequired(MWIID mwiID, bool* required);
+
+// ---- For the system only: programs must not call these -------------------
+
+// Not emulated: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+OStatus NewSensorFrameVectorData(size_t numSensors, MemoryRegionID* memID,
+                                 OSensorFrameVectorData** baseAddr);
+// Not emulated: oNOT_SUPPORTED.
+OStatus DeleteSensorFrameVectorData(MemoryRegionID memID);
+// Not emulated: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+OStatus NewFbkImageVectorData(MemoryRegionID* memID, OFbkImageVectorData** baseAddr);
+// Not emulated: oNOT_SUPPORTED.
+OStatus DeleteFbkImageVectorData(MemoryRegionID memID);
+
+} // namespace OPENR
+
+#endif /* _OPENRAPI_h_DEFINED */

@@ -1,0 +1,3 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/config.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/stubgen.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/kernel.cmake OPTIONAL)

@@ -1,0 +1,2 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/api.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/objcomm.cmake OPTIONAL)
