@@ -259,7 +259,14 @@ function(openr_add_object)
   # Our own C++17 default must not reach robot code: the standard comes from the flags.
   set_property(TARGET ${name} PROPERTY CXX_STANDARD)
   set_property(TARGET ${name} PROPERTY C_STANDARD)
-  set(include_dirs "${gen_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  # Sony's Makefiles compile with -I. in the object's folder (where stub.cfg and the .ocf
+  # live), after the generated stub's folder.
+  if(O_STUB_CFG)
+    get_filename_component(object_dir "${stub_cfg}" DIRECTORY)
+  else()
+    get_filename_component(object_dir "${ocf}" DIRECTORY)
+  endif()
+  set(include_dirs "${gen_dir}" "${object_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
   foreach(dir IN LISTS O_INCLUDE_DIRS)
     get_filename_component(dir "${dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
     list(APPEND include_dirs "${dir}")
@@ -267,6 +274,7 @@ function(openr_add_object)
   foreach(sub IN LISTS OPENR_INCLUDE_SUBDIRS)
     list(APPEND include_dirs "${OPENR_SDK_ROOT}/${sub}")
   endforeach()
+  list(REMOVE_DUPLICATES include_dirs)
   target_include_directories(${name} PRIVATE ${include_dirs})
   target_compile_options(${name} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:${OPENR_CXX_FLAGS}>"
                                          "$<$<COMPILE_LANGUAGE:C>:${OPENR_C_FLAGS}>")
@@ -286,6 +294,7 @@ function(openr_add_object)
   endif()
   set_target_properties(${name} PROPERTIES
     PREFIX ""
+    DEFINE_SYMBOL ""
     SUFFIX ".bin"
     LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     BUILD_RPATH "${OPENR_LIB_DIR}"

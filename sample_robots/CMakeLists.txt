@@ -1,1 +1,25 @@
-# samples
+# The sample robots, built through the SDK root's tools (openr_add_object), as
+# a team's code would be. Each gets its memory-stick tree in
+# build/sample_robots/<Robot>/MS; the integration tests boot them.
+
+openr_add_object(TARGET Hello STUB_CFG Hello/Hello/stub.cfg OCF Hello/Hello/hello.ocf
+                 SOURCES Hello/Hello/Hello.cc INCLUDE_DIRS Hello/Hello BIN_NAME HELLO.BIN)
+openr_add_memory_stick(TARGET Hello_ms DIR Hello/MS CONF_DIR Hello/MS/OPEN-R/MW/CONF
+                       OBJECTS Hello)
+
+foreach(obj Pinger Counter Checker)
+  string(TOLOWER ${obj} lower)
+  string(TOUPPER ${obj} upper)
+  openr_add_object(TARGET ${obj} STUB_CFG PingPong/${obj}/stub.cfg
+                   OCF PingPong/${obj}/${lower}.ocf SOURCES PingPong/${obj}/${obj}.cc
+                   INCLUDE_DIRS PingPong/${obj} PingPong/include BIN_NAME ${upper}.BIN)
+endforeach()
+openr_add_memory_stick(TARGET PingPong_ms DIR PingPong/MS CONF_DIR PingPong/MS/OPEN-R/MW/CONF
+                       OBJECTS Pinger Counter Checker)
+
+openr_add_object(TARGET Ticker STUB_CFG Ticker/Ticker/stub.cfg OCF Ticker/Ticker/ticker.ocf
+                 SOURCES Ticker/Ticker/Ticker.cc INCLUDE_DIRS Ticker/Ticker BIN_NAME TICKER.BIN)
+openr_add_memory_stick(TARGET Ticker_ms DIR Ticker/MS CONF_DIR Ticker/MS/OPEN-R/MW/CONF
+                       DATA_DIR Ticker/MS/OPEN-R/MW/DATA OBJECTS Ticker)
+
+add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms)

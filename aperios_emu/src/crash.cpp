@@ -2,6 +2,7 @@
 #include "aperios/crash.h"
 
 #include <cxxabi.h>
+#include <dlfcn.h>
 #include <execinfo.h>
 #include <signal.h>
 #include <unistd.h>
@@ -30,6 +31,35 @@ void WriteAll(const char* text) {
     }
 }
 
+// One frame: function (demangled) and the file it is in, robot objects named
+// by their path on the memory stick rather than the loader's /proc/self/fd.
+void WriteFrame(int index, void* address, const Kernel* k) {
+    Dl_info info;
+    std::memset(&info, 0, sizeof(info));
+    char line[768];
+    if (dladdr(address, &info) == 0) {
+        std::snprintf(line, sizeof(line), "  #%-2d %p\n", index, address);
+        WriteAll(line);
+        return;
+    }
+    const char* file = info.dli_fname ? info.dli_fname : "?";
+    if (k != nullptr) {
+        for (OID oid : k->Objects()) {
+            const ObjectInfo* object = k->Object(oid);
+            if (!object->image.empty() && object->image == file) file = object->file.c_str();
+        }
+    }
+    int status = 0;
+    char* name = info.dli_sname ? abi::__cxa_demangle(info.dli_sname, nullptr, nullptr, &status)
+                                : nullptr;
+    const char* function = name ? name : (info.dli_sname ? info.dli_sname : "??");
+    std::uintptr_t base = reinterpret_cast<std::uintptr_t>(info.dli_saddr ? info.dli_saddr : info.dli_fbase);
+    std::snprintf(line, sizeof(line), "  #%-2d %p in %s+0x%lx (%s)\n", index, address, function,
+                  static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(address) - base), file);
+    std::free(name);
+    WriteAll(line);
+}
+
 // Not strictly async-signal-safe (it formats with snprintf), but the process
 // is about to end and a readable report is worth the risk.
 [[noreturn]] void Report(const char* what) {
@@ -52,7 +82,7 @@ void WriteAll(const char* text) {
     WriteAll("backtrace:\n");
     void* frames[64];
     int n = backtrace(frames, 64);
-    backtrace_symbols_fd(frames, n, STDERR_FILENO);
+    for (int i = 0; i < n; ++i) WriteFrame(i, frames[i], k);
     _exit(EXIT_OBJECT_CRASHED);
 }
 

@@ -204,7 +204,13 @@ std::size_t Kernel::RunUntil(Micros horizon) {
 
 std::size_t Kernel::Drain() {
     std::size_t count = 0;
-    while (!m_stop_requested && DispatchOne(m_now)) ++count;
+    while (!m_stop_requested && !m_ready.empty()) {
+        Message* m = m_ready.front();
+        m_ready.pop_front();
+        Dispatch(m->dest, m->selector, m->Data(), m->size);
+        ReleaseMessage(m);
+        ++count;
+    }
     return count;
 }
 

@@ -123,12 +123,16 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
     std::string fd_path = "/proc/self/fd/" + std::to_string(fd);
     void* handle = dlopen(fd_path.c_str(), flags);
     kernel.SetCurrent(saved);
-    close(fd);
+    // The descriptor stays open for the life of the process: dlopen knows a
+    // library by its path, and a reused descriptor number would make the
+    // next object's path equal to this one's.
+    if (handle == nullptr) close(fd);
     if (handle == nullptr) {
         result.error = std::string("cannot load: ") + dlerror();
         return result;
     }
 
+    kernel.Object(oid)->image = fd_path;
     if (auto* ocf_name = static_cast<const char*>(dlsym(handle, "aibo_ocf_name"))) {
         kernel.RenameObject(oid, ocf_name);
     }

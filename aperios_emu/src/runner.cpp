@@ -65,6 +65,16 @@ void Runner::HookAll(Selector hook, OReason reason) {
 }
 
 int Runner::Boot() {
+    if (!m_options.trace_file.empty()) {
+        m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
+        if (!*m_trace) {
+            std::fprintf(stderr, "aibo-robot: cannot write trace %s\n", m_options.trace_file.c_str());
+            return EXIT_BAD_INPUT;
+        }
+        std::ofstream* out = m_trace.get();
+        m_kernel.SetTraceSink([out](std::string_view line) { out->write(line.data(), line.size()); });
+    }
+
     // Accept the MS folder itself, or a folder holding MS/.
     m_ms_root = m_options.ms_dir;
     if (!std::filesystem::is_directory(m_ms_root / "OPEN-R") &&
@@ -171,16 +181,6 @@ int Runner::Boot() {
 }
 
 int Runner::Run() {
-    if (!m_options.trace_file.empty()) {
-        m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
-        if (!*m_trace) {
-            std::fprintf(stderr, "aibo-robot: cannot write trace %s\n", m_options.trace_file.c_str());
-            return EXIT_BAD_INPUT;
-        }
-        std::ofstream* out = m_trace.get();
-        m_kernel.SetTraceSink([out](std::string_view line) { out->write(line.data(), line.size()); });
-    }
-
     struct sigaction sa {};
     sa.sa_handler = [](int) { Interrupt(); };
     sigemptyset(&sa.sa_mask);

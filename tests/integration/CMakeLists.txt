@@ -1,1 +1,17 @@
-# integration tests
+# Integration tests: boot memory-stick trees with aibo-robot.
+include(${CMAKE_CURRENT_SOURCE_DIR}/sdk_root.cmake OPTIONAL)
+
+openr_add_object(TARGET Crasher STUB_CFG robots/Crasher/stub.cfg OCF robots/Crasher/crasher.ocf
+                 SOURCES robots/Crasher/Crasher.cc INCLUDE_DIRS robots/Crasher BIN_NAME CRASHER.BIN)
+openr_add_memory_stick(TARGET Crasher_ms DIR Crasher/MS CONF_DIR robots/Crasher/MS/OPEN-R/MW/CONF
+                       OBJECTS Crasher)
+openr_add_object(TARGET HandStub OCF robots/HandStub/handStub.ocf
+                 SOURCES robots/HandStub/HandStub.cc robots/HandStub/HandStubStub.cc
+                 INCLUDE_DIRS robots/HandStub BIN_NAME HANDSTUB.BIN)
+openr_add_memory_stick(TARGET HandStub_ms DIR HandStub/MS
+                       CONF_DIR robots/HandStub/MS/OPEN-R/MW/CONF OBJECTS HandStub)
+
+aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
+add_dependencies(boot_test aibo-robot sample_robots sdk)
+aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
+add_dependencies(faults_test aibo-robot sample_robots Crasher_ms HandStub_ms)

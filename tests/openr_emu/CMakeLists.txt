@@ -1,2 +1,3 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/api.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/objcomm.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ms_files.cmake OPTIONAL)

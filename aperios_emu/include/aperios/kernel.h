@@ -47,6 +47,7 @@ struct ObjectInfo {
     OID oid;
     std::string name;  // for people: the .ocf name, else the file's stem
     std::string file;  // where it came from: its OBJECT.CFG path, or "<system>"
+    std::string image; // the path the loader opened it under (for backtraces)
     std::unordered_map<Selector, EntryFn> entries;
     std::unordered_map<Selector, std::string> entry_names;
 };
@@ -89,7 +90,9 @@ public:
     // Runs every message due at or before horizon; then, if horizon is past
     // the clock, moves the clock there. Stops early on RequestStop().
     std::size_t RunUntil(Micros horizon);
-    // Runs what is due now, without moving the clock to later events.
+    // Runs the messages already sent, and those they send in turn; timed
+    // events wait, even those already due (the runner drains between the
+    // boot and shutdown phases, when no event may fire).
     std::size_t Drain();
     // The due time of the next message or event, if there is one.
     std::optional<Micros> NextDue() const;

@@ -1,0 +1,151 @@
+// Boots the sample robots' memory-stick trees with aibo-robot and checks what
+// they print: the lifecycle, the handshake through real objects, time events,
+// design data and /MS files, determinism, a clean end on SIGINT, and a
+// Sony-style Makefile build with only OPENRSDK_ROOT changed.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "robot_run.h"
+
+namespace aibo_test {
+namespace {
+
+class BootTest : public ::testing::Test {
+protected:
+    void SetUp() override { scratch = ScratchDir("boot"); }
+    void TearDown() override { std::filesystem::remove_all(scratch); }
+
+    std::vector<std::string> Lines(const std::string& text) {
+        std::vector<std::string> lines;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        return lines;
+    }
+
+    std::filesystem::path scratch;
+};
+
+TEST_F(BootTest, HelloGreetsAtStartAndLogsAtStop) {
+    RunResult r = RunRobot(BuiltTree("Hello"), "--duration 1", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> lines = Lines(r.out);
+    ASSERT_EQ(lines.size(), 2u) << r.out;
+    EXPECT_EQ(lines[0], "Hello from an emulated ERS-210!");
+    EXPECT_TRUE(std::regex_match(lines[1], std::regex(R"(\[oid:80000040,prio:3\] Goodbye after 1\.0000\d\d s)")))
+        << lines[1];
+}
+
+TEST_F(BootTest, PingPongRunsTheHandshakeThroughRealObjects) {
+    RunResult r = RunRobot(BuiltTree("PingPong"), "--duration 1", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> lines = Lines(r.out);
+    std::vector<std::string> rounds, checks, counts;
+    for (const std::string& l : lines) {
+        if (l.rfind("Pinger: round", 0) == 0) rounds.push_back(l);
+        if (l.rfind("Checker:", 0) == 0) checks.push_back(l);
+        if (l.rfind("Counter: ping", 0) == 0) counts.push_back(l);
+    }
+    // Checker holds the previous ping, so Pinger alternates its two regions.
+    EXPECT_EQ(rounds, (std::vector<std::string>{
+                          "Pinger: round 1 in region 0", "Pinger: round 2 in region 1",
+                          "Pinger: round 3 in region 0", "Pinger: round 4 in region 1",
+                          "Pinger: round 5 in region 0"}));
+    ASSERT_EQ(checks.size(), 5u) << r.out;
+    EXPECT_EQ(checks[0], "Checker: first round 1");
+    for (size_t i = 1; i < checks.size(); ++i) EXPECT_NE(checks[i].find("in order"), std::string::npos);
+    ASSERT_EQ(counts.size(), 5u);
+    // The first ping was sent in DoStart, before any observer asserted; it
+    // arrived when they did.
+    EXPECT_TRUE(std::regex_search(counts[0], std::regex(R"(ping #1 \(1 data\) at 0\.\d{6} s)")))
+        << counts[0];
+    EXPECT_NE(r.out.find("Counter: 5 pings"), std::string::npos);
+    EXPECT_NE(r.out.find("Pinger: sent 5 pings"), std::string::npos);
+}
+
+TEST_F(BootTest, TickerFollowsVirtualTimeAndReadsTheStick) {
+    RunResult r = RunRobot(BuiltTree("Ticker"), "--duration 2", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("Ticker: design data GREETING is 29 bytes: Hello from the memory stick."),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("Ticker: fopen read: Hello from the memory stick."), std::string::npos);
+    // Ticks come every 250 ms of virtual time, counted from DoStart.
+    std::regex tick(R"(Ticker: tick (\d) at (\d+)\.(\d{6}) s)");
+    std::vector<long> at;
+    for (auto it = std::sregex_iterator(r.out.begin(), r.out.end(), tick);
+         it != std::sregex_iterator(); ++it) {
+        at.push_back(std::stol((*it)[2]) * 1000000 + std::stol((*it)[3]));
+    }
+    ASSERT_EQ(at.size(), 4u) << r.out;
+    EXPECT_GE(at[0], 250000);
+    EXPECT_LT(at[0], 251000);
+    for (size_t i = 1; i < at.size(); ++i) EXPECT_EQ(at[i] - at[i - 1], 250000);
+    EXPECT_NE(r.out.find("Ticker: cancelled the time event"), std::string::npos);
+    EXPECT_NE(r.out.find("Ticker: 4 ticks"), std::string::npos);
+}
+
+TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {
+    auto hash = [&](const std::string& robot) {
+        RunResult r = RunRobot(BuiltTree(robot), "--duration 1 --trace-hash", scratch);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::smatch m;
+        EXPECT_TRUE(std::regex_search(r.err, m, std::regex("trace hash ([0-9a-f]{16})"))) << r.err;
+        return m.size() > 1 ? m[1].str() : std::string();
+    };
+    std::string first = hash("PingPong");
+    EXPECT_EQ(hash("PingPong"), first);
+    EXPECT_NE(hash("Ticker"), first);
+}
+
+TEST_F(BootTest, TraceFileListsEveryDispatch) {
+    auto trace = scratch / "trace.txt";
+    RunResult r = RunRobot(BuiltTree("Ticker"), "--duration 1 --trace '" + trace.string() + "'",
+                           scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string text = Slurp(trace);
+    EXPECT_NE(text.find("0.000000 ticker Init"), std::string::npos) << text;
+    EXPECT_TRUE(std::regex_search(text, std::regex(R"(\n0\.2500\d\d ticker Tick 0\n)"))) << text;
+}
+
+TEST_F(BootTest, SigintEndsTheRunCleanly) {
+    auto out = scratch / "out.txt";
+    std::string cmd = std::string(AIBO_BIN_DIR) + "/aibo-robot '" + BuiltTree("Hello").string() +
+                      "' --realtime >'" + out.string() + "' 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid";
+    int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    std::string text = Slurp(out);
+    EXPECT_NE(text.find("Hello from an emulated ERS-210!"), std::string::npos) << text;
+    EXPECT_NE(text.find("Goodbye after"), std::string::npos) << text;
+}
+
+TEST_F(BootTest, UncompressedObjectsBootToo) {
+    auto ms = CopyTree(BuiltTree("Hello"), scratch);
+    auto bin = ms / "OPEN-R/MW/OBJS/HELLO.BIN";
+    RunResult g = RunCommand("gzip -dc '" + bin.string() + "' > '" + bin.string() + ".raw' && mv '" +
+                                 bin.string() + ".raw' '" + bin.string() + "'",
+                             scratch);
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    RunResult r = RunRobot(ms, "--duration 0.1", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("Hello from an emulated ERS-210!"), std::string::npos);
+}
+
+TEST_F(BootTest, SonyStyleMakefileBuildsWithOnlyTheSdkRootChanged) {
+    auto copy = scratch / "Hello";
+    std::filesystem::copy(std::filesystem::path(AIBO_SOURCE_DIR) / "sample_robots/Hello", copy,
+                          std::filesystem::copy_options::recursive);
+    RunResult make = RunCommand("make -C '" + copy.string() + "' OPENRSDK_ROOT='" +
+                                    std::string(AIBO_SDK_ROOT) + "' install",
+                                scratch, 300);
+    ASSERT_EQ(make.exit_code, 0) << make.out << make.err;
+    RunResult r = RunRobot(copy / "MS", "--duration 0.5", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("Hello from an emulated ERS-210!"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace aibo_test

@@ -1,0 +1,243 @@
+// Tests the SDK root the build lays out in AIBO_SDK_ROOT: every tool and library is where
+// Sony's Makefiles look for it, mkbin checks the .ocf and names the file and line of a bad
+// one, the compiler wrappers take code written for gcc/g++ 3.3 that a strict C++17 compiler
+// rejects, and the tree still works after being moved.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string SDK_ROOT = AIBO_SDK_ROOT;
+
+struct RunResult {
+    int exit_code;
+    std::string output;  // stdout and stderr together
+};
+
+std::string Quote(const std::string& word) {
+    std::string quoted = "'";
+    for (char c : word) {
+        if (c == '\'') {
+            quoted += "'\\''";
+        } else {
+            quoted += c;
+        }
+    }
+    return quoted + "'";
+}
+
+RunResult RunShell(const std::string& command) {
+    RunResult result{-1, ""};
+    FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return result;
+    char buffer[4096];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+    int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return result;
+}
+
+bool IsExecutableFile(const fs::path& path) {
+    return fs::is_regular_file(path) && access(path.c_str(), X_OK) == 0;
+}
+
+// A fresh folder under the system's temporary folder, removed with everything in it.
+class ScratchDir {
+public:
+    ScratchDir() {
+        std::string pattern = (fs::temp_directory_path() / "sdk_root_test.XXXXXX").string();
+        if (mkdtemp(pattern.data()) != nullptr) m_path = pattern;
+    }
+    ~ScratchDir() {
+        std::error_code ignored;
+        if (!m_path.empty()) fs::remove_all(m_path, ignored);
+    }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+
+    const fs::path& path() const { return m_path; }
+    fs::path Write(const std::string& name, const std::string& text) const {
+        fs::path file = m_path / name;
+        std::ofstream(file) << text;
+        return file;
+    }
+
+private:
+    fs::path m_path;
+};
+
+std::string Tool(const std::string& name) { return SDK_ROOT + "/bin/mipsel-linux-" + name; }
+std::string Mkbin() { return SDK_ROOT + "/OPEN_R/bin/mkbin"; }
+
+// Code as teams wrote it for g++ 3.3: each line is an error for g++ -std=c++17.
+const char* const GCC33_CODE = R"(
+#include <OPENR/OObject.h>
+#ifndef __OPENR_EMU__
+#error the wrapper must define __OPENR_EMU__
+#endif
+struct JointPose { short pan; short tilt; int gain; };
+static const JointPose kRest = { 70000, -2, 1.5 };  // narrowing in aggregate init
+int table[] = { 1.5, 2.5 };                        // narrowing in array init
+template <class T> struct Base { void Reset() {} };
+template <class T> struct Derived : Base<T> {
+    void Clear() { Reset(); }                      // call into a dependent base
+};
+int Continuation(void* msg) { return (int)msg; }   // pointer to int, as W3AIBO does
+struct Led {};
+struct Face { Led Led; };                          // member named like its type
+int Use() { Derived<int> d; d.Clear(); return table[0] + kRest.gain; }
+)";
+
+TEST(SdkRoot, HasEveryToolWrapper) {
+    for (const char* name : {"gcc", "g++", "c++", "cpp", "ld", "ar", "as", "nm", "ranlib",
+                             "strip", "objcopy", "objdump"}) {
+        EXPECT_TRUE(IsExecutableFile(Tool(name))) << Tool(name);
+    }
+}
+
+TEST(SdkRoot, HasHeadersLibrariesToolsAndCMakeHelper) {
+    fs::path root = SDK_ROOT;
+    EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/include/OPENR/OObject.h"));
+    EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/include/OPENR/core_macro.h"));
+    EXPECT_TRUE(fs::is_directory(root / "OPEN_R/include/R4000"));
+    for (const char* lib : {"libOPENR.so", "libObjectComm.so", "libaperios.so"}) {
+        EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/lib" / lib)) << lib;
+    }
+    EXPECT_TRUE(IsExecutableFile(root / "OPEN_R/bin/mkbin"));
+    EXPECT_TRUE(IsExecutableFile(root / "OPEN_R/bin/stubgen2"));
+    EXPECT_TRUE(fs::is_regular_file(root / "cmake/OpenR.cmake"));
+}
+
+TEST(Mkbin, RejectsMalformedOcfWithFileAndLine) {
+    ScratchDir dir;
+    fs::path ocf = dir.Write("bad.ocf", "# the TLB field is there, the mode is missing\n"
+                                        "object helloWorld 3072 16384 128 cache tlb\n");
+    RunResult r = RunShell(Quote(Mkbin()) + " -p " + Quote(SDK_ROOT) + " -o " +
+                      Quote((dir.path() / "bad.bin").string()) + " " + Quote(ocf.string()));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("bad.ocf:2: error:"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir.path() / "bad.bin"));
+}
+
+TEST(Mkbin, RejectsBadFieldValueOnItsLine) {
+    ScratchDir dir;
+    fs::path ocf = dir.Write("prio.ocf", "object helloWorld 3072 16384 high cache tlb user\n");
+    RunResult r = RunShell(Quote(Mkbin()) + " --ocf-name " + Quote(ocf.string()));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("prio.ocf:1: error: PRIO"), std::string::npos) << r.output;
+}
+
+TEST(Mkbin, LinksAnObjectThatLoadsAndExportsItsOcfName) {
+    ScratchDir dir;
+    // fopen is redirected to libOPENR's __wrap_fopen; --no-undefined proves it is there.
+    dir.Write("Probe.cc",
+              "#include <stdio.h>\n"
+              "extern \"C\" int ProbeOpen() { FILE* f = fopen(\"/MS/OPEN-R/x\", \"r\");"
+              " return f != 0; }\n");
+    dir.Write("probe.ocf", "object probeObject 3072 16384 128 cache tlb user\n");
+    std::string cd = "cd " + Quote(dir.path().string()) + " && ";
+    RunResult cc = RunShell(cd + Quote(Tool("g++")) + " -O2 -g -c Probe.cc -o Probe.o");
+    ASSERT_EQ(cc.exit_code, 0) << cc.output;
+    RunResult link = RunShell(cd + Quote(Mkbin()) + " -v -p " + Quote(SDK_ROOT) +
+                         " -o probe.bin Probe.o probe.ocf -lObjectComm -lOPENR");
+    ASSERT_EQ(link.exit_code, 0) << link.output;
+    EXPECT_NE(link.output.find("--wrap=fopen"), std::string::npos) << link.output;
+
+    void* handle = dlopen((dir.path() / "probe.bin").c_str(), RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(handle, nullptr) << dlerror();
+    auto* name = static_cast<const char*>(dlsym(handle, "aibo_ocf_name"));
+    ASSERT_NE(name, nullptr);
+    EXPECT_STREQ(name, "probeObject");
+    dlclose(handle);
+}
+
+TEST(Mkbin, SkipsSonyOnlyLibrariesItDoesNotHave) {
+    ScratchDir dir;
+    dir.Write("Empty.cc", "int empty_object_marker = 1;\n");
+    dir.Write("empty.ocf", "object empty 3072 16384 128 cache tlb user\n");
+    std::string cd = "cd " + Quote(dir.path().string()) + " && ";
+    ASSERT_EQ(RunShell(cd + Quote(Tool("g++")) + " -c Empty.cc -o Empty.o").exit_code, 0);
+    RunResult link = RunShell(cd + Quote(Mkbin()) + " -o empty.bin Empty.o empty.ocf"
+                              " -lObjectComm -lOPENR -lInternet -lantMCOOP");
+    EXPECT_EQ(link.exit_code, 0) << link.output;
+    EXPECT_NE(link.output.find("libInternet is not provided"), std::string::npos);
+}
+
+TEST(CompilerWrapper, AcceptsGcc33CodeThatStrictCxx17Rejects) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Old.cc", GCC33_CODE);
+    std::string sdk_includes =
+        " -I" + Quote(SDK_ROOT + "/OPEN_R/include/R4000") + " -I" + Quote(SDK_ROOT + "/OPEN_R/include");
+    RunResult strict = RunShell(Quote(AIBO_HOST_CXX) + " -std=c++17 -D__OPENR_EMU__ -fsyntax-only" +
+                           sdk_includes + " " + Quote(source.string()));
+    EXPECT_NE(strict.exit_code, 0) << "the snippet no longer shows anything";
+    RunResult wrapped = RunShell(Quote(Tool("g++")) + " -O2 -c " + Quote(source.string()) + " -o " +
+                            Quote((dir.path() / "Old.o").string()));
+    EXPECT_EQ(wrapped.exit_code, 0) << wrapped.output;
+}
+
+TEST(CompilerWrapper, DefaultsToCxx98AndLetsTheCallersStdWin) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Std.cc",
+                                "#if __cplusplus >= 201103L && !defined(WANT_MODERN)\n"
+                                "#error robot code defaults to C++98\n"
+                                "#endif\n"
+                                "#if defined(WANT_MODERN) && __cplusplus < 201703L\n"
+                                "#error the caller asked for C++17\n"
+                                "#endif\n");
+    std::string compile = Quote(Tool("g++")) + " -fsyntax-only " + Quote(source.string());
+    RunResult old_default = RunShell(compile);
+    EXPECT_EQ(old_default.exit_code, 0) << old_default.output;
+    RunResult modern = RunShell(compile + " -std=c++17 -DWANT_MODERN");
+    EXPECT_EQ(modern.exit_code, 0) << modern.output;
+}
+
+TEST(CompilerWrapper, CAcceptsGnu89Code) {
+    ScratchDir dir;
+    // A K&R definition and a call with no prototype, as old C code has them.
+    fs::path source = dir.Write("old.c",
+                                "int add(a, b) int a; int b; { return a + b; }\n"
+                                "int use(void) { return add(1, 2) + undeclared(3); }\n");
+    RunResult r = RunShell(Quote(Tool("gcc")) + " -c " + Quote(source.string()) + " -o " +
+                      Quote((dir.path() / "old.o").string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(SdkRoot, WorksAfterBeingMovedOrCalledThroughALink) {
+    ScratchDir dir;
+    fs::path moved = dir.path() / "moved sdk";
+    RunResult copy = RunShell("cp -R " + Quote(SDK_ROOT) + " " + Quote(moved.string()));
+    ASSERT_EQ(copy.exit_code, 0) << copy.output;
+    // A header only the moved tree has proves the wrapper searches its own root.
+    std::ofstream(moved / "OPEN_R/include/moved_marker.h") << "int moved_marker;\n";
+    fs::path source = dir.Write("Moved.cc", "#include <moved_marker.h>\n"
+                                            "#include <OPENR/OObject.h>\n");
+    RunResult cc = RunShell(Quote((moved / "bin/mipsel-linux-g++").string()) + " -fsyntax-only " +
+                       Quote(source.string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+
+    fs::path link = dir.path() / "g++";
+    fs::create_symlink(moved / "bin/mipsel-linux-g++", link);
+    RunResult linked = RunShell(Quote(link.string()) + " -fsyntax-only " + Quote(source.string()));
+    EXPECT_EQ(linked.exit_code, 0) << linked.output;
+
+    RunResult mkbin = RunShell(Quote((moved / "OPEN_R/bin/mkbin").string()) + " -n -o x.bin " +
+                          Quote(dir.Write("x.ocf", "object x 3K 16K 128 cache tlb user\n").string()));
+    EXPECT_EQ(mkbin.exit_code, 0) << mkbin.output;
+    EXPECT_NE(mkbin.output.find("moved sdk/OPEN_R/lib"), std::string::npos) << mkbin.output;
+}
+
+}  // namespace
