@@ -250,9 +250,9 @@ function(openr_add_object)
   endif()
 
   # The object name from the .ocf, as mkbin links it in (C linkage, exported).
-  file(CONFIGURE OUTPUT "${gen_dir}/aibo_ocf_name.cc"
-       CONTENT "extern \"C\" __attribute__((visibility(\"default\"))) const char aibo_ocf_name[] = \"${ocf_name}\";\n"
-       @ONLY)
+  set(line "extern \"C\" __attribute__((visibility(\"default\")))")
+  string(APPEND line " const char aibo_ocf_name[] = \"${ocf_name}\";\n")
+  file(CONFIGURE OUTPUT "${gen_dir}/aibo_ocf_name.cc" CONTENT "${line}" @ONLY)
   list(APPEND sources "${gen_dir}/aibo_ocf_name.cc")
 
   add_library(${name} MODULE ${sources})
@@ -363,7 +363,7 @@ function(openr_add_memory_stick)
     set(out "${mw}/OBJS/${bin_name}")
     add_custom_command(
       OUTPUT "${out}"
-      COMMAND sh -c "mkdir -p \"$(dirname \"$2\")\" && \"$0\" -c -n \"$1\" > \"$2.tmp\" && mv \"$2.tmp\" \"$2\""
+      COMMAND sh -c [[mkdir -p "$(dirname "$2")" && "$0" -c -n "$1" > "$2.tmp" && mv "$2.tmp" "$2"]]
               "${OPENR_GZIP}" "$<TARGET_FILE:${object}>" "${out}"
       DEPENDS "${object}" "$<TARGET_FILE:${object}>"
       COMMENT "gzip ${object} -> ${out}"

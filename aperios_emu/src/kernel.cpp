@@ -180,6 +180,7 @@ std::optional<Micros> Kernel::NextDue() const {
 }
 
 bool Kernel::DispatchOne(Micros horizon) {
+    if (m_now > horizon) return false;
     ReleaseDueEvents(m_now < horizon ? m_now : horizon);
     if (m_ready.empty()) {
         while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
@@ -202,9 +203,9 @@ std::size_t Kernel::RunUntil(Micros horizon) {
     return count;
 }
 
-std::size_t Kernel::Drain() {
+std::size_t Kernel::Drain(std::size_t limit) {
     std::size_t count = 0;
-    while (!m_stop_requested && !m_ready.empty()) {
+    while (!m_stop_requested && !m_ready.empty() && count < limit) {
         Message* m = m_ready.front();
         m_ready.pop_front();
         Dispatch(m->dest, m->selector, m->Data(), m->size);

@@ -57,11 +57,10 @@ OStatus Runner::CallHook(OID oid, Selector hook, OReason reason) {
     return reply.status;
 }
 
+// Each hook runs to completion, object by object in OBJECT.CFG order; what
+// the objects send meanwhile waits for the scheduler.
 void Runner::HookAll(Selector hook, OReason reason) {
-    for (OID oid : m_objects) {
-        CallHook(oid, hook, reason);
-        m_kernel.Drain();
-    }
+    for (OID oid : m_objects) CallHook(oid, hook, reason);
 }
 
 int Runner::Boot() {
@@ -174,8 +173,7 @@ int Runner::Boot() {
         OConnectMessage msg(oconnectcmdCONNECT);
         msg.entry = c.subject;
         std::snprintf(msg.subName, sizeof(msg.subName), "%s", c.subject_name.c_str());
-        m_kernel.Send(c.observer.oid, c.observer.selector, &msg, sizeof(msg));
-        m_kernel.Drain();
+        m_kernel.Call(c.observer.oid, c.observer.selector, &msg, sizeof(msg), nullptr, 0);
     }
     return 0;
 }
@@ -187,7 +185,7 @@ int Runner::Run() {
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
 
-    HookAll(oentrySTART, oreasonBOOT);
+    Start();
 
     const Micros end = m_options.duration_s
                            ? static_cast<Micros>(*m_options.duration_s * 1e6)
@@ -216,11 +214,21 @@ int Runner::Run() {
         m_kernel.DispatchOne(end);
     }
     m_kernel.ClearStop();
-
-    HookAll(oentrySTOP, oreasonSHUTDOWN);
-    HookAll(oentryDESTROY, oreasonSHUTDOWN);
-    if (m_trace) m_trace->flush();
+    Shutdown();
     return 0;
+}
+
+void Runner::Start() { HookAll(oentrySTART, oreasonBOOT); }
+
+void Runner::Shutdown() {
+    // Deliver what DoStop sends (observers deassert), but never wait on
+    // objects that keep talking.
+    const std::size_t SHUTDOWN_MESSAGES = 1000;
+    HookAll(oentrySTOP, oreasonSHUTDOWN);
+    m_kernel.Drain(SHUTDOWN_MESSAGES);
+    HookAll(oentryDESTROY, oreasonSHUTDOWN);
+    m_kernel.Drain(SHUTDOWN_MESSAGES);
+    if (m_trace) m_trace->flush();
 }
 
 }  // namespace aperios

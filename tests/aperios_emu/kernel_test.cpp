@@ -220,3 +220,28 @@ TEST_F(KernelTest, ConsoleOutputIsPartOfTheTrace) {
 
 }  // namespace
 }  // namespace aperios
+
+namespace aperios {
+namespace {
+
+void PingSelf(void*) { Send(ActiveKernel()->Current(), 4, nullptr, 0); }
+
+// Two objects that answer each other at once never let the queue empty; the
+// clock still moves (each message costs time) and a horizon still ends the run.
+TEST(KernelHorizon, EndlessMessagingStopsAtTheHorizon) {
+    Kernel kernel{KernelOptions{10}};
+    SetActiveKernel(&kernel);
+    OID a = kernel.AddObject("a", "<test>");
+    kernel.SetEntry(a, 4, PingSelf, "Ping");
+    kernel.Send(a, 4, nullptr, 0);
+    std::size_t n = kernel.RunUntil(1000);
+    // Messages at 0, 10, ..., 1000 run (1000 is at the horizon); the last
+    // one's cost takes the clock just past it.
+    EXPECT_EQ(n, 101u);
+    EXPECT_EQ(kernel.Now(), 1010);
+    EXPECT_EQ(kernel.Drain(50), 50u);
+    SetActiveKernel(nullptr);
+}
+
+}  // namespace
+}  // namespace aperios

@@ -102,8 +102,8 @@ int Use() { Derived<int> d; d.Clear(); return table[0] + kRest.gain; }
 )";
 
 TEST(SdkRoot, HasEveryToolWrapper) {
-    for (const char* name : {"gcc", "g++", "c++", "cpp", "ld", "ar", "as", "nm", "ranlib",
-                             "strip", "objcopy", "objdump"}) {
+    for (const char* name : {"gcc", "g++", "c++", "cpp", "ld", "ar", "as", "nm", "ranlib", "strip",
+                             "objcopy", "objdump"}) {
         EXPECT_TRUE(IsExecutableFile(Tool(name))) << Tool(name);
     }
 }
@@ -123,10 +123,11 @@ TEST(SdkRoot, HasHeadersLibrariesToolsAndCMakeHelper) {
 
 TEST(Mkbin, RejectsMalformedOcfWithFileAndLine) {
     ScratchDir dir;
-    fs::path ocf = dir.Write("bad.ocf", "# the TLB field is there, the mode is missing\n"
-                                        "object helloWorld 3072 16384 128 cache tlb\n");
+    fs::path ocf = dir.Write("bad.ocf",
+                             "# the TLB field is there, the mode is missing\n"
+                             "object helloWorld 3072 16384 128 cache tlb\n");
     RunResult r = RunShell(Quote(Mkbin()) + " -p " + Quote(SDK_ROOT) + " -o " +
-                      Quote((dir.path() / "bad.bin").string()) + " " + Quote(ocf.string()));
+                           Quote((dir.path() / "bad.bin").string()) + " " + Quote(ocf.string()));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("bad.ocf:2: error:"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir.path() / "bad.bin"));
@@ -152,7 +153,7 @@ TEST(Mkbin, LinksAnObjectThatLoadsAndExportsItsOcfName) {
     RunResult cc = RunShell(cd + Quote(Tool("g++")) + " -O2 -g -c Probe.cc -o Probe.o");
     ASSERT_EQ(cc.exit_code, 0) << cc.output;
     RunResult link = RunShell(cd + Quote(Mkbin()) + " -v -p " + Quote(SDK_ROOT) +
-                         " -o probe.bin Probe.o probe.ocf -lObjectComm -lOPENR");
+                              " -o probe.bin Probe.o probe.ocf -lObjectComm -lOPENR");
     ASSERT_EQ(link.exit_code, 0) << link.output;
     EXPECT_NE(link.output.find("--wrap=fopen"), std::string::npos) << link.output;
 
@@ -170,7 +171,8 @@ TEST(Mkbin, SkipsSonyOnlyLibrariesItDoesNotHave) {
     dir.Write("empty.ocf", "object empty 3072 16384 128 cache tlb user\n");
     std::string cd = "cd " + Quote(dir.path().string()) + " && ";
     ASSERT_EQ(RunShell(cd + Quote(Tool("g++")) + " -c Empty.cc -o Empty.o").exit_code, 0);
-    RunResult link = RunShell(cd + Quote(Mkbin()) + " -o empty.bin Empty.o empty.ocf"
+    RunResult link = RunShell(cd + Quote(Mkbin()) +
+                              " -o empty.bin Empty.o empty.ocf"
                               " -lObjectComm -lOPENR -lInternet -lantMCOOP");
     EXPECT_EQ(link.exit_code, 0) << link.output;
     EXPECT_NE(link.output.find("libInternet is not provided"), std::string::npos);
@@ -179,13 +181,13 @@ TEST(Mkbin, SkipsSonyOnlyLibrariesItDoesNotHave) {
 TEST(CompilerWrapper, AcceptsGcc33CodeThatStrictCxx17Rejects) {
     ScratchDir dir;
     fs::path source = dir.Write("Old.cc", GCC33_CODE);
-    std::string sdk_includes =
-        " -I" + Quote(SDK_ROOT + "/OPEN_R/include/R4000") + " -I" + Quote(SDK_ROOT + "/OPEN_R/include");
+    std::string sdk_includes = " -I" + Quote(SDK_ROOT + "/OPEN_R/include/R4000") + " -I" +
+                               Quote(SDK_ROOT + "/OPEN_R/include");
     RunResult strict = RunShell(Quote(AIBO_HOST_CXX) + " -std=c++17 -D__OPENR_EMU__ -fsyntax-only" +
-                           sdk_includes + " " + Quote(source.string()));
+                                sdk_includes + " " + Quote(source.string()));
     EXPECT_NE(strict.exit_code, 0) << "the snippet no longer shows anything";
     RunResult wrapped = RunShell(Quote(Tool("g++")) + " -O2 -c " + Quote(source.string()) + " -o " +
-                            Quote((dir.path() / "Old.o").string()));
+                                 Quote((dir.path() / "Old.o").string()));
     EXPECT_EQ(wrapped.exit_code, 0) << wrapped.output;
 }
 
@@ -212,7 +214,7 @@ TEST(CompilerWrapper, CAcceptsGnu89Code) {
                                 "int add(a, b) int a; int b; { return a + b; }\n"
                                 "int use(void) { return add(1, 2) + undeclared(3); }\n");
     RunResult r = RunShell(Quote(Tool("gcc")) + " -c " + Quote(source.string()) + " -o " +
-                      Quote((dir.path() / "old.o").string()));
+                           Quote((dir.path() / "old.o").string()));
     EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
@@ -223,10 +225,11 @@ TEST(SdkRoot, WorksAfterBeingMovedOrCalledThroughALink) {
     ASSERT_EQ(copy.exit_code, 0) << copy.output;
     // A header only the moved tree has proves the wrapper searches its own root.
     std::ofstream(moved / "OPEN_R/include/moved_marker.h") << "int moved_marker;\n";
-    fs::path source = dir.Write("Moved.cc", "#include <moved_marker.h>\n"
-                                            "#include <OPENR/OObject.h>\n");
+    fs::path source = dir.Write("Moved.cc",
+                                "#include <moved_marker.h>\n"
+                                "#include <OPENR/OObject.h>\n");
     RunResult cc = RunShell(Quote((moved / "bin/mipsel-linux-g++").string()) + " -fsyntax-only " +
-                       Quote(source.string()));
+                            Quote(source.string()));
     EXPECT_EQ(cc.exit_code, 0) << cc.output;
 
     fs::path link = dir.path() / "g++";
@@ -234,8 +237,9 @@ TEST(SdkRoot, WorksAfterBeingMovedOrCalledThroughALink) {
     RunResult linked = RunShell(Quote(link.string()) + " -fsyntax-only " + Quote(source.string()));
     EXPECT_EQ(linked.exit_code, 0) << linked.output;
 
-    RunResult mkbin = RunShell(Quote((moved / "OPEN_R/bin/mkbin").string()) + " -n -o x.bin " +
-                          Quote(dir.Write("x.ocf", "object x 3K 16K 128 cache tlb user\n").string()));
+    RunResult mkbin =
+        RunShell(Quote((moved / "OPEN_R/bin/mkbin").string()) + " -n -o x.bin " +
+                 Quote(dir.Write("x.ocf", "object x 3K 16K 128 cache tlb user\n").string()));
     EXPECT_EQ(mkbin.exit_code, 0) << mkbin.output;
     EXPECT_NE(mkbin.output.find("moved sdk/OPEN_R/lib"), std::string::npos) << mkbin.output;
 }

@@ -17,6 +17,7 @@
 #include <OPENR/OPENR.h>
 
 #include <cstdint>
+#include <cstddef>
 #include <deque>
 #include <functional>
 #include <map>
@@ -90,10 +91,11 @@ public:
     // Runs every message due at or before horizon; then, if horizon is past
     // the clock, moves the clock there. Stops early on RequestStop().
     std::size_t RunUntil(Micros horizon);
-    // Runs the messages already sent, and those they send in turn; timed
-    // events wait, even those already due (the runner drains between the
-    // boot and shutdown phases, when no event may fire).
-    std::size_t Drain();
+    // Runs the messages already sent, and those they send in turn, up to
+    // limit messages (two objects may answer each other for ever); timed
+    // events wait, even those already due. The runner drains at shutdown,
+    // when no event may fire any more.
+    std::size_t Drain(std::size_t limit = SIZE_MAX);
     // The due time of the next message or event, if there is one.
     std::optional<Micros> NextDue() const;
     void RequestStop() { m_stop_requested = true; }

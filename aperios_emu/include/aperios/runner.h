@@ -39,8 +39,13 @@ public:
 
     // 0 on success, EXIT_BAD_INPUT with the errors printed on stderr.
     int Boot();
-    // Starts the objects and runs them; returns the process exit status.
+    // Starts the objects, runs them, and shuts them down; returns the
+    // process exit status.
     int Run();
+    // The parts of Run, for callers that pump the kernel themselves:
+    // DoStart on every object, and DoStop then DoDestroy on every object.
+    void Start();
+    void Shutdown();
 
     Kernel& kernel() { return m_kernel; }
 

@@ -5,12 +5,13 @@
 // What the emulator does today, call by call, is noted below. A call marked
 // "not emulated yet" logs one warning the first time it is called
 //     [oid:...,prio:2] OPENR::Name is not emulated yet
-// and returns the status given; where an output pointer is null it returns
-// oINVALID_ARG instead. Until the virtual body exists no primitive can be
-// opened, so a call that names a primitive ID fails as the Level2 reference
-// documents for an invalid ID (oINVALID_PRIMITIVE_ID); outputs are cleared
-// (IDs to their _UNDEF value, pointers to 0, gains and values to 0) so that a
-// program that ignores the status does not run on garbage.
+// and returns the status given. Until the virtual body exists no primitive
+// can be opened, so a call that names a primitive ID fails as the Level2
+// reference documents for an invalid ID (oINVALID_PRIMITIVE_ID), before it
+// looks at anything else. Other calls return oINVALID_ARG for a null output
+// pointer. Outputs are cleared (IDs to their _UNDEF value, pointers to 0,
+// gains and values to 0) so that a program that ignores the status does not
+// run on garbage.
 #ifndef _OPENRAPI_h_DEFINED
 #define _OPENRAPI_h_DEFINED
 

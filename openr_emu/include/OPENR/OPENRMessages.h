@@ -9,6 +9,13 @@
 #include <Types.h>
 #include <SystemError.h>
 #include <OPENR/OPENR.h>
+// Sony's OPENRMessages.h brings these in, and through OObject.h every object
+// relies on them (osyslogERROR, OSYSDEBUG, OPowerStatus, the data formats).
+#include <OPENR/OSyslog.h>
+#include <OPENR/ODataFormats.h>
+#include <OPENR/OTime.h>
+#include <OPENR/OPower.h>
+#include <OPENR/MWInformationTypes.h>
 
 typedef longword OMessageType;
 
@@ -102,6 +109,18 @@ struct OConnectMessage {
 
     OConnectMessage() : msgType(omsgCONNECT), command(oconnectcmdCONNECT) { subName[0] = 0; }
     OConnectMessage(OConnectCmd c) : msgType(omsgCONNECT), command(c) { subName[0] = 0; }
+};
+
+// What an Extra entry registered with OPENR::ObservePowerStatus receives.
+struct OPowerStatusMessage {
+    OMessageType msgType;
+    OPowerStatus powerStatus;
+
+    OPowerStatusMessage() : msgType(omsgPOWER_STATUS), powerStatus() {}
+    OPowerStatusMessage(const OPowerStatus& ps) : msgType(omsgPOWER_STATUS), powerStatus(ps) {}
+    OPowerStatusMessage(longword rs, word bs, word rc, word tmpr, word fc, word vlt, word crnt,
+                        sbyte td, byte vlm)
+        : msgType(omsgPOWER_STATUS), powerStatus(rs, bs, rc, tmpr, fc, vlt, crnt, td, vlm) {}
 };
 
 #endif /* _OPENRMessages_h_DEFINED */

@@ -10,6 +10,10 @@ using std::cout;
 using std::endl;
 using std::ostream;
 #include <string.h>
+// g++ 3.3's <iostream> pulled these in; robot code calls malloc, atoi and
+// printf without including them.
+#include <stdio.h>
+#include <stdlib.h>
 #include <list>
 using std::list;
 #include <OPENR/OPENR.h>
