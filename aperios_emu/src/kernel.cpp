@@ -47,8 +47,7 @@ OID Kernel::AddObject(std::string name, std::string file) {
 void Kernel::SetEntry(OID oid, Selector selector, EntryFn fn, std::string name) {
     ObjectInfo* info = Object(oid);
     if (info == nullptr) return;
-    info->entries[selector] = fn;
-    info->entry_names[selector] = std::move(name);
+    info->entries[selector] = EntryPoint{fn, std::move(name)};
 }
 
 void Kernel::RenameObject(OID oid, std::string name) {
@@ -170,13 +169,9 @@ void Kernel::ReleaseDueEvents(Micros horizon) {
 
 std::optional<Micros> Kernel::NextDue() const {
     if (!m_ready.empty()) return m_now;
-    // Cancelled events stay in the heap until they come up; skip them.
-    auto heap = m_timed;
-    while (!heap.empty()) {
-        if (m_events.count(heap.top().id) != 0) return heap.top().due;
-        heap.pop();
-    }
-    return std::nullopt;
+    while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
+    if (m_timed.empty()) return std::nullopt;
+    return m_timed.top().due;
 }
 
 bool Kernel::DispatchOne(Micros horizon) {
@@ -223,6 +218,14 @@ void Kernel::HashBytes(const void* data, size_t size) {
     }
 }
 
+// One multiply-xorshift round per word: the per-dispatch record is hashed
+// on every message, so it must be cheap; it only needs to tell runs apart.
+void Kernel::HashWord(std::uint64_t word) {
+    m_trace_hash ^= word;
+    m_trace_hash *= 0x9e3779b97f4a7c15ULL;
+    m_trace_hash ^= m_trace_hash >> 32;
+}
+
 void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     ObjectInfo* info = Object(dest);
     if (info == nullptr) return;
@@ -237,20 +240,21 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
         return;
     }
     ++m_dispatch_count;
-    std::uint64_t record[4] = {static_cast<std::uint64_t>(m_now), OidIndex(dest), selector, size};
-    HashBytes(record, sizeof(record));
+    HashWord(static_cast<std::uint64_t>(m_now));
+    HashWord((static_cast<std::uint64_t>(OidIndex(dest)) << 32) | selector);
+    HashWord(size);
     if (m_trace) {
         char line[256];
         std::snprintf(line, sizeof(line), "%" PRId64 ".%06" PRId64 " %s %s %zu\n",
                       m_now / 1000000, m_now % 1000000, info->name.c_str(),
-                      info->entry_names[selector].c_str(), size);
+                      entry->second.name.c_str(), size);
         m_trace(line);
     }
     OID saved_current = m_current;
     const char* saved_entry = m_current_entry;
     m_current = dest;
-    m_current_entry = info->entry_names[selector].c_str();
-    entry->second(data);
+    m_current_entry = entry->second.name.c_str();
+    entry->second.fn(data);
     m_current = saved_current;
     m_current_entry = saved_entry;
     m_now += m_options.message_cost;

@@ -1,5 +1,5 @@
 # Integration tests: boot memory-stick trees with aibo-robot.
-include(${CMAKE_CURRENT_SOURCE_DIR}/sdk_root.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sdk_root.cmake)
 
 openr_add_object(TARGET Crasher STUB_CFG robots/Crasher/stub.cfg OCF robots/Crasher/crasher.ocf
                  SOURCES robots/Crasher/Crasher.cc INCLUDE_DIRS robots/Crasher BIN_NAME CRASHER.BIN)

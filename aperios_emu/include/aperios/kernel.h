@@ -43,14 +43,19 @@ struct KernelOptions {
     Micros message_cost = 10;
 };
 
+// One entry of an object: the function, and its name for traces and reports.
+struct EntryPoint {
+    EntryFn fn = nullptr;
+    std::string name;
+};
+
 // One object the kernel can deliver messages to.
 struct ObjectInfo {
     OID oid;
     std::string name;  // for people: the .ocf name, else the file's stem
     std::string file;  // where it came from: its OBJECT.CFG path, or "<system>"
     std::string image; // the path the loader opened it under (for backtraces)
-    std::unordered_map<Selector, EntryFn> entries;
-    std::unordered_map<Selector, std::string> entry_names;
+    std::unordered_map<Selector, EntryPoint> entries;
 };
 
 class Kernel {
@@ -170,13 +175,16 @@ private:
     void ReleaseDueEvents(Micros horizon);
     void Dispatch(OID dest, Selector selector, void* data, size_t size);
     void HashBytes(const void* data, size_t size);
+    void HashWord(std::uint64_t word);
 
     KernelOptions m_options;
     Micros m_now = 0;
     std::vector<std::unique_ptr<ObjectInfo>> m_objects;
     std::deque<Message*> m_ready;
     std::vector<Message*> m_free;
-    std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> m_timed;
+    // Cancelled events stay in the heap until they reach the top; NextDue
+    // drops them there, hence mutable.
+    mutable std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> m_timed;
     std::unordered_map<longword, TimedEvent> m_events;
     longword m_next_event_id = 1;
     std::uint64_t m_seq = 0;
