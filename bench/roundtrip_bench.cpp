@@ -20,7 +20,8 @@ std::filesystem::path Tree(bool copy) {
     std::filesystem::create_directories(tree.parent_path());
     std::filesystem::copy(base / "MS", tree, std::filesystem::copy_options::recursive);
     if (copy) {
-        std::ofstream(tree / "OPEN-R/MW/CONF/DESIGNDB.CFG") << "RT_COPY /MS/OPEN-R/MW/CONF/OBJECT.CFG\n";
+        std::ofstream(tree / "OPEN-R/MW/CONF/DESIGNDB.CFG")
+            << "RT_COPY /MS/OPEN-R/MW/CONF/OBJECT.CFG\n";
     }
     return tree;
 }

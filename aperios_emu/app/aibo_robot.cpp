@@ -11,22 +11,23 @@
 namespace {
 
 void Usage(FILE* out) {
-    std::fprintf(out,
-                 "usage: aibo-robot MS_DIR [options]\n"
-                 "Boots the OPEN-R objects of a memory-stick tree (MS_DIR/OPEN-R/MW/CONF/OBJECT.CFG)\n"
-                 "on the emulated ERS-210 and runs them in virtual time.\n\n"
-                 "options:\n"
-                 "  --duration SECONDS   stop after this much virtual time (default: until SIGINT)\n"
-                 "  --realtime           pace virtual time to the wall clock\n"
-                 "  --design NAME        robot design for [NAME] config sections (default ERS-210)\n"
-                 "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
-                 "  --trace FILE         write one line per dispatched message to FILE\n"
-                 "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
-                 "  --help               this text\n\n"
-                 "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
-                 "crashed\n",
-                 static_cast<long long>(aperios::KernelOptions().message_cost),
-                 aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
+    std::fprintf(
+        out,
+        "usage: aibo-robot MS_DIR [options]\n"
+        "Boots the OPEN-R objects of a memory-stick tree (MS_DIR/OPEN-R/MW/CONF/OBJECT.CFG)\n"
+        "on the emulated ERS-210 and runs them in virtual time.\n\n"
+        "options:\n"
+        "  --duration SECONDS   stop after this much virtual time (default: until SIGINT)\n"
+        "  --realtime           pace virtual time to the wall clock\n"
+        "  --design NAME        robot design for [NAME] config sections (default ERS-210)\n"
+        "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
+        "  --trace FILE         write one line per dispatched message to FILE\n"
+        "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+        "  --help               this text\n\n"
+        "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
+        "crashed\n",
+        static_cast<long long>(aperios::KernelOptions().message_cost), aperios::EXIT_BAD_INPUT,
+        aperios::EXIT_OBJECT_CRASHED);
 }
 
 bool ParseDouble(const char* text, double* value) {

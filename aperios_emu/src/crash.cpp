@@ -50,12 +50,14 @@ void WriteFrame(int index, void* address, const Kernel* k) {
         }
     }
     int status = 0;
-    char* name = info.dli_sname ? abi::__cxa_demangle(info.dli_sname, nullptr, nullptr, &status)
-                                : nullptr;
+    char* name =
+        info.dli_sname ? abi::__cxa_demangle(info.dli_sname, nullptr, nullptr, &status) : nullptr;
     const char* function = name ? name : (info.dli_sname ? info.dli_sname : "??");
-    std::uintptr_t base = reinterpret_cast<std::uintptr_t>(info.dli_saddr ? info.dli_saddr : info.dli_fbase);
+    std::uintptr_t base =
+        reinterpret_cast<std::uintptr_t>(info.dli_saddr ? info.dli_saddr : info.dli_fbase);
     std::snprintf(line, sizeof(line), "  #%-2d %p in %s+0x%lx (%s)\n", index, address, function,
-                  static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(address) - base), file);
+                  static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(address) - base),
+                  file);
     std::free(name);
     WriteAll(line);
 }
@@ -68,12 +70,11 @@ void WriteFrame(int index, void* address, const Kernel* k) {
     const Kernel* k = ActiveKernel();
     const ObjectInfo* object = k != nullptr ? k->CurrentObject() : nullptr;
     if (object != nullptr) {
-        std::snprintf(line, sizeof(line),
-                      "%s: object %s (%s, oid %08lx) crashed in entry %s: %s\n", g_program,
-                      object->name.c_str(), object->file.c_str(),
-                      static_cast<unsigned long>(
-                          reinterpret_cast<std::uintptr_t>(object->oid.GetAddress())),
-                      k->CurrentEntryName(), what);
+        std::snprintf(
+            line, sizeof(line), "%s: object %s (%s, oid %08lx) crashed in entry %s: %s\n",
+            g_program, object->name.c_str(), object->file.c_str(),
+            static_cast<unsigned long>(reinterpret_cast<std::uintptr_t>(object->oid.GetAddress())),
+            k->CurrentEntryName(), what);
     } else {
         std::snprintf(line, sizeof(line), "%s: crashed outside any robot object: %s\n", g_program,
                       what);

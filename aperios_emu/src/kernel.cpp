@@ -245,9 +245,8 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     HashWord(size);
     if (m_trace) {
         char line[256];
-        std::snprintf(line, sizeof(line), "%" PRId64 ".%06" PRId64 " %s %s %zu\n",
-                      m_now / 1000000, m_now % 1000000, info->name.c_str(),
-                      entry->second.name.c_str(), size);
+        std::snprintf(line, sizeof(line), "%" PRId64 ".%06" PRId64 " %s %s %zu\n", m_now / 1000000,
+                      m_now % 1000000, info->name.c_str(), entry->second.name.c_str(), size);
         m_trace(line);
     }
     OID saved_current = m_current;

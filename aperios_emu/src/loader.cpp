@@ -54,7 +54,7 @@ bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* ou
 }
 
 const char* const STUB_PREFIXES[][2] = {
-    {"_controlstub", "Control"}, {"_readystub", "Ready"},     {"_connectstub", "Connect"},
+    {"_controlstub", "Control"}, {"_readystub", "Ready"}, {"_connectstub", "Connect"},
     {"_notifystub", "Notify"},   {"_hookstub", "Hook"},
 };
 
@@ -67,7 +67,8 @@ std::string EntryName(Selector selector, const char* symbol) {
     std::string s = symbol;
     for (const auto& prefix : STUB_PREFIXES) {
         size_t n = std::strlen(prefix[0]);
-        if (s.compare(0, n, prefix[0]) == 0) return std::string(prefix[1]) + "[" + s.substr(n) + "]";
+        if (s.compare(0, n, prefix[0]) == 0)
+            return std::string(prefix[1]) + "[" + s.substr(n) + "]";
     }
     // Extra entries are _<Func>stub.
     if (s.size() > 5 && s[0] == '_' && s.compare(s.size() - 4, 4, "stub") == 0) {
@@ -89,7 +90,10 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
         if (!Gunzip(bytes, &inflated, &result.error)) return result;
         bytes.swap(inflated);
     }
-    if (bytes.size() < 4 || std::memcmp(bytes.data(), "\x7f" "ELF", 4) != 0) {
+    if (bytes.size() < 4 || std::memcmp(bytes.data(),
+                                        "\x7f"
+                                        "ELF",
+                                        4) != 0) {
         result.error = host_file.string() + " is not an object built by mkbin (no ELF header)";
         return result;
     }

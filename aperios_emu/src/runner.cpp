@@ -67,11 +67,13 @@ int Runner::Boot() {
     if (!m_options.trace_file.empty()) {
         m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
         if (!*m_trace) {
-            std::fprintf(stderr, "aibo-robot: cannot write trace %s\n", m_options.trace_file.c_str());
+            std::fprintf(stderr, "aibo-robot: cannot write trace %s\n",
+                         m_options.trace_file.c_str());
             return EXIT_BAD_INPUT;
         }
         std::ofstream* out = m_trace.get();
-        m_kernel.SetTraceSink([out](std::string_view line) { out->write(line.data(), line.size()); });
+        m_kernel.SetTraceSink(
+            [out](std::string_view line) { out->write(line.data(), line.size()); });
     }
 
     // Accept the MS folder itself, or a folder holding MS/.
@@ -83,11 +85,13 @@ int Runner::Boot() {
     SetProcessMsRoot(m_ms_root);
     MsPath ms(m_ms_root);
 
-    auto conf = [&](const char* name) { return ms.Resolve(std::string("/MS/OPEN-R/MW/CONF/") + name); };
+    auto conf = [&](const char* name) {
+        return ms.Resolve(std::string("/MS/OPEN-R/MW/CONF/") + name);
+    };
     std::optional<std::filesystem::path> object_cfg = conf("OBJECT.CFG");
     if (!object_cfg) {
-        Error((m_ms_root / "OPEN-R/MW/CONF/OBJECT.CFG").string() +
-              ": error: not found (is " + m_options.ms_dir.string() + " a memory-stick tree?)");
+        Error((m_ms_root / "OPEN-R/MW/CONF/OBJECT.CFG").string() + ": error: not found (is " +
+              m_options.ms_dir.string() + " a memory-stick tree?)");
         return EXIT_BAD_INPUT;
     }
 
@@ -144,8 +148,8 @@ int Runner::Boot() {
 
     // The wiring is checked against what the objects registered in DoInit.
     std::vector<std::string> services = m_kernel.ServiceNames();
-    auto find = [&](const ServiceName& name, const ConnectEntry& e, const std::string& file)
-        -> std::optional<OServiceEntry> {
+    auto find = [&](const ServiceName& name, const ConnectEntry& e,
+                    const std::string& file) -> std::optional<OServiceEntry> {
         std::string full = name.ToString();
         std::optional<OServiceEntry> entry = m_kernel.FindService(full);
         if (!entry) {
@@ -187,9 +191,8 @@ int Runner::Run() {
 
     Start();
 
-    const Micros end = m_options.duration_s
-                           ? static_cast<Micros>(*m_options.duration_s * 1e6)
-                           : std::numeric_limits<Micros>::max();
+    const Micros end = m_options.duration_s ? static_cast<Micros>(*m_options.duration_s * 1e6)
+                                            : std::numeric_limits<Micros>::max();
     const auto wall_start = std::chrono::steady_clock::now();
     while (!g_interrupted && !m_kernel.StopRequested()) {
         std::optional<Micros> next = m_kernel.NextDue();
@@ -207,7 +210,8 @@ int Runner::Run() {
             Micros ahead =
                 *next - std::chrono::duration_cast<std::chrono::microseconds>(wall).count();
             if (ahead > 0) {
-                std::this_thread::sleep_for(std::chrono::microseconds(ahead < 20000 ? ahead : 20000));
+                std::this_thread::sleep_for(
+                    std::chrono::microseconds(ahead < 20000 ? ahead : 20000));
                 continue;
             }
         }

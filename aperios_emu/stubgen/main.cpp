@@ -60,7 +60,8 @@ bool WriteAll(const fs::path& out_dir, const sg::GeneratedFiles& files) {
         const fs::path temp = out_dir / (file->name + ".stubgen2-tmp");
         temps.push_back(temp);
         if (!WriteFile(temp, file->contents)) {
-            std::cerr << "stubgen2: cannot write " << temp.string() << ": " << std::strerror(errno) << "\n";
+            std::cerr << "stubgen2: cannot write " << temp.string() << ": " << std::strerror(errno)
+                      << "\n";
             cleanup();
             return false;
         }
@@ -70,7 +71,8 @@ bool WriteAll(const fs::path& out_dir, const sg::GeneratedFiles& files) {
         const fs::path target = out_dir / files.All()[i]->name;
         fs::rename(temps[i], target, error);
         if (error) {
-            std::cerr << "stubgen2: cannot create " << target.string() << ": " << error.message() << "\n";
+            std::cerr << "stubgen2: cannot create " << target.string() << ": " << error.message()
+                      << "\n";
             cleanup();
             return false;
         }
@@ -121,7 +123,8 @@ int main(int argc, char** argv) {
         return EXIT_CONFIG_ERROR;
     }
     const sg::ParseResult result = sg::Parse(text, input);
-    for (const sg::Diagnostic& diagnostic : result.diagnostics) std::cerr << sg::FormatDiagnostic(diagnostic) << "\n";
+    for (const sg::Diagnostic& diagnostic : result.diagnostics)
+        std::cerr << sg::FormatDiagnostic(diagnostic) << "\n";
     if (!result.Ok()) {
         std::cerr << "stubgen2: no files written\n";
         return EXIT_CONFIG_ERROR;
@@ -130,7 +133,8 @@ int main(int argc, char** argv) {
     std::error_code error;
     fs::create_directories(out_dir, error);
     if (error) {
-        std::cerr << "stubgen2: cannot create directory " << out_dir << ": " << error.message() << "\n";
+        std::cerr << "stubgen2: cannot create directory " << out_dir << ": " << error.message()
+                  << "\n";
         return EXIT_CONFIG_ERROR;
     }
     std::cout << sg::Summary(*result.config) << std::flush;

@@ -87,7 +87,8 @@ std::vector<std::string_view> SplitFields(std::string_view s) {
     size_t start = 0;
     for (;;) {
         const size_t comma = s.find(',', start);
-        fields.push_back(Trim(s.substr(start, comma == std::string_view::npos ? s.npos : comma - start)));
+        fields.push_back(
+            Trim(s.substr(start, comma == std::string_view::npos ? s.npos : comma - start)));
         if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
@@ -134,7 +135,9 @@ public:
 
 private:
     void Error(int line, std::string message) { Report(line, Severity::ERROR, std::move(message)); }
-    void Warning(int line, std::string message) { Report(line, Severity::WARNING, std::move(message)); }
+    void Warning(int line, std::string message) {
+        Report(line, Severity::WARNING, std::move(message));
+    }
 
     void Report(int line, Severity severity, std::string message) {
         if (severity == Severity::ERROR) m_has_error = true;
@@ -143,7 +146,8 @@ private:
 
     void WarnTrailing(int line, std::string_view key, std::string_view trailing) {
         if (!trailing.empty())
-            Warning(line, "ignoring " + Quote(trailing) + " after the " + std::string(key) + " value");
+            Warning(line,
+                    "ignoring " + Quote(trailing) + " after the " + std::string(key) + " value");
     }
 
     void ParseLine(std::string_view line, int line_no) {
@@ -179,12 +183,14 @@ private:
         }
         // The name becomes a class name (`<Obj> Self;`) and part of file names.
         if (!IsIdentifier(kv.value)) {
-            Error(line_no, "ObjectName " + Quote(kv.value) + " is not a C++ identifier (it names the object's class)");
+            Error(line_no, "ObjectName " + Quote(kv.value) +
+                               " is not a C++ identifier (it names the object's class)");
             return;
         }
         if (m_object_name_line != 0 && m_config.object_name != kv.value)
-            Warning(line_no, "ObjectName given again; " + Quote(kv.value) + " replaces " + Quote(m_config.object_name) +
-                                 " from line " + std::to_string(m_object_name_line));
+            Warning(line_no, "ObjectName given again; " + Quote(kv.value) + " replaces " +
+                                 Quote(m_config.object_name) + " from line " +
+                                 std::to_string(m_object_name_line));
         WarnTrailing(line_no, "ObjectName", kv.trailing);
         m_config.object_name = std::string(kv.value);
         m_object_name_line = line_no;
@@ -194,14 +200,15 @@ private:
         const KeyValue kv = SplitFirstToken(rest);
         const std::string key_name(key);
         if (count->present && count->line != 0)
-            Warning(line_no,
-                    key_name + " given again; this value replaces the one from line " + std::to_string(count->line));
+            Warning(line_no, key_name + " given again; this value replaces the one from line " +
+                                 std::to_string(count->line));
         count->present = true;
         count->line = line_no;
         count->value = -1;
         count->spelling = key_name;
-        if (kv.value.empty() || !std::all_of(kv.value.begin(), kv.value.end(),
-                                             [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) {
+        if (kv.value.empty() || !std::all_of(kv.value.begin(), kv.value.end(), [](char c) {
+                return std::isdigit(static_cast<unsigned char>(c)) != 0;
+            })) {
             Error(line_no, key_name + " expects a number, got " + Quote(kv.value));
             return;
         }
@@ -209,8 +216,8 @@ private:
         for (char c : kv.value) {
             value = value * 10 + (c - '0');
             if (value > MAX_SERVICES) {
-                Error(line_no, key_name + " is " + std::string(kv.value) + "; at most " + std::to_string(MAX_SERVICES) +
-                                   " services are supported");
+                Error(line_no, key_name + " is " + std::string(kv.value) + "; at most " +
+                                   std::to_string(MAX_SERVICES) + " services are supported");
                 return;
             }
         }
@@ -219,7 +226,8 @@ private:
     }
 
     // Parses one function field of a Service line; nullopt after reporting an error.
-    std::optional<std::string> ParseFunction(std::string_view field, int line_no, std::string_view role) {
+    std::optional<std::string> ParseFunction(std::string_view field, int line_no,
+                                             std::string_view role) {
         const std::string role_name(role);
         if (field == "null") return std::string();
         if (field.empty()) {
@@ -227,8 +235,8 @@ private:
             return std::nullopt;
         }
         if (IsIdentifier(field)) {
-            Error(line_no, role_name + " function " + Quote(field) + " is missing () (write " + std::string(field) +
-                               "() or null)");
+            Error(line_no, role_name + " function " + Quote(field) + " is missing () (write " +
+                               std::string(field) + "() or null)");
             return std::nullopt;
         }
         const size_t open = field.rfind('(');
@@ -237,19 +245,22 @@ private:
             const std::string_view args = Trim(field.substr(open + 1, field.size() - open - 2));
             if (IsIdentifier(name) && args.empty()) return std::string(name);
             if (IsIdentifier(name)) {
-                Error(line_no, role_name + " function " + Quote(field) + ": stub.cfg names the function only; write " +
+                Error(line_no, role_name + " function " + Quote(field) +
+                                   ": stub.cfg names the function only; write " +
                                    std::string(name) + "()");
                 return std::nullopt;
             }
         }
-        Error(line_no, role_name + " function " + Quote(field) + " is not a function name with () or null");
+        Error(line_no,
+              role_name + " function " + Quote(field) + " is not a function name with () or null");
         return std::nullopt;
     }
 
     void ParseService(std::string_view rest, int line_no) {
         const std::vector<std::string_view> fields = SplitFields(rest);
         const std::string_view quoted = fields[0];
-        const std::string form = "expected \"Object.Subname.Data.S\" or \"Object.Subname.Data.O\" in double quotes";
+        const std::string form =
+            "expected \"Object.Subname.Data.S\" or \"Object.Subname.Data.O\" in double quotes";
         if (quoted.size() < 2 || quoted.front() != '"' || quoted.back() != '"') {
             Error(line_no, "service name " + Quote(quoted) + " is not quoted; " + form);
             m_service_kind_unknown = true;
@@ -259,14 +270,16 @@ private:
         std::vector<std::string_view> parts;
         for (size_t start = 0;;) {
             const size_t dot = name.find('.', start);
-            parts.push_back(name.substr(start, dot == std::string_view::npos ? name.npos : dot - start));
+            parts.push_back(
+                name.substr(start, dot == std::string_view::npos ? name.npos : dot - start));
             if (dot == std::string_view::npos) break;
             start = dot + 1;
         }
         const bool parts_ok =
             parts.size() == 4 && std::all_of(parts.begin(), parts.end(), [](std::string_view part) {
                 return !part.empty() && std::none_of(part.begin(), part.end(), [](char c) {
-                    return IsBlank(c) || c == '"' || c == '\\' || !std::isprint(static_cast<unsigned char>(c));
+                    return IsBlank(c) || c == '"' || c == '\\' ||
+                           !std::isprint(static_cast<unsigned char>(c));
                 });
             });
         if (!parts_ok || (parts[3] != "S" && parts[3] != "O")) {
@@ -291,14 +304,17 @@ private:
         const std::string constant = (is_subject ? "sbj" : "obs") + decl.subname;
         if (!IsIdentifier(decl.subname)) {
             Error(line_no, "subname " + Quote(decl.subname) + " of service \"" + decl.service_name +
-                               "\" is not a C++ identifier (it becomes the constant " + constant + ")");
+                               "\" is not a C++ identifier (it becomes the constant " + constant +
+                               ")");
             ok = false;
         } else {
-            std::map<std::string, int>& seen = is_subject ? m_subject_subnames : m_observer_subnames;
+            std::map<std::string, int>& seen =
+                is_subject ? m_subject_subnames : m_observer_subnames;
             const auto [it, inserted] = seen.emplace(decl.subname, line_no);
             if (!inserted) {
-                Error(line_no, std::string(is_subject ? "subject" : "observer") + " subname " + Quote(decl.subname) +
-                                   " already used on line " + std::to_string(it->second) +
+                Error(line_no, std::string(is_subject ? "subject" : "observer") + " subname " +
+                                   Quote(decl.subname) + " already used on line " +
+                                   std::to_string(it->second) +
                                    " (both would define the constant " + constant + ")");
                 ok = false;
             }
@@ -307,12 +323,14 @@ private:
         const std::string_view first_role = is_subject ? "Control" : "Connect";
         const std::string_view second_role = is_subject ? "Ready" : "Notify";
         if (fields.size() < 3) {
-            Error(line_no, "service \"" + decl.service_name + "\" needs two functions after the name (" +
-                               std::string(first_role) + " and " + std::string(second_role) + "), each Name() or null");
+            Error(line_no, "service \"" + decl.service_name +
+                               "\" needs two functions after the name (" + std::string(first_role) +
+                               " and " + std::string(second_role) + "), each Name() or null");
             ok = false;
         } else {
             const std::optional<std::string> first = ParseFunction(fields[1], line_no, first_role);
-            const std::optional<std::string> second = ParseFunction(fields[2], line_no, second_role);
+            const std::optional<std::string> second =
+                ParseFunction(fields[2], line_no, second_role);
             if (first && second) {
                 decl.first_function = *first;
                 decl.second_function = *second;
@@ -321,7 +339,8 @@ private:
             }
             if (fields.size() > 3)
                 Warning(line_no, "ignoring " + std::to_string(fields.size() - 3) +
-                                     " field(s) after the two functions of service \"" + decl.service_name + "\"");
+                                     " field(s) after the two functions of service \"" +
+                                     decl.service_name + "\"");
         }
         if (!ok) return;
         (is_subject ? m_config.subjects : m_config.observers).push_back(std::move(decl));
@@ -329,7 +348,8 @@ private:
 
     void ParseExtra(std::string_view rest, int line_no) {
         const size_t close = rest.find(')');
-        const std::string_view func = close == std::string_view::npos ? rest : Trim(rest.substr(0, close + 1));
+        const std::string_view func =
+            close == std::string_view::npos ? rest : Trim(rest.substr(0, close + 1));
         const std::string_view trailing =
             close == std::string_view::npos ? std::string_view() : Trim(rest.substr(close + 1));
         if (func.empty()) {
@@ -343,8 +363,8 @@ private:
             return;
         }
         if (!trailing.empty())
-            Warning(line_no,
-                    "one function per Extra line; ignoring " + Quote(trailing) + " (give it its own Extra line)");
+            Warning(line_no, "one function per Extra line; ignoring " + Quote(trailing) +
+                                 " (give it its own Extra line)");
         m_config.extras.push_back({*name, line_no});
     }
 
@@ -358,8 +378,9 @@ private:
             if (listed == 0) {
                 Error(1, "missing '" + key_name + " : N'; " + advice);
             } else {
-                Error(decls.empty() ? 1 : decls.front().line,
-                      "missing '" + key_name + " : N' (" + std::to_string(listed) + " " + kind + " service(s) listed)");
+                Error(decls.empty() ? 1 : decls.front().line, "missing '" + key_name + " : N' (" +
+                                                                  std::to_string(listed) + " " +
+                                                                  kind + " service(s) listed)");
             }
             return;
         }
@@ -370,8 +391,9 @@ private:
         }
         if (m_service_kind_unknown) return;  // a malformed Service line makes the tally unreliable
         if (count.value != listed)
-            Error(count.line, key_name + " is " + std::to_string(count.value) + " but " + std::to_string(listed) + " " +
-                                  kind + " service(s) (." + (kind == "subject" ? "S" : "O") + ") are listed");
+            Error(count.line, key_name + " is " + std::to_string(count.value) + " but " +
+                                  std::to_string(listed) + " " + kind + " service(s) (." +
+                                  (kind == "subject" ? "S" : "O") + ") are listed");
     }
 
     // Every extern "C" symbol the stub defines, so an Extra function whose
@@ -380,10 +402,13 @@ private:
     void CheckExtras() {
         std::map<std::string, std::string> symbols;
         for (const char* hook : HOOK_NAMES) symbols["_" + std::string(hook)] = "a hook stub";
-        for (int i = 0; i < NUM_OF_HOOKS; ++i) symbols["_hookstub" + std::to_string(i)] = "a hook entry";
-        const auto add_indexed = [&symbols](long count, std::initializer_list<const char*> prefixes) {
+        for (int i = 0; i < NUM_OF_HOOKS; ++i)
+            symbols["_hookstub" + std::to_string(i)] = "a hook entry";
+        const auto add_indexed = [&symbols](long count,
+                                            std::initializer_list<const char*> prefixes) {
             for (long i = 0; i < count; ++i)
-                for (const char* prefix : prefixes) symbols[std::string(prefix) + std::to_string(i)] = "a service stub";
+                for (const char* prefix : prefixes)
+                    symbols[std::string(prefix) + std::to_string(i)] = "a service stub";
         };
         add_indexed(m_subject_count, {"_Control", "_Ready", "_controlstub", "_readystub"});
         add_indexed(m_observer_count, {"_Connect", "_Notify", "_connectstub", "_notifystub"});
@@ -393,15 +418,16 @@ private:
         for (const ExtraDecl& extra : m_config.extras) {
             const auto [it, inserted] = extra_lines.emplace(extra.function, extra.line);
             if (!inserted) {
-                Error(extra.line, "Extra function " + Quote(extra.function) + " already listed on line " +
-                                      std::to_string(it->second));
+                Error(extra.line, "Extra function " + Quote(extra.function) +
+                                      " already listed on line " + std::to_string(it->second));
                 continue;
             }
-            for (const std::string& symbol : {"_" + extra.function, "_" + extra.function + "stub"}) {
+            for (const std::string& symbol :
+                 {"_" + extra.function, "_" + extra.function + "stub"}) {
                 const auto [sym, fresh] = symbols.emplace(symbol, "Extra " + extra.function + "()");
                 if (!fresh) {
-                    Error(extra.line, "Extra function " + Quote(extra.function) + " would define " + symbol +
-                                          ", which is already " + sym->second);
+                    Error(extra.line, "Extra function " + Quote(extra.function) + " would define " +
+                                          symbol + ", which is already " + sym->second);
                     break;
                 }
             }
@@ -414,19 +440,21 @@ private:
         const std::string obj = have_name ? m_config.object_name : std::string("Obj");
         CheckCount(m_num_subject, "NumOfOSubject", "subject", m_config.subjects, m_subject_count,
                    "\"" + obj + ".DummySubject.DoNotConnect.S\", null, null");
-        CheckCount(m_num_observer, "NumOfOObserver", "observer", m_config.observers, m_observer_count,
-                   "\"" + obj + ".DummyObserver.DoNotConnect.O\", null, null");
+        CheckCount(m_num_observer, "NumOfOObserver", "observer", m_config.observers,
+                   m_observer_count, "\"" + obj + ".DummyObserver.DoNotConnect.O\", null, null");
         CheckExtras();
         if (!have_name) return;
         // Several Sony samples do this (copied objects), so warn once per name, not per line.
         std::set<std::string> warned;
         for (const auto* decls : {&m_config.subjects, &m_config.observers})
             for (const ServiceDecl& decl : *decls)
-                if (decl.object_part != m_config.object_name && warned.insert(decl.object_part).second)
-                    Warning(decl.line,
-                            "service \"" + decl.service_name + "\" names object " + Quote(decl.object_part) +
-                                ", not ObjectName " + Quote(m_config.object_name) +
-                                " (accepted, as by Sony's stubgen2; CONNECT.CFG must use the name as written)");
+                if (decl.object_part != m_config.object_name &&
+                    warned.insert(decl.object_part).second)
+                    Warning(decl.line, "service \"" + decl.service_name + "\" names object " +
+                                           Quote(decl.object_part) + ", not ObjectName " +
+                                           Quote(m_config.object_name) +
+                                           " (accepted, as by Sony's stubgen2; CONNECT.CFG must "
+                                           "use the name as written)");
     }
 
     std::string m_file_name;
@@ -434,7 +462,8 @@ private:
     StubConfig m_config;
     bool m_has_error = false;
     int m_object_name_line = 0;
-    bool m_object_name_key_seen = false;  // even if its value was rejected, which was reported there
+    bool m_object_name_key_seen =
+        false;  // even if its value was rejected, which was reported there
     CountKey m_num_subject;
     CountKey m_num_observer;
     long m_subject_count = 0;
@@ -447,7 +476,8 @@ private:
 // ---- generation ----
 
 std::string Header(const std::string& file_name) {
-    return "// " + file_name + ": generated by stubgen2 (aibo emulator) from stub.cfg. Do not edit.\n";
+    return "// " + file_name +
+           ": generated by stubgen2 (aibo emulator) from stub.cfg. Do not edit.\n";
 }
 
 // "{ 4, 5, 6 }" for count selectors starting at first.
@@ -470,8 +500,10 @@ std::string GenerateDefH(const StubConfig& config) {
     out << "const char* const objectName = \"" << config.object_name << "\";\n\n";
     out << "const int numOfSubject  = " << config.subjects.size() << ";\n";
     out << "const int numOfObserver = " << config.observers.size() << ";\n\n";
-    out << "const char* const subjectService[numOfSubject] = {\n" << StringList(config.subjects) << "};\n";
-    out << "const char* const observerService[numOfObserver] = {\n" << StringList(config.observers) << "};\n\n";
+    out << "const char* const subjectService[numOfSubject] = {\n"
+        << StringList(config.subjects) << "};\n";
+    out << "const char* const observerService[numOfObserver] = {\n"
+        << StringList(config.observers) << "};\n\n";
     out << "// Indices into subject[] and observer[], in stub.cfg order.\n";
     for (size_t i = 0; i < config.subjects.size(); ++i)
         out << "const int sbj" << config.subjects[i].subname << " = " << i << ";\n";
@@ -489,20 +521,23 @@ std::string GenerateEntryH(const StubConfig& config) {
     out << "#include <Types.h>\n#include \"def.h\"\n\n";
     out << "const int numOfHook = " << NUM_OF_HOOKS << ";\n\n";
     out << "// Selectors the kernel calls this object by; hooks are oentryINIT..oentryDESTROY.\n";
-    out << "const Selector Entry_Hook   [numOfHook]     = " << SelectorList(0, NUM_OF_HOOKS) << ";\n";
-    out << "const Selector Entry_Control[numOfSubject]  = " << SelectorList(ControlSelector(config, 0), num_subject)
+    out << "const Selector Entry_Hook   [numOfHook]     = " << SelectorList(0, NUM_OF_HOOKS)
         << ";\n";
-    out << "const Selector Entry_Ready  [numOfSubject]  = " << SelectorList(ReadySelector(config, 0), num_subject)
-        << ";\n";
-    out << "const Selector Entry_Connect[numOfObserver] = " << SelectorList(ConnectSelector(config, 0), num_observer)
-        << ";\n";
-    out << "const Selector Entry_Notify [numOfObserver] = " << SelectorList(NotifySelector(config, 0), num_observer)
-        << ";\n\n";
+    out << "const Selector Entry_Control[numOfSubject]  = "
+        << SelectorList(ControlSelector(config, 0), num_subject) << ";\n";
+    out << "const Selector Entry_Ready  [numOfSubject]  = "
+        << SelectorList(ReadySelector(config, 0), num_subject) << ";\n";
+    out << "const Selector Entry_Connect[numOfObserver] = "
+        << SelectorList(ConnectSelector(config, 0), num_observer) << ";\n";
+    out << "const Selector Entry_Notify [numOfObserver] = "
+        << SelectorList(NotifySelector(config, 0), num_observer) << ";\n\n";
     out << "const longword numOfBasicEntries = " << NumOfBasicEntries(config) << ";\n";
     if (!config.extras.empty()) {
-        out << "\n// Extra entries, indexed by the entry<Func> constants: Extra_Entry[entry<Func>].\n";
+        out << "\n// Extra entries, indexed by the entry<Func> constants: "
+               "Extra_Entry[entry<Func>].\n";
         out << "const Selector Extra_Entry[] = "
-            << SelectorList(ExtraSelector(config, 0), static_cast<int>(config.extras.size())) << ";\n";
+            << SelectorList(ExtraSelector(config, 0), static_cast<int>(config.extras.size()))
+            << ";\n";
         for (size_t i = 0; i < config.extras.size(); ++i)
             out << "const int entry" << config.extras[i].function << " = " << i << ";\n";
     }
@@ -516,30 +551,37 @@ std::string GenerateStubH(const StubConfig& config, const std::string& file_name
     // Guard and OPENR_STUBGEN as Sony's, since SDK headers and user code may test them.
     out << "#ifndef _stub_h_DEFINED\n#define _stub_h_DEFINED\n\n";
     out << "#ifndef OPENR_STUBGEN\n#define OPENR_STUBGEN\n#endif\n\n";
-    out << "#include <OPENR/OPENR.h>\n#include <OPENR/OPENRMessages.h>\n#include <OPENR/ObjcommMessages.h>\n"
+    out << "#include <OPENR/OPENR.h>\n#include <OPENR/OPENRMessages.h>\n#include "
+           "<OPENR/ObjcommMessages.h>\n"
            "#include <OPENR/stub_macro.h>\n#include \"def.h\"\n\n";
     out << "extern \"C\" {\n";
     for (const char* hook : HOOK_NAMES) out << "    StubFuncDeclare_Basic(" << hook << ")\n";
-    for (size_t i = 0; i < config.subjects.size(); ++i) out << "    StubFuncDeclare_Subject(" << i << ")\n";
-    for (size_t i = 0; i < config.observers.size(); ++i) out << "    StubFuncDeclare_Observer(" << i << ")\n";
-    for (const ExtraDecl& extra : config.extras) out << "    void _" << extra.function << "(void*);\n";
+    for (size_t i = 0; i < config.subjects.size(); ++i)
+        out << "    StubFuncDeclare_Subject(" << i << ")\n";
+    for (size_t i = 0; i < config.observers.size(); ++i)
+        out << "    StubFuncDeclare_Observer(" << i << ")\n";
+    for (const ExtraDecl& extra : config.extras)
+        out << "    void _" << extra.function << "(void*);\n";
     out << "}\n\n#endif // _stub_h_DEFINED\n";
     return out.str();
 }
 
-void DefineStub(std::ostringstream& out, const char* macro, size_t index, const std::string& function) {
+void DefineStub(std::ostringstream& out, const char* macro, size_t index,
+                const std::string& function) {
     if (function.empty())
         out << "StubFuncDefine_" << macro << "_nofunc(" << index << ")\n";
     else
         out << "StubFuncDefine_" << macro << "(" << index << ", " << function << ")\n";
 }
 
-std::string GenerateStubCc(const StubConfig& config, const std::string& file_name, const std::string& stub_h_name) {
+std::string GenerateStubCc(const StubConfig& config, const std::string& file_name,
+                           const std::string& stub_h_name) {
     const std::string& obj = config.object_name;
     std::ostringstream out;
     out << Header(file_name);
     out << "#ifndef OPENR_STUBGEN\n#define OPENR_STUBGEN\n#endif\n\n";
-    out << "#include <apsys.h>\n#include <MCOOP.h>\n#include <ObjectEntryTable.h>\n#include <OPENR/stub_macro.h>\n"
+    out << "#include <apsys.h>\n#include <MCOOP.h>\n#include <ObjectEntryTable.h>\n#include "
+           "<OPENR/stub_macro.h>\n"
            "#include \"def.h\"\n#include \"entry.h\"\n#include \""
         << stub_h_name << "\"\n\n";
     out << "// The object itself: the stubs below call its members through Self.\n";
@@ -556,11 +598,12 @@ std::string GenerateStubCc(const StubConfig& config, const std::string& file_nam
     }
     if (!config.extras.empty()) out << "\n";
     for (const ExtraDecl& extra : config.extras)
-        out << "extern \"C\" void _" << extra.function << "(void* msg) {\n    Self." << extra.function
-            << "(msg);\n    Return();\n}\n";
+        out << "extern \"C\" void _" << extra.function << "(void* msg) {\n    Self."
+            << extra.function << "(msg);\n    Return();\n}\n";
 
     out << "\n// Entry points the kernel jumps to, one per selector.\n";
-    for (int i = 0; i < NUM_OF_HOOKS; ++i) out << "GEN_ENTRY(_hookstub" << i << ", _" << HOOK_NAMES[i] << ");\n";
+    for (int i = 0; i < NUM_OF_HOOKS; ++i)
+        out << "GEN_ENTRY(_hookstub" << i << ", _" << HOOK_NAMES[i] << ");\n";
     for (size_t i = 0; i < config.subjects.size(); ++i)
         out << "GEN_ENTRY(_controlstub" << i << ", _Control" << i << ");\n"
             << "GEN_ENTRY(_readystub" << i << ", _Ready" << i << ");\n";
@@ -572,7 +615,8 @@ std::string GenerateStubCc(const StubConfig& config, const std::string& file_nam
     out << "GEN_ENTRY(PrologueEntry, Prologue);\n\n";
 
     out << "ObjectEntry ObjectEntryTable[] = {\n";
-    for (int i = 0; i < NUM_OF_HOOKS; ++i) out << "    {Entry_Hook[" << i << "], (Entry)_hookstub" << i << "},\n";
+    for (int i = 0; i < NUM_OF_HOOKS; ++i)
+        out << "    {Entry_Hook[" << i << "], (Entry)_hookstub" << i << "},\n";
     for (size_t i = 0; i < config.subjects.size(); ++i)
         out << "    {Entry_Control[" << i << "], (Entry)_controlstub" << i << "},\n"
             << "    {Entry_Ready[" << i << "], (Entry)_readystub" << i << "},\n";
@@ -595,9 +639,13 @@ std::string FormatDiagnostic(const Diagnostic& diagnostic) {
            (diagnostic.severity == Severity::ERROR ? "error: " : "warning: ") + diagnostic.message;
 }
 
-ParseResult Parse(std::string_view text, const std::string& file_name) { return Parser(file_name).Run(text); }
+ParseResult Parse(std::string_view text, const std::string& file_name) {
+    return Parser(file_name).Run(text);
+}
 
-int ControlSelector(const StubConfig& config, int subject_index) { return NUM_OF_HOOKS + subject_index; }
+int ControlSelector(const StubConfig& config, int subject_index) {
+    return NUM_OF_HOOKS + subject_index;
+}
 int ReadySelector(const StubConfig& config, int subject_index) {
     return NUM_OF_HOOKS + NumSubjects(config) + subject_index;
 }
@@ -610,7 +658,9 @@ int NotifySelector(const StubConfig& config, int observer_index) {
 int NumOfBasicEntries(const StubConfig& config) {
     return NUM_OF_HOOKS + 2 * (NumSubjects(config) + NumObservers(config));
 }
-int ExtraSelector(const StubConfig& config, int extra_index) { return NumOfBasicEntries(config) + extra_index; }
+int ExtraSelector(const StubConfig& config, int extra_index) {
+    return NumOfBasicEntries(config) + extra_index;
+}
 
 GeneratedFiles Generate(const StubConfig& config) {
     GeneratedFiles files;
@@ -624,7 +674,9 @@ GeneratedFiles Generate(const StubConfig& config) {
 }
 
 std::string Summary(const StubConfig& config) {
-    const auto function_or_null = [](const std::string& f) { return f.empty() ? std::string("null") : f; };
+    const auto function_or_null = [](const std::string& f) {
+        return f.empty() ? std::string("null") : f;
+    };
     std::ostringstream out;
     out << "Object = " << config.object_name << "\n";
     out << "numOfSubject  = " << config.subjects.size() << "\n";

@@ -78,7 +78,9 @@ struct GeneratedFiles {
     GeneratedFile stub_h;
     GeneratedFile stub_cc;
 
-    std::array<const GeneratedFile*, 4> All() const { return {&def_h, &entry_h, &stub_h, &stub_cc}; }
+    std::array<const GeneratedFile*, 4> All() const {
+        return {&def_h, &entry_h, &stub_h, &stub_cc};
+    }
 };
 
 // Expects a config that Parse accepted.

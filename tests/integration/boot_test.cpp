@@ -34,7 +34,8 @@ TEST_F(BootTest, HelloGreetsAtStartAndLogsAtStop) {
     std::vector<std::string> lines = Lines(r.out);
     ASSERT_EQ(lines.size(), 2u) << r.out;
     EXPECT_EQ(lines[0], "Hello from an emulated ERS-210!");
-    EXPECT_TRUE(std::regex_match(lines[1], std::regex(R"(\[oid:80000040,prio:3\] Goodbye after 1\.0000\d\d s)")))
+    EXPECT_TRUE(std::regex_match(
+        lines[1], std::regex(R"(\[oid:80000040,prio:3\] Goodbye after 1\.0000\d\d s)")))
         << lines[1];
 }
 
@@ -55,7 +56,8 @@ TEST_F(BootTest, PingPongRunsTheHandshakeThroughRealObjects) {
                           "Pinger: round 5 in region 0"}));
     ASSERT_EQ(checks.size(), 5u) << r.out;
     EXPECT_EQ(checks[0], "Checker: first round 1");
-    for (size_t i = 1; i < checks.size(); ++i) EXPECT_NE(checks[i].find("in order"), std::string::npos);
+    for (size_t i = 1; i < checks.size(); ++i)
+        EXPECT_NE(checks[i].find("in order"), std::string::npos);
     ASSERT_EQ(counts.size(), 5u);
     // The first ping was sent in DoStart, before any observer asserted; it
     // arrived when they did.
@@ -102,8 +104,8 @@ TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {
 
 TEST_F(BootTest, TraceFileListsEveryDispatch) {
     auto trace = scratch / "trace.txt";
-    RunResult r = RunRobot(BuiltTree("Ticker"), "--duration 1 --trace '" + trace.string() + "'",
-                           scratch);
+    RunResult r =
+        RunRobot(BuiltTree("Ticker"), "--duration 1 --trace '" + trace.string() + "'", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::string text = Slurp(trace);
     EXPECT_NE(text.find("0.000000 ticker Init"), std::string::npos) << text;
@@ -113,7 +115,8 @@ TEST_F(BootTest, TraceFileListsEveryDispatch) {
 TEST_F(BootTest, SigintEndsTheRunCleanly) {
     auto out = scratch / "out.txt";
     std::string cmd = std::string(AIBO_BIN_DIR) + "/aibo-robot '" + BuiltTree("Hello").string() +
-                      "' --realtime >'" + out.string() + "' 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid";
+                      "' --realtime >'" + out.string() +
+                      "' 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid";
     int status = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0);
@@ -125,8 +128,8 @@ TEST_F(BootTest, SigintEndsTheRunCleanly) {
 TEST_F(BootTest, UncompressedObjectsBootToo) {
     auto ms = CopyTree(BuiltTree("Hello"), scratch);
     auto bin = ms / "OPEN-R/MW/OBJS/HELLO.BIN";
-    RunResult g = RunCommand("gzip -dc '" + bin.string() + "' > '" + bin.string() + ".raw' && mv '" +
-                                 bin.string() + ".raw' '" + bin.string() + "'",
+    RunResult g = RunCommand("gzip -dc '" + bin.string() + "' > '" + bin.string() +
+                                 ".raw' && mv '" + bin.string() + ".raw' '" + bin.string() + "'",
                              scratch);
     ASSERT_EQ(g.exit_code, 0) << g.err;
     RunResult r = RunRobot(ms, "--duration 0.1", scratch);

@@ -37,15 +37,17 @@ TEST_F(FaultsTest, MissingObjectFile) {
     Conf("OBJECT.CFG", "/MS/OPEN-R/MW/OBJS/PINGER.BIN\n/MS/OPEN-R/MW/OBJS/NOSUCH.BIN\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("OBJECT.CFG:2: error: object file /MS/OPEN-R/MW/OBJS/NOSUCH.BIN not found"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("OBJECT.CFG:2: error: object file /MS/OPEN-R/MW/OBJS/NOSUCH.BIN not found"),
+        std::string::npos)
         << r.err;
     EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST_F(FaultsTest, DuplicateObject) {
     Conf("OBJECT.CFG",
-         "/MS/OPEN-R/MW/OBJS/PINGER.BIN\n/MS/OPEN-R/MW/OBJS/COUNTER.BIN\n/ms/open-r/mw/objs/pinger.bin\n");
+         "/MS/OPEN-R/MW/OBJS/PINGER.BIN\n/MS/OPEN-R/MW/OBJS/COUNTER.BIN\n/ms/open-r/mw/objs/"
+         "pinger.bin\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
     EXPECT_NE(r.err.find("OBJECT.CFG:3: error:"), std::string::npos) << r.err;
@@ -63,7 +65,8 @@ TEST_F(FaultsTest, CorruptObjectFile) {
     WriteFile(ms / "OPEN-R/MW/OBJS/COUNTER.BIN", std::string("\x1f\x8b\x08\x00garbage", 11));
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("OBJECT.CFG:2: error: /MS/OPEN-R/MW/OBJS/COUNTER.BIN: corrupt or truncated gzip"),
+    EXPECT_NE(r.err.find(
+                  "OBJECT.CFG:2: error: /MS/OPEN-R/MW/OBJS/COUNTER.BIN: corrupt or truncated gzip"),
               std::string::npos)
         << r.err;
 }
@@ -74,9 +77,10 @@ TEST_F(FaultsTest, MistypedServiceGetsASuggestion) {
          "Pinger.Ball.PingData.S Chekcer.Ball.PingData.O\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("CONNECT.CFG:2: error: no object registers service Chekcer.Ball.PingData.O "
-                         "(did you mean Checker.Ball.PingData.O?)"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("CONNECT.CFG:2: error: no object registers service Chekcer.Ball.PingData.O "
+                   "(did you mean Checker.Ball.PingData.O?)"),
+        std::string::npos)
         << r.err;
     ExpectNothingStarted(r);
 }
@@ -85,8 +89,9 @@ TEST_F(FaultsTest, UnknownService) {
     Conf("CONNECT.CFG", "Pinger.Ball.PingData.S Nobody.Listens.PingData.O\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("CONNECT.CFG:1: error: no object registers service Nobody.Listens.PingData.O"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("CONNECT.CFG:1: error: no object registers service Nobody.Listens.PingData.O"),
+        std::string::npos)
         << r.err;
     ExpectNothingStarted(r);
 }
@@ -121,28 +126,32 @@ protected:
 };
 
 TEST_P(CrashTest, TheRunnerNamesTheObjectAndTheEntry) {
-    auto ms = CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS", scratch);
+    auto ms =
+        CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS", scratch);
     WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", GetParam().first + "\n");
     RunResult r = RunRobot(ms, "--duration 1", scratch);
     EXPECT_EQ(r.exit_code, EXIT_OBJECT_CRASHED) << r.out << r.err;
     EXPECT_NE(r.out.find("Crasher: will " + GetParam().first), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("object crasher (/MS/OPEN-R/MW/OBJS/CRASHER.BIN, oid 80000040) crashed in "
-                         "entry Boom: " + GetParam().second),
+                         "entry Boom: " +
+                         GetParam().second),
               std::string::npos)
         << r.err;
     size_t backtrace = r.err.find("backtrace:");
     ASSERT_NE(backtrace, std::string::npos) << r.err;
     // The object's own entry is in the backtrace, named by its file on the stick.
     EXPECT_NE(r.err.find("Boom", backtrace), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("(/MS/OPEN-R/MW/OBJS/CRASHER.BIN)", backtrace), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("(/MS/OPEN-R/MW/OBJS/CRASHER.BIN)", backtrace), std::string::npos)
+        << r.err;
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Modes, CrashTest,
-    ::testing::Values(std::make_pair(std::string("segv"), std::string("Segmentation fault at address")),
-                      std::make_pair(std::string("abort"), std::string("Aborted")),
-                      std::make_pair(std::string("throw"),
-                                     std::string("uncaught exception std::runtime_error: thrown on purpose"))));
+    ::testing::Values(
+        std::make_pair(std::string("segv"), std::string("Segmentation fault at address")),
+        std::make_pair(std::string("abort"), std::string("Aborted")),
+        std::make_pair(std::string("throw"),
+                       std::string("uncaught exception std::runtime_error: thrown on purpose"))));
 
 TEST(HandWrittenStub, BootsThroughItsOwnEntryTable) {
     auto scratch = ScratchDir("handstub");

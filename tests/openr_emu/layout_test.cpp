@@ -506,7 +506,7 @@ TEST(FbkImageTest, InvalidInputsGiveAnInvalidImage) {
     EXPECT_FALSE(OFbkImage(NULL, data.data(), ofbkimageBAND_Y).IsValid());
     EXPECT_FALSE(OFbkImage(&info, NULL, ofbkimageBAND_Y).IsValid());
     EXPECT_FALSE(OFbkImage(&info, data.data(), 99).IsValid());
-    info.dataSize = 44 * 36 * 3; // too small for six bands
+    info.dataSize = 44 * 36 * 3;  // too small for six bands
     EXPECT_FALSE(OFbkImage(&info, data.data(), ofbkimageBAND_Y).IsValid());
     OFbkImage invalid(NULL, NULL, ofbkimageBAND_Y);
     EXPECT_EQ(invalid.Pointer(), static_cast<byte*>(NULL));
@@ -528,10 +528,10 @@ TEST(FbkImageTest, AssignmentCopiesTheView) {
 void WriteTag(std::vector<byte>& data, int width, int height, int bands) {
     byte* tag = data.data() + (size_t)(height - 1) * width * bands;
     for (int n = 0; n < 16; ++n) tag[n] = 0;
-    tag[0] = 0x34; // field counter 0x1234, little-endian
+    tag[0] = 0x34;  // field counter 0x1234, little-endian
     tag[1] = 0x12;
-    for (int k = 0; k < 4; ++k) tag[8 + k] = (byte)(10 + k); // channels 0..3
-    for (int k = 0; k < 4; ++k) tag[4 + k] = (byte)(20 + k); // channels 4..7
+    for (int k = 0; k < 4; ++k) tag[8 + k] = (byte)(10 + k);  // channels 0..3
+    for (int k = 0; k < 4; ++k) tag[4 + k] = (byte)(20 + k);  // channels 4..7
     tag[2] = 0x56;
     tag[3] = 0x78;
 }
@@ -564,7 +564,7 @@ TEST(FbkImageTest, TagOfLayerCIsInItsLastRow) {
     OFbkImageInfo info = MakeInfo(odataFBK_CDT, 88, 72, 1);
     OFbkImage cdt(&info, data.data(), ofbkimageBAND_CDT);
     ExpectTag(cdt);
-    EXPECT_EQ(cdt.Pixel(16, 71), Value(0, 16, 71)); // the tag is 16 bytes
+    EXPECT_EQ(cdt.Pixel(16, 71), Value(0, 16, 71));  // the tag is 16 bytes
 }
 
 // ---------------------------------------------------------------------------
@@ -584,7 +584,7 @@ TEST(PowerTest, StatusAndBootCondition) {
     EXPECT_EQ(watch.robotStatus, orsbALL);
     EXPECT_EQ(watch.remainingCapacity, opsoREMAINING_CAPACITY_NOT_NOTIFY);
     EXPECT_EQ(watch.volume, opsoVOLUME_NOT_NOTIFY);
-    EXPECT_EQ(watch.voltage, 8000); // Set leaves it alone
+    EXPECT_EQ(watch.voltage, 8000);  // Set leaves it alone
     zero = watch;
     EXPECT_EQ(zero.batteryStatus, obsbALL);
 
@@ -668,13 +668,13 @@ TEST(TimeTest, CalendarTimeChecksItsFields) {
     EXPECT_TRUE(t.ProperDate());
     t.month_ = 2;
     t.day_ = 29;
-    t.year_ = 1; // 2001
+    t.year_ = 1;  // 2001
     EXPECT_FALSE(t.ProperDate());
     EXPECT_EQ(t.CorrectDayOfTheWeek(), oFAIL);
     time_t clock = 0;
     sbyte dif = 0;
     EXPECT_EQ(t.GetTime(&clock, &dif), oFAIL);
-    t.year_ = 4; // 2004-02-29 was a Sunday
+    t.year_ = 4;  // 2004-02-29 was a Sunday
     EXPECT_TRUE(t.ProperDate());
     EXPECT_EQ(t.CorrectDayOfTheWeek(), oSUCCESS);
     EXPECT_EQ(t.dow_, ocldtdowSUNDAY);
@@ -702,7 +702,7 @@ TEST(OListTest, FixedCapacityDoublyLinkedList) {
     OList<int, 3>::Iterator it = list.Begin();
     ++it;
     ++it;
-    EXPECT_EQ(list.Erase(list.Begin()), otlSUCCESS); // 2 4
+    EXPECT_EQ(list.Erase(list.Begin()), otlSUCCESS);  // 2 4
     EXPECT_EQ(list.Insert(it, 3), otlSUCCESS);        // 2 3 4
     std::vector<int> seen;
     OList<int, 3>::Iterator last = list.End();
@@ -718,7 +718,7 @@ TEST(OListTest, FixedCapacityDoublyLinkedList) {
     EXPECT_EQ(*back, 4);
     list.Clear();
     EXPECT_EQ(list.GetSize(), 0);
-    EXPECT_EQ(list.Front(), 0); // a default T when empty
+    EXPECT_EQ(list.Front(), 0);  // a default T when empty
     EXPECT_TRUE(list.Begin() == list.End());
 }
 
@@ -868,4 +868,4 @@ TEST(OpenrApiTest, OtherCallsAreNotEmulatedYet) {
     EXPECT_EQ(ODataArchive::GetData(oda, 0), static_cast<byte*>(NULL));
 }
 
-} // namespace
+}  // namespace

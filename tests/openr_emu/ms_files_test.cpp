@@ -1,6 +1,6 @@
 // Tests the file-call wrappers of libOPENR (openr_emu/src/openr/ms_files.cpp).
 // This binary is linked like a robot object, with --wrap for every call in
-// aperios::WRAPPED_FILE_CALLS (see ms_files.cmake), so the plain fopen(),
+// OPENR_LINK_FLAGS (see ms_files.cmake), so the plain fopen(),
 // open(), stat() ... below go through the wrappers: /MS paths reach the stick
 // folder set with SetProcessMsRoot, matched ignoring case; other paths pass
 // through; an unresolved /MS path fails with ENOENT.
@@ -29,251 +29,242 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string ReadAll(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
 }
 
 // A stick tree MS/ with mixed-case names in a scratch folder, set as the
 // process's stick for each test.
 class MsFilesTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::path(::testing::TempDir()) / "ms_files_test.XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    m_scratch = pattern;
-    m_root = m_scratch / "MS";
-    m_data = m_root / "OPEN-R/MW/DATA/P";
-    fs::create_directories(m_data);
-    fs::create_directories(m_root / "OPEN-R/MW/DATA/E");
-    std::ofstream(m_data / "HELLO.TXT") << "hello";
-    std::ofstream(m_scratch / "outside.txt") << "outside";
-    aperios::SetProcessMsRoot(m_root);
-  }
+protected:
+    void SetUp() override {
+        std::string pattern = (fs::path(::testing::TempDir()) / "ms_files_test.XXXXXX").string();
+        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+        m_scratch = pattern;
+        m_root = m_scratch / "MS";
+        m_data = m_root / "OPEN-R/MW/DATA/P";
+        fs::create_directories(m_data);
+        fs::create_directories(m_root / "OPEN-R/MW/DATA/E");
+        std::ofstream(m_data / "HELLO.TXT") << "hello";
+        std::ofstream(m_scratch / "outside.txt") << "outside";
+        aperios::SetProcessMsRoot(m_root);
+    }
 
-  void TearDown() override {
-    aperios::SetProcessMsRoot(std::nullopt);
-    std::error_code ec;
-    fs::remove_all(m_scratch, ec);
-  }
+    void TearDown() override {
+        aperios::SetProcessMsRoot(std::nullopt);
+        std::error_code ec;
+        fs::remove_all(m_scratch, ec);
+    }
 
-  fs::path m_scratch;
-  fs::path m_root;
-  fs::path m_data;
+    fs::path m_scratch;
+    fs::path m_root;
+    fs::path m_data;
 };
 
-TEST(WrappedFileCallsTest, ListsExactlyTheWrappedCalls) {
-  std::vector<std::string> names;
-  std::stringstream list(aperios::WRAPPED_FILE_CALLS);
-  for (std::string name; std::getline(list, name, ',');) names.push_back(name);
-  EXPECT_EQ(names, (std::vector<std::string>{"open", "open64", "fopen", "fopen64", "opendir",
-                                             "stat", "lstat", "access", "unlink", "remove",
-                                             "rename", "mkdir", "rmdir"}));
-}
-
 TEST_F(MsFilesTest, FopenReadsARobotPathIgnoringCase) {
-  for (const char* path : {"/MS/OPEN-R/MW/DATA/P/HELLO.TXT", "/ms/open-r/mw/data/p/hello.txt"}) {
-    SCOPED_TRACE(path);
-    FILE* f = fopen(path, "r");
+    for (const char* path : {"/MS/OPEN-R/MW/DATA/P/HELLO.TXT", "/ms/open-r/mw/data/p/hello.txt"}) {
+        SCOPED_TRACE(path);
+        FILE* f = fopen(path, "r");
+        ASSERT_NE(f, nullptr) << strerror(errno);
+        char buf[16] = {};
+        EXPECT_EQ(fread(buf, 1, sizeof buf - 1, f), 5u);
+        EXPECT_STREQ(buf, "hello");
+        fclose(f);
+    }
+    FILE* f = fopen64("/MS/OPEN-R/MW/DATA/P/Hello.Txt", "rb");
     ASSERT_NE(f, nullptr) << strerror(errno);
-    char buf[16] = {};
-    EXPECT_EQ(fread(buf, 1, sizeof buf - 1, f), 5u);
-    EXPECT_STREQ(buf, "hello");
     fclose(f);
-  }
-  FILE* f = fopen64("/MS/OPEN-R/MW/DATA/P/Hello.Txt", "rb");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fclose(f);
 }
 
 TEST_F(MsFilesTest, FopenForWritingCreatesWithTheGivenName) {
-  FILE* f = fopen("/MS/OPEN-R/MW/DATA/P/New.Txt", "w");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fputs("new", f);
-  fclose(f);
-  EXPECT_EQ(ReadAll(m_data / "New.Txt"), "new");
+    FILE* f = fopen("/MS/OPEN-R/MW/DATA/P/New.Txt", "w");
+    ASSERT_NE(f, nullptr) << strerror(errno);
+    fputs("new", f);
+    fclose(f);
+    EXPECT_EQ(ReadAll(m_data / "New.Txt"), "new");
 
-  f = fopen64("/MS/OPEN-R/MW/DATA/E/LOG64.TXT", "a");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fclose(f);
-  EXPECT_TRUE(fs::exists(m_root / "OPEN-R/MW/DATA/E/LOG64.TXT"));
+    f = fopen64("/MS/OPEN-R/MW/DATA/E/LOG64.TXT", "a");
+    ASSERT_NE(f, nullptr) << strerror(errno);
+    fclose(f);
+    EXPECT_TRUE(fs::exists(m_root / "OPEN-R/MW/DATA/E/LOG64.TXT"));
 }
 
 TEST_F(MsFilesTest, FopenForAppendingReusesTheExistingFile) {
-  // On FAT, hello.txt and HELLO.TXT are one file.
-  FILE* f = fopen("/MS/open-r/mw/data/p/hello.txt", "a");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fputs(" again", f);
-  fclose(f);
-  EXPECT_EQ(ReadAll(m_data / "HELLO.TXT"), "hello again");
-  EXPECT_FALSE(fs::exists(m_data / "hello.txt"));
+    // On FAT, hello.txt and HELLO.TXT are one file.
+    FILE* f = fopen("/MS/open-r/mw/data/p/hello.txt", "a");
+    ASSERT_NE(f, nullptr) << strerror(errno);
+    fputs(" again", f);
+    fclose(f);
+    EXPECT_EQ(ReadAll(m_data / "HELLO.TXT"), "hello again");
+    EXPECT_FALSE(fs::exists(m_data / "hello.txt"));
 }
 
 TEST_F(MsFilesTest, MissingRobotPathsFailWithEnoent) {
-  errno = 0;
-  EXPECT_EQ(fopen("/MS/OPEN-R/MW/DATA/P/LOST.WAV", "r"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(fopen("/MS/OPEN-R/MW/NODIR/NEW.TXT", "w"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(open("/MS/OPEN-R/MW/DATA/P/LOST.WAV", O_RDONLY), -1);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(opendir("/MS/OPEN-R/NOPE"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  struct stat st;
-  errno = 0;
-  EXPECT_EQ(stat("/MS/OPEN-R/MW/DATA/P/LOST.WAV", &st), -1);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(access("/MS/OPEN-R/MW/DATA/P/LOST.WAV", F_OK), -1);
-  EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(fopen("/MS/OPEN-R/MW/DATA/P/LOST.WAV", "r"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(fopen("/MS/OPEN-R/MW/NODIR/NEW.TXT", "w"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(open("/MS/OPEN-R/MW/DATA/P/LOST.WAV", O_RDONLY), -1);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(opendir("/MS/OPEN-R/NOPE"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    struct stat st;
+    errno = 0;
+    EXPECT_EQ(stat("/MS/OPEN-R/MW/DATA/P/LOST.WAV", &st), -1);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(access("/MS/OPEN-R/MW/DATA/P/LOST.WAV", F_OK), -1);
+    EXPECT_EQ(errno, ENOENT);
 }
 
 TEST_F(MsFilesTest, EscapingTheStickFailsWithEnoent) {
-  errno = 0;
-  EXPECT_EQ(fopen("/MS/../outside.txt", "r"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(fopen("/MS/OPEN-R/../../outside.txt", "w"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  EXPECT_EQ(ReadAll(m_scratch / "outside.txt"), "outside");
+    errno = 0;
+    EXPECT_EQ(fopen("/MS/../outside.txt", "r"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(fopen("/MS/OPEN-R/../../outside.txt", "w"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    EXPECT_EQ(ReadAll(m_scratch / "outside.txt"), "outside");
 }
 
 TEST_F(MsFilesTest, OpenReadsAndCreatesWithTheMode) {
-  int fd = open("/ms/open-r/mw/data/p/hello.txt", O_RDONLY);
-  ASSERT_GE(fd, 0) << strerror(errno);
-  char buf[8] = {};
-  EXPECT_EQ(read(fd, buf, 5), 5);
-  EXPECT_STREQ(buf, "hello");
-  close(fd);
+    int fd = open("/ms/open-r/mw/data/p/hello.txt", O_RDONLY);
+    ASSERT_GE(fd, 0) << strerror(errno);
+    char buf[8] = {};
+    EXPECT_EQ(read(fd, buf, 5), 5);
+    EXPECT_STREQ(buf, "hello");
+    close(fd);
 
-  mode_t old_mask = umask(022);
-  fd = open("/MS/OPEN-R/MW/DATA/E/CREATED.BIN", O_WRONLY | O_CREAT | O_TRUNC, 0640);
-  int fd64 = open64("/MS/OPEN-R/MW/DATA/E/CREAT64.BIN", O_WRONLY | O_CREAT, 0600);
-  umask(old_mask);
-  ASSERT_GE(fd, 0) << strerror(errno);
-  ASSERT_GE(fd64, 0) << strerror(errno);
-  close(fd);
-  close(fd64);
-  struct stat st;
-  ASSERT_EQ(::stat((m_root / "OPEN-R/MW/DATA/E/CREATED.BIN").c_str(), &st), 0);
-  EXPECT_EQ(st.st_mode & 0777, 0640u);
-  ASSERT_EQ(::stat((m_root / "OPEN-R/MW/DATA/E/CREAT64.BIN").c_str(), &st), 0);
-  EXPECT_EQ(st.st_mode & 0777, 0600u);
+    mode_t old_mask = umask(022);
+    fd = open("/MS/OPEN-R/MW/DATA/E/CREATED.BIN", O_WRONLY | O_CREAT | O_TRUNC, 0640);
+    int fd64 = open64("/MS/OPEN-R/MW/DATA/E/CREAT64.BIN", O_WRONLY | O_CREAT, 0600);
+    umask(old_mask);
+    ASSERT_GE(fd, 0) << strerror(errno);
+    ASSERT_GE(fd64, 0) << strerror(errno);
+    close(fd);
+    close(fd64);
+    struct stat st;
+    ASSERT_EQ(::stat((m_root / "OPEN-R/MW/DATA/E/CREATED.BIN").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0640u);
+    ASSERT_EQ(::stat((m_root / "OPEN-R/MW/DATA/E/CREAT64.BIN").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0600u);
 
-  fd = open64("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", O_RDONLY);
-  ASSERT_GE(fd, 0) << strerror(errno);
-  close(fd);
+    fd = open64("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", O_RDONLY);
+    ASSERT_GE(fd, 0) << strerror(errno);
+    close(fd);
 }
 
 TEST_F(MsFilesTest, OpendirListsAStickFolder) {
-  DIR* dir = opendir("/MS/open-r/mw/data/p");
-  ASSERT_NE(dir, nullptr) << strerror(errno);
-  std::set<std::string> names;
-  while (dirent* entry = readdir(dir)) names.insert(entry->d_name);
-  closedir(dir);
-  EXPECT_EQ(names.count("HELLO.TXT"), 1u);
+    DIR* dir = opendir("/MS/open-r/mw/data/p");
+    ASSERT_NE(dir, nullptr) << strerror(errno);
+    std::set<std::string> names;
+    while (dirent* entry = readdir(dir)) names.insert(entry->d_name);
+    closedir(dir);
+    EXPECT_EQ(names.count("HELLO.TXT"), 1u);
 }
 
 TEST_F(MsFilesTest, StatLstatAndAccessSeeStickFiles) {
-  struct stat st;
-  ASSERT_EQ(stat("/MS/OPEN-R/MW/DATA/P/hello.TXT", &st), 0) << strerror(errno);
-  EXPECT_TRUE(S_ISREG(st.st_mode));
-  EXPECT_EQ(st.st_size, 5);
-  ASSERT_EQ(stat("/MS", &st), 0) << strerror(errno);
-  EXPECT_TRUE(S_ISDIR(st.st_mode));
+    struct stat st;
+    ASSERT_EQ(stat("/MS/OPEN-R/MW/DATA/P/hello.TXT", &st), 0) << strerror(errno);
+    EXPECT_TRUE(S_ISREG(st.st_mode));
+    EXPECT_EQ(st.st_size, 5);
+    ASSERT_EQ(stat("/MS", &st), 0) << strerror(errno);
+    EXPECT_TRUE(S_ISDIR(st.st_mode));
 
-  fs::create_symlink(m_data / "HELLO.TXT", m_data / "LINK.TXT");
-  ASSERT_EQ(lstat("/MS/OPEN-R/MW/DATA/P/link.txt", &st), 0) << strerror(errno);
-  EXPECT_TRUE(S_ISLNK(st.st_mode));
+    fs::create_symlink(m_data / "HELLO.TXT", m_data / "LINK.TXT");
+    ASSERT_EQ(lstat("/MS/OPEN-R/MW/DATA/P/link.txt", &st), 0) << strerror(errno);
+    EXPECT_TRUE(S_ISLNK(st.st_mode));
 
-  EXPECT_EQ(access("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", R_OK), 0) << strerror(errno);
+    EXPECT_EQ(access("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", R_OK), 0) << strerror(errno);
 }
 
 TEST_F(MsFilesTest, MkdirAndRmdir) {
-  ASSERT_EQ(mkdir("/MS/OPEN-R/MW/DATA/E/NewDir", 0755), 0) << strerror(errno);
-  EXPECT_TRUE(fs::is_directory(m_root / "OPEN-R/MW/DATA/E/NewDir"));
-  // The same name in another case is the same directory.
-  errno = 0;
-  EXPECT_EQ(mkdir("/MS/OPEN-R/MW/DATA/E/NEWDIR", 0755), -1);
-  EXPECT_EQ(errno, EEXIST);
-  ASSERT_EQ(rmdir("/ms/open-r/mw/data/e/newdir"), 0) << strerror(errno);
-  EXPECT_FALSE(fs::exists(m_root / "OPEN-R/MW/DATA/E/NewDir"));
+    ASSERT_EQ(mkdir("/MS/OPEN-R/MW/DATA/E/NewDir", 0755), 0) << strerror(errno);
+    EXPECT_TRUE(fs::is_directory(m_root / "OPEN-R/MW/DATA/E/NewDir"));
+    // The same name in another case is the same directory.
+    errno = 0;
+    EXPECT_EQ(mkdir("/MS/OPEN-R/MW/DATA/E/NEWDIR", 0755), -1);
+    EXPECT_EQ(errno, EEXIST);
+    ASSERT_EQ(rmdir("/ms/open-r/mw/data/e/newdir"), 0) << strerror(errno);
+    EXPECT_FALSE(fs::exists(m_root / "OPEN-R/MW/DATA/E/NewDir"));
 }
 
 TEST_F(MsFilesTest, UnlinkAndRemove) {
-  std::ofstream(m_data / "A.TXT") << "a";
-  std::ofstream(m_data / "B.TXT") << "b";
-  fs::create_directory(m_data / "EMPTY");
-  ASSERT_EQ(unlink("/MS/OPEN-R/MW/DATA/P/a.txt"), 0) << strerror(errno);
-  ASSERT_EQ(remove("/MS/OPEN-R/MW/DATA/P/b.txt"), 0) << strerror(errno);
-  ASSERT_EQ(remove("/MS/OPEN-R/MW/DATA/P/empty"), 0) << strerror(errno);
-  EXPECT_FALSE(fs::exists(m_data / "A.TXT"));
-  EXPECT_FALSE(fs::exists(m_data / "B.TXT"));
-  EXPECT_FALSE(fs::exists(m_data / "EMPTY"));
-  errno = 0;
-  EXPECT_EQ(unlink("/MS/OPEN-R/MW/DATA/P/A.TXT"), -1);
-  EXPECT_EQ(errno, ENOENT);
+    std::ofstream(m_data / "A.TXT") << "a";
+    std::ofstream(m_data / "B.TXT") << "b";
+    fs::create_directory(m_data / "EMPTY");
+    ASSERT_EQ(unlink("/MS/OPEN-R/MW/DATA/P/a.txt"), 0) << strerror(errno);
+    ASSERT_EQ(remove("/MS/OPEN-R/MW/DATA/P/b.txt"), 0) << strerror(errno);
+    ASSERT_EQ(remove("/MS/OPEN-R/MW/DATA/P/empty"), 0) << strerror(errno);
+    EXPECT_FALSE(fs::exists(m_data / "A.TXT"));
+    EXPECT_FALSE(fs::exists(m_data / "B.TXT"));
+    EXPECT_FALSE(fs::exists(m_data / "EMPTY"));
+    errno = 0;
+    EXPECT_EQ(unlink("/MS/OPEN-R/MW/DATA/P/A.TXT"), -1);
+    EXPECT_EQ(errno, ENOENT);
 }
 
 TEST_F(MsFilesTest, RenameMapsBothPaths) {
-  ASSERT_EQ(rename("/ms/open-r/mw/data/p/hello.txt", "/MS/OPEN-R/MW/DATA/E/Moved.txt"), 0)
-      << strerror(errno);
-  EXPECT_EQ(ReadAll(m_root / "OPEN-R/MW/DATA/E/Moved.txt"), "hello");
-  EXPECT_FALSE(fs::exists(m_data / "HELLO.TXT"));
+    ASSERT_EQ(rename("/ms/open-r/mw/data/p/hello.txt", "/MS/OPEN-R/MW/DATA/E/Moved.txt"), 0)
+        << strerror(errno);
+    EXPECT_EQ(ReadAll(m_root / "OPEN-R/MW/DATA/E/Moved.txt"), "hello");
+    EXPECT_FALSE(fs::exists(m_data / "HELLO.TXT"));
 
-  // Out of the stick to a host path, and back in.
-  fs::path host = m_scratch / "host.txt";
-  ASSERT_EQ(rename("/MS/OPEN-R/MW/DATA/E/MOVED.TXT", host.c_str()), 0) << strerror(errno);
-  EXPECT_TRUE(fs::exists(host));
-  ASSERT_EQ(rename(host.c_str(), "/MS/OPEN-R/MW/DATA/P/BACK.TXT"), 0) << strerror(errno);
-  EXPECT_EQ(ReadAll(m_data / "BACK.TXT"), "hello");
+    // Out of the stick to a host path, and back in.
+    fs::path host = m_scratch / "host.txt";
+    ASSERT_EQ(rename("/MS/OPEN-R/MW/DATA/E/MOVED.TXT", host.c_str()), 0) << strerror(errno);
+    EXPECT_TRUE(fs::exists(host));
+    ASSERT_EQ(rename(host.c_str(), "/MS/OPEN-R/MW/DATA/P/BACK.TXT"), 0) << strerror(errno);
+    EXPECT_EQ(ReadAll(m_data / "BACK.TXT"), "hello");
 
-  errno = 0;
-  EXPECT_EQ(rename("/MS/OPEN-R/MW/DATA/P/BACK.TXT", "/MS/OPEN-R/NODIR/X.TXT"), -1);
-  EXPECT_EQ(errno, ENOENT);
-  EXPECT_TRUE(fs::exists(m_data / "BACK.TXT"));
+    errno = 0;
+    EXPECT_EQ(rename("/MS/OPEN-R/MW/DATA/P/BACK.TXT", "/MS/OPEN-R/NODIR/X.TXT"), -1);
+    EXPECT_EQ(errno, ENOENT);
+    EXPECT_TRUE(fs::exists(m_data / "BACK.TXT"));
 }
 
 TEST_F(MsFilesTest, HostPathsPassThrough) {
-  fs::path host = m_scratch / "outside.txt";
-  FILE* f = fopen(host.c_str(), "r");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fclose(f);
-  struct stat st;
-  EXPECT_EQ(stat(host.c_str(), &st), 0);
-  EXPECT_EQ(st.st_size, 7);
-  // A host folder named like the stick is still a host path when not at "/".
-  fs::path relative_ms = m_scratch / "MS/OPEN-R/MW/DATA/P/HELLO.TXT";
-  EXPECT_EQ(access(relative_ms.c_str(), F_OK), 0);
-  errno = 0;
-  EXPECT_EQ(open((m_scratch / "missing").c_str(), O_RDONLY), -1);
-  EXPECT_EQ(errno, ENOENT);
+    fs::path host = m_scratch / "outside.txt";
+    FILE* f = fopen(host.c_str(), "r");
+    ASSERT_NE(f, nullptr) << strerror(errno);
+    fclose(f);
+    struct stat st;
+    EXPECT_EQ(stat(host.c_str(), &st), 0);
+    EXPECT_EQ(st.st_size, 7);
+    // A host folder named like the stick is still a host path when not at "/".
+    fs::path relative_ms = m_scratch / "MS/OPEN-R/MW/DATA/P/HELLO.TXT";
+    EXPECT_EQ(access(relative_ms.c_str(), F_OK), 0);
+    errno = 0;
+    EXPECT_EQ(open((m_scratch / "missing").c_str(), O_RDONLY), -1);
+    EXPECT_EQ(errno, ENOENT);
 }
 
 TEST_F(MsFilesTest, WithoutAStickEveryRobotPathFails) {
-  aperios::SetProcessMsRoot(std::nullopt);
-  errno = 0;
-  EXPECT_EQ(fopen("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", "r"), nullptr);
-  EXPECT_EQ(errno, ENOENT);
-  errno = 0;
-  EXPECT_EQ(mkdir("/MS/OPEN-R/X", 0755), -1);
-  EXPECT_EQ(errno, ENOENT);
-  // Host paths still work.
-  EXPECT_EQ(access((m_scratch / "outside.txt").c_str(), F_OK), 0);
+    aperios::SetProcessMsRoot(std::nullopt);
+    errno = 0;
+    EXPECT_EQ(fopen("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", "r"), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    errno = 0;
+    EXPECT_EQ(mkdir("/MS/OPEN-R/X", 0755), -1);
+    EXPECT_EQ(errno, ENOENT);
+    // Host paths still work.
+    EXPECT_EQ(access((m_scratch / "outside.txt").c_str(), F_OK), 0);
 }
 
 TEST_F(MsFilesTest, WrappersCanBeCalledDirectly) {
-  // The symbols robot objects are bound to, called by name.
-  struct stat st;
-  ASSERT_EQ(__wrap_stat("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", &st), 0) << strerror(errno);
-  EXPECT_EQ(st.st_size, 5);
-  FILE* f = __wrap_fopen("/ms/open-r/mw/data/p/hello.txt", "r");
-  ASSERT_NE(f, nullptr) << strerror(errno);
-  fclose(f);
+    // The symbols robot objects are bound to, called by name.
+    struct stat st;
+    ASSERT_EQ(__wrap_stat("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", &st), 0) << strerror(errno);
+    EXPECT_EQ(st.st_size, 5);
+    FILE* f = __wrap_fopen("/ms/open-r/mw/data/p/hello.txt", "r");
+    ASSERT_NE(f, nullptr) << strerror(errno);
+    fclose(f);
 }
 
 }  // namespace

@@ -34,62 +34,62 @@ inline constexpr const char* DEFAULT_DESIGN = "ERS-210";
 
 // One error in a config file, at a 1-based line.
 struct Diagnostic {
-  std::string file;
-  int line = 0;
-  std::string message;
+    std::string file;
+    int line = 0;
+    std::string message;
 
-  // "FILE:LINE: error: MESSAGE", the form compilers use, so editors can jump to it.
-  std::string ToString() const;
+    // "FILE:LINE: error: MESSAGE", the form compilers use, so editors can jump to it.
+    std::string ToString() const;
 };
 
 // The entries of a config file that apply to the design, in file order, and
 // every error found. Lines with an error contribute no entry.
 template <class T>
 struct Parsed {
-  std::vector<T> entries;
-  std::vector<Diagnostic> errors;
+    std::vector<T> entries;
+    std::vector<Diagnostic> errors;
 
-  bool ok() const { return errors.empty(); }
+    bool ok() const { return errors.empty(); }
 };
 
 // One object to load, as OBJECT.CFG names it: a robot path such as
 // "/MS/OPEN-R/MW/OBJS/BLINKLED.BIN", spelled as in the file.
 struct ObjectCfgEntry {
-  std::string path;
-  int line = 0;
+    std::string path;
+    int line = 0;
 };
 
 // A service name "Object.Name.Data.S" (a subject) or "Object.Name.Data.O" (an
 // observer), as in stub.cfg and CONNECT.CFG.
 struct ServiceName {
-  std::string object;
-  std::string name;
-  std::string data;
-  char kind = 'S';  // 'S' for a subject, 'O' for an observer.
+    std::string object;
+    std::string name;
+    std::string data;
+    char kind = 'S';  // 'S' for a subject, 'O' for an observer.
 
-  bool IsSubject() const { return kind == 'S'; }
-  bool IsObserver() const { return kind == 'O'; }
-  // The name as written: "Object.Name.Data.S".
-  std::string ToString() const;
+    bool IsSubject() const { return kind == 'S'; }
+    bool IsObserver() const { return kind == 'O'; }
+    // The name as written: "Object.Name.Data.S".
+    std::string ToString() const;
 
-  friend bool operator==(const ServiceName& a, const ServiceName& b) {
-    return a.kind == b.kind && a.object == b.object && a.name == b.name && a.data == b.data;
-  }
-  friend bool operator!=(const ServiceName& a, const ServiceName& b) { return !(a == b); }
+    friend bool operator==(const ServiceName& a, const ServiceName& b) {
+        return a.kind == b.kind && a.object == b.object && a.name == b.name && a.data == b.data;
+    }
+    friend bool operator!=(const ServiceName& a, const ServiceName& b) { return !(a == b); }
 };
 
 // One CONNECT.CFG line: the subject's data goes to the observer.
 struct ConnectEntry {
-  ServiceName subject;
-  ServiceName observer;
-  int line = 0;
+    ServiceName subject;
+    ServiceName observer;
+    int line = 0;
 };
 
 // One DESIGNDB.CFG line: FindDesignData(keyword) answers the file at path.
 struct DesignEntry {
-  std::string keyword;
-  std::string path;
-  int line = 0;
+    std::string keyword;
+    std::string path;
+    int line = 0;
 };
 
 // Parses a service name: exactly four non-empty dot-separated parts without

@@ -52,9 +52,9 @@ struct EntryPoint {
 // One object the kernel can deliver messages to.
 struct ObjectInfo {
     OID oid;
-    std::string name;  // for people: the .ocf name, else the file's stem
-    std::string file;  // where it came from: its OBJECT.CFG path, or "<system>"
-    std::string image; // the path the loader opened it under (for backtraces)
+    std::string name;   // for people: the .ocf name, else the file's stem
+    std::string file;   // where it came from: its OBJECT.CFG path, or "<system>"
+    std::string image;  // the path the loader opened it under (for backtraces)
     std::unordered_map<Selector, EntryPoint> entries;
 };
 
@@ -84,8 +84,8 @@ public:
     Micros Now() const { return m_now; }
     // Schedules msg for dest after delay, then every period (0: once).
     // Returns the event's ID, never 0.
-    longword SetTimeEvent(Micros delay, Micros period, OID dest, Selector selector,
-                          const void* msg, size_t size);
+    longword SetTimeEvent(Micros delay, Micros period, OID dest, Selector selector, const void* msg,
+                          size_t size);
     bool CancelEvent(longword event_id);
     // Blocks the running object, and with it the whole (single-threaded) robot.
     void Advance(Micros dt) { m_now += dt; }
@@ -165,9 +165,7 @@ private:
         Micros due;
         std::uint64_t seq;
         longword id;
-        bool operator>(const HeapItem& o) const {
-            return due != o.due ? due > o.due : seq > o.seq;
-        }
+        bool operator>(const HeapItem& o) const { return due != o.due ? due > o.due : seq > o.seq; }
     };
 
     Message* NewMessage(OID dest, Selector selector, const void* msg, size_t size, Micros due);

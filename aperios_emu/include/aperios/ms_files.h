@@ -2,7 +2,8 @@
 // paths, and the wrappers that map them onto the host's memory-stick folder.
 //
 // Robot code opens files by their robot path ("/MS/OPEN-R/MW/DATA/P/X.WAV").
-// mkbin links every robot object with `-Wl,--wrap=NAME` for each call below,
+// mkbin links every robot object with `-Wl,--wrap=NAME` for each call below
+// (the list is OPENR_WRAP_SYMBOLS in cmake/OpenR.cmake, its only copy),
 // so the object's references to NAME go to __wrap_NAME in libOPENR.so
 // (openr_emu/src/openr/ms_files.cpp), which maps /MS paths with
 // aperios::ProcessMsRoot() and then calls libc. Paths outside /MS pass
@@ -15,14 +16,6 @@
 
 #include <cstdio>
 
-namespace aperios {
-
-// The wrapped calls, comma-separated, in the order of the linker flags. The
-// build reads this line to make the flags, so keep it a single string
-// literal on one line.
-inline constexpr const char* WRAPPED_FILE_CALLS = "open,open64,fopen,fopen64,opendir,stat,lstat,access,unlink,remove,rename,mkdir,rmdir";
-
-}  // namespace aperios
 
 // The wrappers, with the signatures of the calls they stand for. open and
 // open64 take a mode after flags when flags hold O_CREAT or O_TMPFILE.

@@ -18,29 +18,29 @@
 namespace aperios {
 
 class MsPath {
- public:
-  // ms_root is the host folder that stands for /MS: it contains OPEN-R/. A
-  // relative root is made absolute now, so a later chdir does not move it.
-  explicit MsPath(std::filesystem::path ms_root);
+public:
+    // ms_root is the host folder that stands for /MS: it contains OPEN-R/. A
+    // relative root is made absolute now, so a later chdir does not move it.
+    explicit MsPath(std::filesystem::path ms_root);
 
-  const std::filesystem::path& Root() const { return m_root; }
+    const std::filesystem::path& Root() const { return m_root; }
 
-  // The host path of an existing file or directory; nullopt when the robot
-  // path is not under /MS, escapes it, or names nothing. "/MS" itself
-  // resolves to the root.
-  std::optional<std::filesystem::path> Resolve(std::string_view robot_path) const;
+    // The host path of an existing file or directory; nullopt when the robot
+    // path is not under /MS, escapes it, or names nothing. "/MS" itself
+    // resolves to the root.
+    std::optional<std::filesystem::path> Resolve(std::string_view robot_path) const;
 
-  // The host path to create a file or directory at: the parent must exist
-  // (matched ignoring case); the last component keeps the spelling given
-  // unless an entry matching it ignoring case already exists, which is then
-  // reused, as FAT would.
-  std::optional<std::filesystem::path> ResolveForCreate(std::string_view robot_path) const;
+    // The host path to create a file or directory at: the parent must exist
+    // (matched ignoring case); the last component keeps the spelling given
+    // unless an entry matching it ignoring case already exists, which is then
+    // reused, as FAT would.
+    std::optional<std::filesystem::path> ResolveForCreate(std::string_view robot_path) const;
 
-  // Whether p is "/MS" or starts with "/MS/", ignoring case.
-  static bool IsRobotPath(std::string_view p);
+    // Whether p is "/MS" or starts with "/MS/", ignoring case.
+    static bool IsRobotPath(std::string_view p);
 
- private:
-  std::filesystem::path m_root;
+private:
+    std::filesystem::path m_root;
 };
 
 // The one process-wide setting of this library: the memory stick that the

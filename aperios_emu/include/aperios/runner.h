@@ -24,12 +24,12 @@ namespace aperios {
 constexpr int EXIT_BAD_INPUT = 2;
 
 struct RunnerOptions {
-    std::filesystem::path ms_dir;        // the folder that stands for /MS
-    std::optional<double> duration_s;    // virtual seconds; none: until SIGINT
-    std::string design = "ERS-210";      // selects [ERS-210] sections
-    bool realtime = false;               // pace virtual time to the wall clock
+    std::filesystem::path ms_dir;      // the folder that stands for /MS
+    std::optional<double> duration_s;  // virtual seconds; none: until SIGINT
+    std::string design = "ERS-210";    // selects [ERS-210] sections
+    bool realtime = false;             // pace virtual time to the wall clock
     Micros message_cost = KernelOptions().message_cost;
-    std::string trace_file;              // one line per dispatch, if set
+    std::string trace_file;  // one line per dispatch, if set
 };
 
 class Runner {

@@ -213,7 +213,8 @@ OStatus OSubject::ClearBuffer(const ObserverID& id) {
 }
 
 OStatus OSubject::ClearBuffer() {
-    for (ObserverIterator it = observers_.begin(); it != observers_.end(); ++it) DropQueue(*it->impl_);
+    for (ObserverIterator it = observers_.begin(); it != observers_.end(); ++it)
+        DropQueue(*it->impl_);
     return oSUCCESS;
 }
 

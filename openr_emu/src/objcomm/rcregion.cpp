@@ -7,19 +7,11 @@ RCRegion::RCRegion()
     : refCounter_(1), status_(UNDEF), memID_(0), offset_(0), size_(0), baseAddr_(NULL) {}
 
 RCRegion::RCRegion(size_t size)
-    : refCounter_(1),
-      status_(SELF_ALLOCATED),
-      memID_(0),
-      offset_(0),
-      size_(size),
+    : refCounter_(1), status_(SELF_ALLOCATED), memID_(0), offset_(0), size_(size),
       baseAddr_(static_cast<char*>(std::calloc(1, size > 0 ? size : 1))) {}
 
 RCRegion::RCRegion(MemoryRegionID memID, offset_t offset, void* baseAddr, size_t size)
-    : refCounter_(1),
-      status_(REFERENCE_V20),
-      memID_(memID),
-      offset_(offset),
-      size_(size),
+    : refCounter_(1), status_(REFERENCE_V20), memID_(memID), offset_(offset), size_(size),
       baseAddr_(static_cast<char*>(baseAddr)) {}
 
 RCRegion::~RCRegion() {

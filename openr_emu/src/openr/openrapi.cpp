@@ -59,7 +59,7 @@ long DaysFromCivil(long year, int month, int day) {
     const long day_of_year = (153L * (month + (month > 2 ? -3 : 9)) + 2) / 5 + day - 1;
     const long day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
     const long days_from_1970 = era * 146097 + day_of_era - 719468;
-    return days_from_1970 - 10957; // 10957 days from 1970-01-01 to 2000-01-01
+    return days_from_1970 - 10957;  // 10957 days from 1970-01-01 to 2000-01-01
 }
 
 // The Gregorian date that is days after 2000-01-01.
@@ -83,9 +83,7 @@ int DaysInMonth(int year, int month) {
 }
 
 // 0 (Sunday) .. 6 for the date days after 2000-01-01, a Saturday.
-int DayOfWeek(long days) {
-    return (int)(((days + ocldtSTART_DAY_OF_THE_WEEK) % 7 + 7) % 7);
-}
+int DayOfWeek(long days) { return (int)(((days + ocldtSTART_DAY_OF_THE_WEEK) % 7 + 7) % 7); }
 
 // The host time zone's offset from UTC at when, in whole hours, -12..12.
 sbyte HostTimeDifference(time_t when) {
@@ -113,21 +111,28 @@ int BandsOfLayer(const OFbkImageInfo& info) {
 // Which band of a row a YCrCb band is, or -1.
 int BandIndex(OFbkImageBand band) {
     switch (band) {
-    case ofbkimageBAND_Y: return 0;
-    case ofbkimageBAND_Cr: return 1;
-    case ofbkimageBAND_Cb: return 2;
-    case ofbkimageBAND_Y_LH: return 3;
-    case ofbkimageBAND_Y_HL: return 4;
-    case ofbkimageBAND_Y_HH: return 5;
-    default: return -1;
+        case ofbkimageBAND_Y:
+            return 0;
+        case ofbkimageBAND_Cr:
+            return 1;
+        case ofbkimageBAND_Cb:
+            return 2;
+        case ofbkimageBAND_Y_LH:
+            return 3;
+        case ofbkimageBAND_Y_HL:
+            return 4;
+        case ofbkimageBAND_Y_HH:
+            return 5;
+        default:
+            return -1;
     }
 }
 
 // The joint gain setters: no joint's ID can be valid yet, and "every opened
 // joint" (oprimitiveID_UNDEF) is not supported yet.
 OStatus JointGainCall(const char* call, OPrimitiveID primitive_id) {
-    return Unsupported(call, primitive_id == oprimitiveID_UNDEF ? oNOT_SUPPORTED
-                                                                : oINVALID_PRIMITIVE_ID);
+    return Unsupported(call,
+                       primitive_id == oprimitiveID_UNDEF ? oNOT_SUPPORTED : oINVALID_PRIMITIVE_ID);
 }
 
 void ClearGains(word* pg, word* ig, word* dg, word* ps, word* is, word* ds) {
@@ -137,8 +142,8 @@ void ClearGains(word* pg, word* ig, word* dg, word* ps, word* is, word* ds) {
     }
 }
 
-} // namespace
-} // namespace openr
+}  // namespace
+}  // namespace openr
 
 using openr::Unsupported;
 
@@ -404,32 +409,30 @@ long long LocalSeconds(const OCalendarTime& t) {
 }
 
 // The instant (UTC seconds since 2000) that t names.
-long long Instant(const OCalendarTime& t) {
-    return LocalSeconds(t) - TimeDifSeconds(t.timeDif_);
-}
+long long Instant(const OCalendarTime& t) { return LocalSeconds(t) - TimeDifSeconds(t.timeDif_); }
 
-} // namespace
-} // namespace openr
+}  // namespace
+}  // namespace openr
 
 OCalendarTime::OCalendarTime()
-    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
-      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {}
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0), dow_(ocldtSTART_DAY_OF_THE_WEEK),
+      timeDif_(0) {}
 
 OCalendarTime::OCalendarTime(time_t clock, sbyte timeDif)
-    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
-      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0), dow_(ocldtSTART_DAY_OF_THE_WEEK),
+      timeDif_(0) {
     SetTime(clock, timeDif);
 }
 
 OCalendarTime::OCalendarTime(const OTime& time)
-    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0),
-      dow_(ocldtSTART_DAY_OF_THE_WEEK), timeDif_(0) {
+    : year_(0), month_(1), day_(1), hour_(0), min_(0), sec_(0), dow_(ocldtSTART_DAY_OF_THE_WEEK),
+      timeDif_(0) {
     SetTime(time);
 }
 
 OCalendarTime::OCalendarTime(const OCalendarTime& t)
-    : year_(t.year_), month_(t.month_), day_(t.day_), hour_(t.hour_), min_(t.min_),
-      sec_(t.sec_), dow_(t.dow_), timeDif_(t.timeDif_) {}
+    : year_(t.year_), month_(t.month_), day_(t.day_), hour_(t.hour_), min_(t.min_), sec_(t.sec_),
+      dow_(t.dow_), timeDif_(t.timeDif_) {}
 
 OCalendarTime& OCalendarTime::operator=(const OCalendarTime& t) {
     year_ = t.year_;
@@ -530,7 +533,8 @@ void OCalendarTime::RFC2822(char* str) const {
                                             "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
     if (str == NULL) return;
     int dow = dow_;
-    if (ProperDate()) dow = openr::DayOfWeek(openr::DaysFromCivil(otimeSTART_YEAR + year_, month_, day_));
+    if (ProperDate())
+        dow = openr::DayOfWeek(openr::DaysFromCivil(otimeSTART_YEAR + year_, month_, day_));
     const char* day_name = (dow >= 0 && dow < 7) ? kDays[dow] : "???";
     const char* month_name = (month_ >= 1 && month_ <= 12) ? kMonths[month_ - 1] : "???";
     // RFC 2822 writes an unknown local offset as -0000.
@@ -614,7 +618,7 @@ OStatus Save(ODataArchiveID odaID, char* path) {
     return Unsupported("ODataArchive::Save", oNOT_SUPPORTED);
 }
 
-} // namespace ODataArchive
+}  // namespace ODataArchive
 
 // ---------------------------------------------------------------------------
 // OPENR:: calls
@@ -855,4 +859,4 @@ OStatus DeleteFbkImageVectorData(MemoryRegionID memID) {
     return Unsupported("OPENR::DeleteFbkImageVectorData", oNOT_SUPPORTED);
 }
 
-} // namespace OPENR
+}  // namespace OPENR
