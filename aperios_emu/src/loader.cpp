@@ -117,7 +117,8 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
 
     OID oid = kernel.AddObject(stem, robot_path);
     OID saved = kernel.Current();
-    kernel.SetCurrent(oid);
+    const char* saved_entry = kernel.CurrentEntryName();
+    kernel.SetCurrent(oid, "(global constructors, at load)");
     int flags = RTLD_NOW | RTLD_LOCAL;
 #if !defined(__SANITIZE_ADDRESS__)
     // The sanitizer runtimes refuse RTLD_DEEPBIND; RTLD_LOCAL alone still
@@ -126,7 +127,7 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
 #endif
     std::string fd_path = "/proc/self/fd/" + std::to_string(fd);
     void* handle = dlopen(fd_path.c_str(), flags);
-    kernel.SetCurrent(saved);
+    kernel.SetCurrent(saved, saved_entry);
     // The descriptor stays open for the life of the process: dlopen knows a
     // library by its path, and a reused descriptor number would make the
     // next object's path equal to this one's.

@@ -21,6 +21,16 @@ namespace {
 
 volatile sig_atomic_t g_interrupted = 0;
 
+// Objects the robot's system provides; a tree that connects to one needs it.
+bool IsSonySystemObject(const std::string& object) {
+    static const char* const SYSTEM[] = {"OVirtualRobotComm", "OVirtualRobotAudioComm",
+                                         "TCPGateway", "ANT", "IPStack"};
+    for (const char* name : SYSTEM) {
+        if (object == name) return true;
+    }
+    return false;
+}
+
 const char* HookName(Selector hook) {
     static const char* const NAMES[] = {"DoInit", "DoStart", "DoStop", "DoDestroy"};
     return hook < 4 ? NAMES[hook] : "hook";
@@ -63,6 +73,11 @@ void Runner::HookAll(Selector hook, OReason reason) {
     for (OID oid : m_objects) CallHook(oid, hook, reason);
 }
 
+int Runner::BootFailed() {
+    std::fprintf(stderr, "aibo-robot: %d error(s); no object was started\n", m_error_count);
+    return EXIT_BAD_INPUT;
+}
+
 int Runner::Boot() {
     if (!m_options.trace_file.empty()) {
         m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
@@ -92,7 +107,7 @@ int Runner::Boot() {
     if (!object_cfg) {
         Error((m_ms_root / "OPEN-R/MW/CONF/OBJECT.CFG").string() + ": error: not found (is " +
               m_options.ms_dir.string() + " a memory-stick tree?)");
-        return EXIT_BAD_INPUT;
+        return BootFailed();
     }
 
     auto read = [](const std::filesystem::path& path) { return ReadTextFile(path).value_or(""); };
@@ -131,7 +146,7 @@ int Runner::Boot() {
         }
         files.push_back(file.value_or(std::filesystem::path()));
     }
-    if (m_error_count > 0) return EXIT_BAD_INPUT;
+    if (m_error_count > 0) return BootFailed();
 
     for (size_t i = 0; i < objects.entries.size(); ++i) {
         LoadResult loaded = LoadObject(m_kernel, files[i], objects.entries[i].path);
@@ -142,7 +157,7 @@ int Runner::Boot() {
         }
         m_objects.push_back(loaded.oid);
     }
-    if (m_error_count > 0) return EXIT_BAD_INPUT;
+    if (m_error_count > 0) return BootFailed();
 
     HookAll(oentryINIT, oreasonBOOT);
 
@@ -153,9 +168,14 @@ int Runner::Boot() {
         std::string full = name.ToString();
         std::optional<OServiceEntry> entry = m_kernel.FindService(full);
         if (!entry) {
-            std::string hint = ClosestName(full, services);
+            std::string hint;
+            if (IsSonySystemObject(name.object)) {
+                hint = " (" + name.object + " is one of Sony's system objects, not emulated yet)";
+            } else if (std::string closest = ClosestName(full, services); !closest.empty()) {
+                hint = " (did you mean " + closest + "?)";
+            }
             Error(file + ":" + std::to_string(e.line) + ": error: no object registers service " +
-                  full + (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+                  full + hint);
         }
         return entry;
     };
@@ -168,10 +188,7 @@ int Runner::Boot() {
             m_connections.push_back(Connection{*subject, *observer, e.subject.ToString()});
         }
     }
-    if (m_error_count > 0) {
-        std::fprintf(stderr, "aibo-robot: %d error(s); no object was started\n", m_error_count);
-        return EXIT_BAD_INPUT;
-    }
+    if (m_error_count > 0) return BootFailed();
 
     for (const Connection& c : m_connections) {
         OConnectMessage msg(oconnectcmdCONNECT);

@@ -5,7 +5,7 @@
 #                       wrappers over the host toolchain
 #   OPEN_R/include/     the SDK headers (copied from openr_emu/include)
 #   OPEN_R/lib/         libaperios.so, libOPENR.so, libObjectComm.so (built there directly)
-#   OPEN_R/bin/         mkbin, stubgen2
+#   OPEN_R/bin/         mkbin, stubgen2, gzcp
 #   cmake/OpenR.cmake   openr_add_object() for teams using CMake
 #
 # Every script finds the root from its own location, so the tree can be moved or installed
@@ -122,7 +122,9 @@ configure_file(mkbin.in ${stage}/OPEN_R/bin/mkbin @ONLY
 # OpenR.cmake checks .ocf files with this copy at configure time, before the root exists.
 set(OPENR_MKBIN_STAGED ${stage}/OPEN_R/bin/mkbin CACHE INTERNAL "mkbin, as configured")
 
-foreach(file IN LISTS tool_files ITEMS ${stage}/OPEN_R/bin/mkbin)
+file(COPY ${CMAKE_CURRENT_SOURCE_DIR}/gzcp DESTINATION ${stage}/OPEN_R/bin)
+
+foreach(file IN LISTS tool_files ITEMS ${stage}/OPEN_R/bin/mkbin ${stage}/OPEN_R/bin/gzcp)
   file(RELATIVE_PATH rel ${stage} ${file})
   add_custom_command(OUTPUT ${AIBO_SDK_ROOT}/${rel}
                      COMMAND ${CMAKE_COMMAND} -E copy ${file} ${AIBO_SDK_ROOT}/${rel}
@@ -154,7 +156,7 @@ endforeach()
 install(DIRECTORY ${include_src}/ DESTINATION OPEN_R/include)
 install(DIRECTORY DESTINATION OPEN_R/include/R4000)
 install(PROGRAMS ${tool_files} DESTINATION bin)
-install(PROGRAMS ${stage}/OPEN_R/bin/mkbin DESTINATION OPEN_R/bin)
+install(PROGRAMS ${stage}/OPEN_R/bin/mkbin ${stage}/OPEN_R/bin/gzcp DESTINATION OPEN_R/bin)
 install(FILES ${aibo_emu_SOURCE_DIR}/cmake/OpenR.cmake DESTINATION cmake)
 foreach(lib aperios OPENR ObjectComm)
   if(TARGET ${lib})

@@ -96,6 +96,15 @@ TEST_F(FaultsTest, UnknownService) {
     ExpectNothingStarted(r);
 }
 
+TEST_F(FaultsTest, SystemObjectsNotYetEmulatedAreNamedAsSuch) {
+    Conf("CONNECT.CFG", "Pinger.Ball.PingData.S TCPGateway.Ball.PingData.O\n");
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
+    EXPECT_NE(r.err.find("TCPGateway is one of Sony's system objects, not emulated yet"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST_F(FaultsTest, DataNameMismatch) {
     Conf("CONNECT.CFG", "Pinger.Ball.PingData.S Counter.Ball.PongData.O\n");
     RunResult r = Boot();

@@ -121,6 +121,19 @@ TEST(SdkRoot, HasHeadersLibrariesToolsAndCMakeHelper) {
     EXPECT_TRUE(fs::is_regular_file(root / "cmake/OpenR.cmake"));
 }
 
+// Sony's sample Makefiles install objects with CP=$(OPENRSDK_ROOT)/OPEN_R/bin/gzcp.
+TEST(SdkRoot, GzcpCopiesGzipped) {
+    ScratchDir dir;
+    fs::path src = dir.Write("x.bin", "object bytes");
+    fs::path dst = dir.path() / "X.BIN";
+    std::string gzcp = SDK_ROOT + "/OPEN_R/bin/gzcp";
+    RunResult r = RunShell(Quote(gzcp) + " " + Quote(src.string()) + " " + Quote(dst.string()) +
+                           " && gzip -dc " + Quote(dst.string()));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output, "object bytes");
+    EXPECT_NE(RunShell(Quote(gzcp) + " only-one-argument").exit_code, 0);
+}
+
 TEST(Mkbin, RejectsMalformedOcfWithFileAndLine) {
     ScratchDir dir;
     fs::path ocf = dir.Write("bad.ocf",

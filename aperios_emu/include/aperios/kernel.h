@@ -110,7 +110,10 @@ public:
     // --- the running object and entry (the loader sets the object while an
     // object's global constructors run, so WhoAmI works there too)
     OID Current() const { return m_current; }
-    void SetCurrent(OID oid) { m_current = oid; }
+    void SetCurrent(OID oid, const char* entry_name = "") {
+        m_current = oid;
+        m_current_entry = entry_name;
+    }
     const ObjectInfo* CurrentObject() const { return Object(m_current); }
     const char* CurrentEntryName() const { return m_current_entry; }
 

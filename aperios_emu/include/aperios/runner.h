@@ -60,6 +60,7 @@ private:
     };
 
     void Error(const std::string& message);
+    int BootFailed();
     OStatus CallHook(OID oid, Selector hook, OReason reason);
     void HookAll(Selector hook, OReason reason);
 
