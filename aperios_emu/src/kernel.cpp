@@ -231,8 +231,7 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     if (info == nullptr) return;
     auto entry = info->entries.find(selector);
     if (entry == info->entries.end()) {
-        static std::set<std::pair<std::size_t, Selector>> reported;
-        if (reported.insert({OidIndex(dest), selector}).second) {
+        if (m_reported_missing.insert({OidIndex(dest), selector}).second) {
             std::fprintf(stderr,
                          "aperios: object %s has no entry for selector %u; message dropped\n",
                          info->name.c_str(), selector);

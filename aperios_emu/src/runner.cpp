@@ -21,6 +21,12 @@ namespace {
 
 volatile sig_atomic_t g_interrupted = 0;
 
+struct Connection {
+    OServiceEntry subject;
+    OServiceEntry observer;
+    std::string subject_name;
+};
+
 // Objects the robot's system provides; a tree that connects to one needs it.
 bool IsSonySystemObject(const std::string& object) {
     static const char* const SYSTEM[] = {"OVirtualRobotComm", "OVirtualRobotAudioComm",
@@ -181,16 +187,17 @@ int Runner::Boot() {
     };
     std::string connect_file =
         conf("CONNECT.CFG").value_or(m_ms_root / "OPEN-R/MW/CONF/CONNECT.CFG").string();
+    std::vector<Connection> connections;
     for (const ConnectEntry& e : connects.entries) {
         std::optional<OServiceEntry> subject = find(e.subject, e, connect_file);
         std::optional<OServiceEntry> observer = find(e.observer, e, connect_file);
         if (subject && observer) {
-            m_connections.push_back(Connection{*subject, *observer, e.subject.ToString()});
+            connections.push_back(Connection{*subject, *observer, e.subject.ToString()});
         }
     }
     if (m_error_count > 0) return BootFailed();
 
-    for (const Connection& c : m_connections) {
+    for (const Connection& c : connections) {
         OConnectMessage msg(oconnectcmdCONNECT);
         msg.entry = c.subject;
         std::snprintf(msg.subName, sizeof(msg.subName), "%s", c.subject_name.c_str());

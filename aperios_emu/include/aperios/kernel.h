@@ -24,6 +24,7 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <set>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -198,6 +199,7 @@ private:
     int m_call_depth = 0;
     bool m_stop_requested = false;
 
+    std::set<std::pair<std::size_t, Selector>> m_reported_missing;  // logged once each
     std::map<std::string, OServiceEntry> m_services;
     std::map<std::string, std::string> m_design_db;
     std::map<MemoryRegionID, std::unique_ptr<std::uint8_t[]>> m_regions;

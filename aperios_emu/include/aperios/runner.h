@@ -53,12 +53,6 @@ public:
     static void Interrupt();
 
 private:
-    struct Connection {
-        OServiceEntry subject;
-        OServiceEntry observer;
-        std::string subject_name;
-    };
-
     void Error(const std::string& message);
     int BootFailed();
     OStatus CallHook(OID oid, Selector hook, OReason reason);
@@ -68,7 +62,6 @@ private:
     Kernel m_kernel;
     std::filesystem::path m_ms_root;
     std::vector<OID> m_objects;
-    std::vector<Connection> m_connections;
     std::unique_ptr<std::ofstream> m_trace;
     int m_error_count = 0;
 };
