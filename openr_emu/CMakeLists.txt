@@ -12,6 +12,7 @@ add_library(OPENR SHARED
   src/openr/syslog.cpp
   src/openr/designdata.cpp
   src/openr/ms_files.cpp
+  src/body/ers210_primitives.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)
@@ -27,6 +28,9 @@ add_library(aibo::objectcomm ALIAS ObjectComm)
 target_include_directories(ObjectComm PUBLIC include)
 target_link_libraries(ObjectComm PUBLIC aibo::openr aibo::aperios)
 aibo_target_warnings(ObjectComm)
+
+# libantMCOOP.so: the ANT IPStack API (networking is not emulated yet).
+add_subdirectory(src/ant)
 
 # The SDK root: headers, tool wrappers, mkbin, stubgen2.
 add_subdirectory(sdk)

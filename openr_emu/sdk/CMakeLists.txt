@@ -144,7 +144,7 @@ add_custom_target(sdk_tools ALL
 # --- The whole root. ----------------------------------------------------------------------
 add_custom_target(sdk ALL COMMENT "SDK root ${AIBO_SDK_ROOT}")
 add_dependencies(sdk sdk_headers sdk_tools)
-foreach(target aperios OPENR ObjectComm stubgen2)
+foreach(target aperios OPENR ObjectComm antMCOOP stubgen2)
   if(TARGET ${target})
     add_dependencies(sdk ${target})
   else()
@@ -158,7 +158,7 @@ install(DIRECTORY DESTINATION OPEN_R/include/R4000)
 install(PROGRAMS ${tool_files} DESTINATION bin)
 install(PROGRAMS ${stage}/OPEN_R/bin/mkbin ${stage}/OPEN_R/bin/gzcp DESTINATION OPEN_R/bin)
 install(FILES ${aibo_emu_SOURCE_DIR}/cmake/OpenR.cmake DESTINATION cmake)
-foreach(lib aperios OPENR ObjectComm)
+foreach(lib aperios OPENR ObjectComm antMCOOP)
   if(TARGET ${lib})
     # They find each other next to themselves once installed.
     set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")

@@ -55,6 +55,25 @@
 #include <OPENR/ObjcommTypes.h>
 #include <OPENR/RCRegion.h>
 #include <OPENR/stub_macro.h>
+#include <ant.h>
+#include <MCOOP/ant.h>
+#include <MCOOP/antEnvMsg.h>
+#include <antEnvMsg.h>
+#include <antEnvBaseMsg.h>
+#include <antEnvInternalMsg.h>
+#include <antIOStream.h>
+#include <antModuleRef.h>
+#include <antSharedBuffer.h>
+#include <antSharedBufferDef.h>
+#include <antSharedBufferFunc.h>
+#include <antTypes.h>
+#include <DNSEndpointErr.h>
+#include <DNSEndpointMsg.h>
+#include <EndpointTypes.h>
+#include <IPAddress.h>
+#include <Internet.h>
+#include <TCPEndpointMsg.h>
+#include <UDPEndpointMsg.h>
 
 // Every member of the templates, as C++98 sees them.
 template class OList<int, 4>;

@@ -748,18 +748,21 @@ TEST(OpenrApiTest, GetTimeIsTheHostClockSince2000) {
     EXPECT_EQ(dif, now.GetTimeDif());
 }
 
-TEST(OpenrApiTest, PrimitivesCannotBeOpenedYet) {
+TEST(OpenrApiTest, PrimitivesOpenButAreNotControlledYet) {
+    // Opening is emulated (primitives_test covers it); the calls on an ID
+    // below are not, so they still reject it.
     OPrimitiveID id = 5;
-    EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1-Joint2:j1", &id), oNOT_FOUND);
+    EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1-Joint2:j9", &id), oNOT_FOUND);
     EXPECT_EQ(id, oprimitiveID_UNDEF);
     id = 5;
     EXPECT_EQ(OPENR::OpenPrimitive(NULL, &id), oINVALID_ARG);
     EXPECT_EQ(id, oprimitiveID_UNDEF);
     EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1-Joint2:j1", NULL), oINVALID_ARG);
-    // Called again: the same answer (the warning is logged only once).
-    EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r6/l1-LED2:l1", &id), oNOT_FOUND);
+    EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r6/l1-LED2:l1", &id), oSUCCESS);
+    EXPECT_NE(id, oprimitiveID_UNDEF);
+    EXPECT_EQ(OPENR::ClosePrimitive(id), oSUCCESS);
 
-    EXPECT_EQ(OPENR::ClosePrimitive(1), oINVALID_PRIMITIVE_ID);
+    EXPECT_EQ(OPENR::ClosePrimitive(id), oINVALID_PRIMITIVE_ID);
     OPrimitiveControl_CameraParam wb(ocamparamWB_OUTDOOR_MODE);
     EXPECT_EQ(OPENR::ControlPrimitive(1, oprmreqCAM_SET_WHITE_BALANCE, &wb, sizeof(wb), 0, 0),
               oINVALID_PRIMITIVE_ID);
@@ -789,13 +792,15 @@ TEST(OpenrApiTest, JointGainsAreNotEmulatedYet) {
 }
 
 TEST(OpenrApiTest, VectorsAreNotEmulatedYet) {
+    // Command vectors are emulated (primitives_test); without an active
+    // kernel there is no shared memory to put one in.
     MemoryRegionID mem = 7;
     OCommandVectorData* cmd = reinterpret_cast<OCommandVectorData*>(&mem);
-    EXPECT_EQ(OPENR::NewCommandVectorData(16, &mem, &cmd), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::NewCommandVectorData(16, &mem, &cmd), oNO_MEMORY);
     EXPECT_EQ(mem, 0u);
     EXPECT_EQ(cmd, static_cast<OCommandVectorData*>(NULL));
     EXPECT_EQ(OPENR::NewCommandVectorData(16, NULL, &cmd), oINVALID_ARG);
-    EXPECT_EQ(OPENR::DeleteCommandVectorData(1), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::DeleteCommandVectorData(1), oFAIL);
 
     OSoundVectorData* sound = NULL;
     EXPECT_EQ(OPENR::NewSoundVectorData(1, 256, &mem, &sound), oNOT_SUPPORTED);

@@ -27,10 +27,11 @@ namespace OPENR {
 
 // ---- Primitives ----------------------------------------------------------
 
-// Not emulated yet: sets *primitiveID = oprimitiveID_UNDEF and returns
-// oNOT_FOUND (no primitive exists); oINVALID_ARG for a null locator.
+// Every ERS-210 locator of the Model Information opens, always with the same
+// ID (opening twice gives it again); an unknown locator sets *primitiveID =
+// oprimitiveID_UNDEF and returns oNOT_FOUND; null arguments oINVALID_ARG.
 OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID);
-// Not emulated yet: oINVALID_PRIMITIVE_ID.
+// Undoes one open; an unknown or unopened ID gives oINVALID_PRIMITIVE_ID.
 OStatus ClosePrimitive(OPrimitiveID primitiveID);
 // Not emulated yet: oINVALID_PRIMITIVE_ID.
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
@@ -38,10 +39,14 @@ OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, vo
 
 // ---- Data vectors in shared memory ---------------------------------------
 
-// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+// A command vector in shared memory: header, info[numCommands],
+// data[numCommands], numData 0. Null pointers or numCommands 0 give
+// oINVALID_ARG; more than 1024 commands oNO_MEMORY (*memID = 0,
+// *baseAddr = NULL). Nothing plays the vectors yet: the effector is not
+// emulated.
 OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
                              OCommandVectorData** baseAddr);
-// Not emulated yet: oNOT_SUPPORTED.
+// Frees a vector NewCommandVectorData made; anything else gives oFAIL.
 OStatus DeleteCommandVectorData(MemoryRegionID memID);
 
 // Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.

@@ -2,10 +2,13 @@
 // members of the SDK's value classes: OFbkImage, OPowerStatus, OBootCondition,
 // OTime, OCalendarTime, the command values, and the ODataArchive:: calls.
 //
-// Calls the virtual body, camera, sound or power model will provide later go
-// through openr::Unsupported(), which logs one warning per call the first
-// time it is made and returns the status OPENRAPI.h documents for that call.
-// FindDesignData and DeleteDesignData live in designdata.cpp.
+// Opening and closing primitives works against the ERS-210 primitive table
+// (src/body/ers210_primitives.h), and command vectors are laid out in the
+// kernel's shared memory regions. Calls the virtual body, camera, sound or
+// power model will provide later go through openr::Unsupported(), which logs
+// one warning per call the first time it is made and returns the status
+// OPENRAPI.h documents for that call. FindDesignData and DeleteDesignData
+// live in designdata.cpp.
 #include <OPENR/OPENRAPI.h>
 
 #include <OPENR/OCalendarTime.h>
@@ -14,12 +17,18 @@
 #include <OPENR/OSyslog.h>
 #include <OPENR/OTime.h>
 
+#include <MCOOP.h>
+
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <map>
 #include <mutex>
 #include <set>
 #include <string>
+
+#include "../body/ers210_primitives.h"
 
 namespace openr {
 namespace {
@@ -621,20 +630,110 @@ OStatus Save(ODataArchiveID odaID, char* path) {
 }  // namespace ODataArchive
 
 // ---------------------------------------------------------------------------
+// Primitives and command vectors
+// ---------------------------------------------------------------------------
+namespace openr {
+namespace {
+
+// Which ERS-210 primitives the robot's objects have opened. One for the
+// process: every object of a run shares it, as they share OVirtualRobotComm
+// on the robot, so an ID means the same primitive to all of them.
+body::PrimitiveRegistry& Primitives() {
+    static body::PrimitiveRegistry registry(body::Ers210Primitives());
+    return registry;
+}
+
+// More command elements than any program needs: the ERS-210 has 31 primitives
+// that take commands (Joint2, Joint3, LED2). The cap keeps a garbage count
+// from wrapping the 32-bit totalSize; asking past it fails as an allocation
+// the robot could not make would.
+const size_t MAX_COMMAND_VECTOR_DATA = 1024;
+
+// The regions NewCommandVectorData made, each with the base it was given, so
+// DeleteCommandVectorData frees nothing else: not a region some other call
+// made, nor one the kernel has already dropped (same ID, other base).
+class CommandVectorRegions {
+public:
+    void Add(MemoryRegionID mem_id, void* base) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_bases[mem_id] = base;
+    }
+    // Removes mem_id and tells whether it was a command vector still at base.
+    bool Remove(MemoryRegionID mem_id, void* base) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        auto it = m_bases.find(mem_id);
+        if (it == m_bases.end()) return false;
+        const bool same = it->second == base;
+        m_bases.erase(it);
+        return same;
+    }
+
+private:
+    std::mutex m_mutex;
+    std::map<MemoryRegionID, void*> m_bases;
+};
+
+CommandVectorRegions& CommandVectors() {
+    static CommandVectorRegions regions;
+    return regions;
+}
+
+// Fills the header and the info records of a fresh command vector of
+// num_commands elements: header, OCommandInfo info[num_commands], then
+// OCommandData data[num_commands] (ODataFormats.h, Level2 §4.2).
+void InitCommandVector(OCommandVectorData* vec, MemoryRegionID mem_id, size_t num_commands,
+                       size_t total_size) {
+    ODataVectorInfo& header = vec->vectorInfo;
+    header.memRegionID = mem_id;
+    header.physAddr = 0;  // Level2 §4.1: set only for image and sound vectors
+    header.offset = 0;
+    header.totalSize = (longword)total_size;
+    header.type = odataCOMMAND_VECTOR;
+    header.infoOffset = (longword)offsetof(OCommandVectorData, info);
+    // The manual leaves infoSize undefined; one record's size lets
+    // infoOffset + n * infoSize find record n, which is how the SDK's older
+    // 32-byte header (SharedMemoryHeader.h, Init(..., iOffset, iSize, ...)) read.
+    header.infoSize = (longword)sizeof(OCommandInfo);
+    header.maxNumData = (longword)num_commands;
+    header.numData = 0;  // Level2 p.68: "vectorInfo.numData is initialized to 0"
+    header.syncKey = ovrsynckeyUNDEF;
+    header.wait = 0;
+    header.optOffset = 0;
+    header.optSize = 0;
+    const size_t data_offset =
+        offsetof(OCommandVectorData, info) + num_commands * sizeof(OCommandInfo);
+    for (size_t n = 0; n < num_commands; ++n) {
+        OCommandInfo* info = vec->GetInfo((int)n);
+        info->type = odataUNDEF;
+        info->primitiveID = oprimitiveID_UNDEF;
+        info->frameNumber = 0;
+        info->numFrames = 0;
+        info->frameSize = (longword)sizeof(OCommandValue);
+        info->dataOffset = (longword)(data_offset + n * sizeof(OCommandData));
+        info->dataSize = (longword)sizeof(OCommandData);
+    }
+}
+
+}  // namespace
+}  // namespace openr
+
+// ---------------------------------------------------------------------------
 // OPENR:: calls
 // ---------------------------------------------------------------------------
 namespace OPENR {
 
 OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID) {
-    const char* call = "OPENR::OpenPrimitive";
-    if (primitiveID == NULL) return Unsupported(call, oINVALID_ARG);
+    if (primitiveID == NULL) return oINVALID_ARG;
     *primitiveID = oprimitiveID_UNDEF;
-    if (locator == NULL) return Unsupported(call, oINVALID_ARG);
-    return Unsupported(call, oNOT_FOUND);
+    if (locator == NULL) return oINVALID_ARG;
+    const OPrimitiveID id = openr::Primitives().Open(locator);
+    if (id == oprimitiveID_UNDEF) return oNOT_FOUND;
+    *primitiveID = id;
+    return oSUCCESS;
 }
 
 OStatus ClosePrimitive(OPrimitiveID primitiveID) {
-    return Unsupported("OPENR::ClosePrimitive", oINVALID_PRIMITIVE_ID);
+    return openr::Primitives().Close(primitiveID) ? oSUCCESS : oINVALID_PRIMITIVE_ID;
 }
 
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
@@ -644,15 +743,34 @@ OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, vo
 
 OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
                              OCommandVectorData** baseAddr) {
-    const char* call = "OPENR::NewCommandVectorData";
-    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    if (memID == NULL || baseAddr == NULL) return oINVALID_ARG;
     *memID = 0;
     *baseAddr = NULL;
-    return Unsupported(call, oNOT_SUPPORTED);
+    // The manual names no error for an empty vector; there is nothing to
+    // command with one, so it is a bad argument rather than a success.
+    if (numCommands == 0) return oINVALID_ARG;
+    if (numCommands > openr::MAX_COMMAND_VECTOR_DATA) return oNO_MEMORY;
+    const size_t total_size = offsetof(OCommandVectorData, info) +
+                              numCommands * (sizeof(OCommandInfo) + sizeof(OCommandData));
+    MemoryRegionID mem_id = 0;
+    void* base = NULL;
+    if (NewSharedMemoryRegion(total_size, MEMPROTINFO_RW, &mem_id, &base) != sSUCCESS ||
+        base == NULL) {
+        return oNO_MEMORY;
+    }
+    OCommandVectorData* vec = static_cast<OCommandVectorData*>(base);
+    openr::InitCommandVector(vec, mem_id, numCommands, total_size);
+    openr::CommandVectors().Add(mem_id, base);
+    *memID = mem_id;
+    *baseAddr = vec;
+    return oSUCCESS;
 }
 
 OStatus DeleteCommandVectorData(MemoryRegionID memID) {
-    return Unsupported("OPENR::DeleteCommandVectorData", oNOT_SUPPORTED);
+    void* base = NULL;
+    if (AttachMemoryRegion(memID, MEMPROTINFO_RW, &base) != sSUCCESS) base = NULL;
+    if (!openr::CommandVectors().Remove(memID, base) || base == NULL) return oFAIL;
+    return DeleteSharedMemoryRegion(memID) == sSUCCESS ? oSUCCESS : oFAIL;
 }
 
 OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,

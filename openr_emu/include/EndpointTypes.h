@@ -1,0 +1,18 @@
+// EndpointTypes.h: the kinds of endpoint antEnvCreateEndpointMsg can ask the
+// network stack for.
+#ifndef _EndpointTypes_H_
+#define _EndpointTypes_H_
+
+enum {
+    EndpointType_TCP = 1,
+    EndpointType_UDP = 2,
+    EndpointType_TFTP = 3,
+    EndpointType_DNS = 4,
+    EndpointType_POP3 = 5,
+    EndpointType_SMTP = 6,
+    EndpointType_IP = 7,
+    EndpointType_MIBII = 8,
+    EndpointType_MIB_ETHERNET = 9
+};
+
+#endif

@@ -1,0 +1,8 @@
+// antSharedBuffer.h: the header programs include for antSharedBuffer.
+#ifndef _antSharedBuffer_H_
+#define _antSharedBuffer_H_
+
+#include <antTypes.h>
+#include <antSharedBufferDef.h>
+
+#endif

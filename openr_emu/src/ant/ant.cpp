@@ -1,0 +1,205 @@
+// libantMCOOP: the program's side of ANT, the AIBO's network stack, for
+// objects in the mCOOP metaspace.
+//
+// The stack itself (the IPStack object) is not emulated yet. So that networked
+// programs still boot, every message to it fails the way the robot reports a
+// failed request: the call returns ANT_FAIL and the message's error field
+// reads the stack's failure code. ANT_FAIL, TCP_FAIL, UDP_FAIL and DNS_FAIL are
+// all 1, so one value serves every message. Each call logs one warning the
+// first time. Receive, the address and name helpers need no stack and work.
+#include <OPENR/OSyslog.h>
+#include <TCPEndpointMsg.h>
+#include <ant.h>
+
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <set>
+#include <string>
+
+namespace ant_emu {
+namespace {
+
+// The one path for calls the emulator does not provide: a warning the first
+// time each call is made, then ANT_FAIL.
+antError NotEmulated(const char* call) {
+    static std::mutex mutex;
+    static std::set<std::string> reported;
+    bool first = false;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        first = reported.insert(call).second;
+    }
+    if (first) {
+        osyslog(osyslogWARNING, "%s is not emulated yet", call);
+    }
+    return ANT_FAIL;
+}
+
+bool IsEnvironmentMsg(const antEnvMsg& msg) { return msg.dstModule == antModuleRef(); }
+
+// Writes the failure into the message's error field, as the stack's Reply(error)
+// would. The two registry-parameter messages keep error last; every other
+// message has it right after the antEnvMsg header. A message shorter than its
+// size claims is left alone.
+void FailMessage(antEnvMsg& msg, int msg_size) {
+    size_t size = msg_size < 0 ? 0 : static_cast<size_t>(msg_size);
+    if (msg.dstSelector == Entry_antEnv_Initialize && IsEnvironmentMsg(msg)) {
+        if (msg.dstOperation == antEnv_Operation_InitSetParam &&
+            size >= sizeof(antEnvInitSetParamMsg)) {
+            static_cast<antEnvInitSetParamMsg&>(msg).error = ANT_FAIL;
+            return;
+        }
+        if (msg.dstOperation == antEnv_Operation_InitGetParam &&
+            size >= sizeof(antEnvInitGetParamMsg)) {
+            static_cast<antEnvInitGetParamMsg&>(msg).error = ANT_FAIL;
+            return;
+        }
+    }
+    if (msg.dstSelector == Entry_antEnv_External && IsEnvironmentMsg(msg) &&
+        msg.dstOperation == antEnv_Operation_CreateSharedBuffer &&
+        size >= sizeof(antEnvCreateSharedBufferMsg)) {
+        // A program that ignores the error must not map a stale address.
+        antEnvCreateSharedBufferMsg& create = static_cast<antEnvCreateSharedBufferMsg&>(msg);
+        create.buffer = antSharedBuffer();
+    }
+    if (size >= sizeof(antEnvMsg) + sizeof(antError)) {
+        const antError error = ANT_FAIL;
+        std::memcpy(reinterpret_cast<char*>(&msg) + sizeof(antEnvMsg), &error, sizeof(error));
+    }
+}
+
+}  // namespace
+}  // namespace ant_emu
+
+using ant_emu::FailMessage;
+using ant_emu::NotEmulated;
+
+// --- antStackRef ----------------------------------------------------------------------
+
+antStackRef::antStackRef(char* name_) : disp(0) {
+    oid.MakeInvalid();
+    NotEmulated("antStackRef(name)");
+}
+
+antStackRef::~antStackRef() {}
+
+// --- antEnvMsg ------------------------------------------------------------------------
+
+boolean antEnvMsg::myOIDValid = 0;
+OID antEnvMsg::myOID;
+
+antError antEnvMsg::Reply() { return NotEmulated("antEnvMsg::Reply"); }
+
+antError antEnvMsg::Send(antStackRef _target, OID& _sender, int32 _selector, int _msgSize) {
+    sender = _sender;
+    msgSize = _msgSize;
+    invocationType = ANTENVMSG_SEND;
+    contInfo = antEnvMsgContInfo(_sender, static_cast<uint32>(_selector));
+    FailMessage(*this, _msgSize);
+    return NotEmulated("antEnvMsg::Send");
+}
+
+antError antEnvMsg::Call(antStackRef _dest, int _msgSize) {
+    msgSize = _msgSize;
+    invocationType = ANTENVMSG_CALL;
+    FailMessage(*this, _msgSize);
+    return NotEmulated("antEnvMsg::Call");
+}
+
+antEnvMsg* antEnvMsg::Receive(ANTENVMSG _msg) { return static_cast<antEnvMsg*>(_msg); }
+
+// --- antSharedBuffer ------------------------------------------------------------------
+
+antError antSharedBuffer::Map() { return NotEmulated("antSharedBuffer::Map"); }
+
+antError antSharedBuffer::UnMap() { return NotEmulated("antSharedBuffer::UnMap"); }
+
+// --- printing -------------------------------------------------------------------------
+
+const char* antErrorString(antError error) {
+    static const char* const names[] = {
+        "ANT_SUCCESS",
+        "ANT_FAIL",
+        "ANT_NOMEMORY",
+        "ANT_INVALIDPTR",
+        "ANT_NO_STATE_TRANSITION",
+        "ANT_SDU_BADRANGE",
+        "ANT_SDU_NOMORE_DATACELL",
+        "ANT_SDU_NOOWNER",
+        "ANT_SDUPOOL_ALLOCATED",
+        "ANT_SDUPOOL_NOTASSIGNED",
+        "ANT_QUEUE_EMPTY",
+        "ANT_QUEUE_STATE",
+        "ANT_QUEUE_CLOSED",
+        "ANT_QUEUE_REJECTED",
+        "ANT_QUEUE_BLOCKED",
+        "ANT_INVALIDMODULEID",
+        "ANT_TMR_TYPE_INVALID",
+        "ANT_TMR_MAXNMBR_REACHED",
+        "ANT_NOMESSAGES",
+        "ANT_NAMING_ENTRY_EXISTS",
+        "ANT_NAMING_NO_SUCH_NAME",
+        "ANT_NAMING_NAME_INVALID",
+        "ANT_REGISTRY_DUPLICATE_KEY",
+        "ANT_REGISTRY_NO_KEY",
+        "ANT_REGISTRY_WRONG_TYPE",
+        "ANT_REGISTRY_INVALID_KEY",
+        "ANT_REGISTRY_INVALID_VALUE",
+        "ANT_ENDPOINT_NOFACTORY",
+        "ANT_NOT_INITIALIZED",
+        "ANT_INITIALIZING",
+    };
+    const int count = static_cast<int>(sizeof(names) / sizeof(names[0]));
+    const int value = static_cast<int>(error);
+    return value >= 0 && value < count ? names[value] : "ANT_UNKNOWN_ERROR";
+}
+
+OSTREAM& operator<<(OSTREAM& os, antError error) { return os << antErrorString(error); }
+
+OSTREAM& antModuleRef::Print(OSTREAM& _os) const {
+    return _os << "antModuleRef(" << static_cast<const void*>(module) << ", " << index << ")";
+}
+
+OSTREAM& operator<<(OSTREAM& _os, const antModuleRef& _ref) { return _ref.Print(_os); }
+
+// --- IPAddress ------------------------------------------------------------------------
+
+const IPAddress IP_ADDR_ANY(0u);
+const IPAddress IP_ADDR_BROADCAST(0xffffffffu);
+
+IPAddress::IPAddress(byte _b1, byte _b2, byte _b3, byte _b4)
+    : address((uint32(_b1) << 24) | (uint32(_b2) << 16) | (uint32(_b3) << 8) | uint32(_b4)) {}
+
+IPAddress::IPAddress(const char* str) : address(0) {
+    unsigned int part[4];
+    char rest = 0;
+    if (str == 0 ||
+        std::sscanf(str, "%u.%u.%u.%u%c", &part[0], &part[1], &part[2], &part[3], &rest) != 4) {
+        return;
+    }
+    for (unsigned int p : part) {
+        if (p > 255) {
+            return;
+        }
+    }
+    address = (part[0] << 24) | (part[1] << 16) | (part[2] << 8) | part[3];
+}
+
+char* IPAddress::intToAscii(char* buffer, int number, bool first) const {
+    std::sprintf(buffer, first ? "%d" : ".%d", number);
+    return buffer + std::strlen(buffer);
+}
+
+char* IPAddress::GetAsString(char* buffer) const {
+    char* end = buffer;
+    for (int shift = 24; shift >= 0; shift -= 8) {
+        end = intToAscii(end, static_cast<int>((address >> shift) & 0xff), shift == 24);
+    }
+    return buffer;
+}
+
+OSTREAM& IPAddress::print(OSTREAM& os) const {
+    char text[16];
+    return os << GetAsString(text);
+}
