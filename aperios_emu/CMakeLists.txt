@@ -23,5 +23,5 @@ aibo_target_warnings(aperios)
 add_subdirectory(stubgen)
 
 add_executable(aibo-robot app/aibo_robot.cpp)
-target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm)
+target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm aibo::body)
 aibo_target_warnings(aibo-robot)

@@ -29,6 +29,14 @@ target_include_directories(ObjectComm PUBLIC include)
 target_link_libraries(ObjectComm PUBLIC aibo::openr aibo::aperios)
 aibo_target_warnings(ObjectComm)
 
+# The virtual ERS-210's system objects (OVirtualRobotComm), linked into the
+# runner: they use libObjectComm as any object does.
+add_library(openr_body STATIC src/body/virtual_robot.cpp)
+add_library(aibo::body ALIAS openr_body)
+target_include_directories(openr_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(openr_body PUBLIC aibo::openr aibo::objectcomm aibo::aperios)
+aibo_target_warnings(openr_body)
+
 # libantMCOOP.so: the ANT IPStack API (networking is not emulated yet).
 add_subdirectory(src/ant)
 

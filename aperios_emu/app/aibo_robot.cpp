@@ -2,11 +2,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
 #include "aperios/crash.h"
 #include "aperios/runner.h"
+#include "body/virtual_robot.h"
 
 namespace {
 
@@ -94,6 +97,11 @@ int main(int argc, char** argv) {
     setvbuf(stdout, nullptr, _IOLBF, 0);
     aperios::InstallCrashHandlers("aibo-robot");
 
+    std::unique_ptr<openr::body::VirtualRobot> robot;
+    options.install_system_objects = [&robot](aperios::Kernel& kernel) {
+        robot = std::make_unique<openr::body::VirtualRobot>(kernel);
+        return std::vector<OID>{robot->Install()};
+    };
     aperios::Runner runner(options);
     if (int status = runner.Boot(); status != 0) return status;
     int status = runner.Run();

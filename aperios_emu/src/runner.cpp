@@ -164,6 +164,9 @@ int Runner::Boot() {
         m_objects.push_back(loaded.oid);
     }
     if (m_error_count > 0) return BootFailed();
+    if (m_options.install_system_objects) {
+        for (OID oid : m_options.install_system_objects(m_kernel)) m_objects.push_back(oid);
+    }
 
     HookAll(oentryINIT, oreasonBOOT);
 

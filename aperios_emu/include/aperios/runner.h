@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,10 @@ struct RunnerOptions {
     bool realtime = false;             // pace virtual time to the wall clock
     Micros message_cost = KernelOptions().message_cost;
     std::string trace_file;  // one line per dispatch, if set
+    // Adds the robot's system objects (OVirtualRobotComm, ...) to the kernel
+    // once the tree's objects are loaded; they get the lifecycle hooks after
+    // the tree's objects, and their services can be connected to.
+    std::function<std::vector<OID>(Kernel&)> install_system_objects;
 };
 
 class Runner {

@@ -1,0 +1,257 @@
+// OVirtualRobotComm's effector: command vectors played in 8 ms frames.
+#include "body/virtual_robot.h"
+
+#include <MCOOP.h>
+#include <OPENR/OPENRMessages.h>
+#include <OPENR/OSyslog.h>
+
+#include <cstdio>
+
+namespace openr {
+namespace body {
+
+namespace {
+
+// The kernel calls entries as plain functions; one virtual robot per process.
+VirtualRobot* g_robot = nullptr;
+
+const char* const EFFECTOR_SERVICE = "OVirtualRobotComm.Effector.OCommandVectorData.O";
+
+// OVirtualRobotComm's entries after the four hooks.
+const Selector EFFECTOR_CONNECT = 4;
+const Selector EFFECTOR_NOTIFY = 5;
+const Selector FRAME = 6;
+
+}  // namespace
+
+VirtualRobot::VirtualRobot(aperios::Kernel& kernel)
+    : m_kernel(kernel), m_effector(new OObserver), m_table(Ers210Primitives()) {}
+
+VirtualRobot::~VirtualRobot() {
+    for (Channel& c : m_channels) {
+        for (Playing& p : c.vectors) p.region->RemoveReference();
+    }
+    if (g_robot == this) g_robot = nullptr;
+}
+
+OID VirtualRobot::Install() {
+    g_robot = this;
+    m_oid = m_kernel.AddObject("OVirtualRobotComm", "<system>");
+    m_kernel.SetEntry(m_oid, oentryINIT, OnHook, "Init");
+    m_kernel.SetEntry(m_oid, oentrySTART, OnStart, "Start");
+    m_kernel.SetEntry(m_oid, oentrySTOP, OnStop, "Stop");
+    m_kernel.SetEntry(m_oid, oentryDESTROY, OnHook, "Destroy");
+    m_kernel.SetEntry(m_oid, EFFECTOR_CONNECT, OnConnect, "Effector.Connect");
+    m_kernel.SetEntry(m_oid, EFFECTOR_NOTIFY, OnNotify, "Effector.Notify");
+    m_kernel.SetEntry(m_oid, FRAME, OnFrame, "Frame");
+    m_effector->SetNotifyEntry(OServiceEntry(m_oid, EFFECTOR_NOTIFY));
+    // Sony's samples prime two vectors and notify once; take every unit.
+    m_effector->SetBufCtrlParam(0, 1, MAX_NUM_DATA);
+    m_kernel.RegisterService(EFFECTOR_SERVICE, OServiceEntry(m_oid, EFFECTOR_CONNECT));
+    return m_oid;
+}
+
+std::optional<slongword> VirtualRobot::Output(OPrimitiveID primitive) const {
+    auto it = m_outputs.find(primitive);
+    if (it == m_outputs.end()) return std::nullopt;
+    return it->second;
+}
+
+namespace {
+
+void ReplySuccess() {
+    OStatusMessage reply(oSUCCESS);
+    Reply(&reply, sizeof(reply));
+}
+
+}  // namespace
+
+void VirtualRobot::OnHook(void*) { ReplySuccess(); }
+
+void VirtualRobot::OnStart(void*) {
+    g_robot->Start();
+    ReplySuccess();
+}
+
+void VirtualRobot::OnStop(void*) {
+    g_robot->Stop();
+    ReplySuccess();
+}
+
+void VirtualRobot::OnConnect(void* msg) {
+    g_robot->m_effector->ConnectHandler(*static_cast<OConnectMessage*>(msg));
+}
+
+void VirtualRobot::OnNotify(void* msg) {
+    ONotifyEvent event;
+    g_robot->m_effector->NotifyHandler(*static_cast<ONotifyMessage*>(msg), &event);
+    g_robot->Receive(event);
+}
+
+void VirtualRobot::OnFrame(void*) { g_robot->Tick(); }
+
+// The frames start with the objects: the first assert lets each subject send.
+void VirtualRobot::Start() {
+    for (SubjectConstIterator it = m_effector->begin(); it != m_effector->end(); ++it) {
+        Ask(ChannelFor(*it));
+    }
+    m_frame_event =
+        m_kernel.SetTimeEvent(MOTION_FRAME_US, MOTION_FRAME_US, m_oid, FRAME, nullptr, 0);
+}
+
+void VirtualRobot::Stop() {
+    if (m_frame_event != 0) m_kernel.CancelEvent(m_frame_event);
+    m_frame_event = 0;
+}
+
+VirtualRobot::Channel& VirtualRobot::ChannelFor(const SubjectID& subject) {
+    for (Channel& c : m_channels) {
+        if (c.subject == subject) return c;
+    }
+    m_channels.push_back(Channel{subject, {}, false});
+    return m_channels.back();
+}
+
+void VirtualRobot::Ask(Channel& channel) {
+    if (channel.asked || channel.vectors.size() >= EFFECTOR_BUFFERS) return;
+    channel.asked = true;
+    m_effector->AssertReady(channel.subject);
+}
+
+void VirtualRobot::Complain(const std::string& what) {
+    if (m_complained.insert(what).second) {
+        osyslog(osyslogWARNING, "OVirtualRobotComm: %s", what.c_str());
+    }
+}
+
+int VirtualRobot::Check(OCommandVectorData* vector, std::size_t size) {
+    if (vector == nullptr || size < sizeof(ODataVectorInfo)) {
+        Complain("ignored a notify without a command vector");
+        return 0;
+    }
+    const ODataVectorInfo& v = vector->vectorInfo;
+    if (v.type != odataCOMMAND_VECTOR) {
+        Complain("ignored data of type " + std::to_string(v.type) + ", not a command vector");
+        return 0;
+    }
+    if (v.numData > v.maxNumData) {
+        Complain("ignored a command vector with numData above maxNumData");
+        return 0;
+    }
+    int frames = 0;
+    for (longword i = 0; i < v.numData; ++i) {
+        OCommandInfo* info = vector->GetInfo(static_cast<int>(i));
+        int index = IndexOfPrimitiveID(m_table, info->primitiveID);
+        if (index < 0) {
+            Complain("ignored commands for unknown primitive ID " +
+                     std::to_string(info->primitiveID));
+            continue;
+        }
+        if (info->numFrames > static_cast<longword>(ocommandMAX_FRAMES)) {
+            Complain("ignored " + std::to_string(info->numFrames) + " frames for " +
+                     m_table[index].locator + " (at most 16 per element)");
+            continue;
+        }
+        const OPrimitiveType type = m_table[index].type;
+        int length = 0;
+        if (info->type == odataJOINT_COMMAND2 && type == oprimitiveJOINT2) {
+            length = static_cast<int>(info->numFrames);
+        } else if (info->type == odataJOINT_COMMAND3 && type == oprimitiveJOINT3) {
+            length = static_cast<int>(info->numFrames) * EAR_FRAMES_PER_VALUE;
+        } else if (info->type == odataLED_COMMAND2 && type == oprimitiveLED2) {
+            const OLEDCommandValue2* led =
+                reinterpret_cast<const OLEDCommandValue2*>(vector->GetData(static_cast<int>(i)));
+            for (longword f = 0; f < info->numFrames; ++f)
+                length += led[f].period > 0 ? led[f].period : 1;
+        } else {
+            Complain("ignored data type " + std::to_string(info->type) + " for " +
+                     m_table[index].locator);
+            continue;
+        }
+        if (length > frames) frames = length;
+    }
+    return frames;
+}
+
+void VirtualRobot::Receive(const ONotifyEvent& event) {
+    Channel& channel = ChannelFor(event.SenderID());
+    channel.asked = false;
+    for (int i = 0; i < event.NumOfData(); ++i) {
+        RCRegion* region = event.RCData(i);
+        OCommandVectorData* vector =
+            region ? reinterpret_cast<OCommandVectorData*>(region->Base()) : nullptr;
+        int frames = Check(vector, region ? region->Size() : 0);
+        if (frames == 0) continue;
+        // Our own reference: the region stays with us until it has played,
+        // after the next assert has handed the notify's references back.
+        region->AddReference();
+        channel.vectors.push_back(Playing{region, frames, 0});
+    }
+    Ask(channel);
+}
+
+void VirtualRobot::Tick() {
+    for (Channel& channel : m_channels) {
+        if (channel.vectors.empty()) continue;
+        Playing& p = channel.vectors.front();
+        PlayFrame(reinterpret_cast<OCommandVectorData*>(p.region->Base()), p.played);
+        if (++p.played >= p.frames) {
+            p.region->RemoveReference();
+            channel.vectors.pop_front();
+            Ask(channel);
+        }
+    }
+}
+
+void VirtualRobot::PlayFrame(OCommandVectorData* vector, int frame) {
+    for (longword i = 0; i < vector->vectorInfo.numData; ++i) {
+        OCommandInfo* info = vector->GetInfo(static_cast<int>(i));
+        if (IndexOfPrimitiveID(m_table, info->primitiveID) < 0 ||
+            info->numFrames > static_cast<longword>(ocommandMAX_FRAMES)) {
+            continue;
+        }
+        OCommandData* data = vector->GetData(static_cast<int>(i));
+        if (info->type == odataJOINT_COMMAND2) {
+            if (frame < static_cast<int>(info->numFrames)) {
+                const OJointCommandValue2* v = reinterpret_cast<const OJointCommandValue2*>(data);
+                Set(info->primitiveID, EffectorEvent::JOINT, v[frame].value);
+            }
+        } else if (info->type == odataJOINT_COMMAND3) {
+            int value = frame / EAR_FRAMES_PER_VALUE;
+            if (frame % EAR_FRAMES_PER_VALUE == 0 && value < static_cast<int>(info->numFrames)) {
+                const OJointCommandValue3* v = reinterpret_cast<const OJointCommandValue3*>(data);
+                Set(info->primitiveID, EffectorEvent::EAR, static_cast<slongword>(v[value].value));
+            }
+        } else if (info->type == odataLED_COMMAND2) {
+            // An LED value holds for its period; it is set in its first frame.
+            const OLEDCommandValue2* v = reinterpret_cast<const OLEDCommandValue2*>(data);
+            int start = 0;
+            for (longword f = 0; f < info->numFrames; ++f) {
+                if (start == frame) {
+                    Set(info->primitiveID, EffectorEvent::LED, static_cast<slongword>(v[f].led));
+                }
+                start += v[f].period > 0 ? v[f].period : 1;
+            }
+        }
+    }
+}
+
+void VirtualRobot::Set(OPrimitiveID id, EffectorEvent::Kind kind, slongword value) {
+    int index = IndexOfPrimitiveID(m_table, id);
+    const PrimitiveSpec& spec = m_table[index];
+    if (kind == EffectorEvent::JOINT && spec.has_limits) {
+        slongword clipped = value < spec.limits.min   ? spec.limits.min
+                            : value > spec.limits.max ? spec.limits.max
+                                                      : value;
+        if (clipped != value && m_clipped.insert(id).second) {
+            osyslog(osyslogWARNING, "OVirtualRobotComm: %s commanded to %d urad, clipped to %d",
+                    spec.locator, value, clipped);
+        }
+        value = clipped;
+    }
+    m_outputs[id] = value;
+    if (m_sink) m_sink(EffectorEvent{m_kernel.Now(), id, kind, value});
+}
+
+}  // namespace body
+}  // namespace openr

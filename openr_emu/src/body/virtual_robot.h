@@ -1,0 +1,111 @@
+// The virtual ERS-210's system object OVirtualRobotComm, as far as it goes
+// today: the effector that plays command vectors.
+//
+// Programs connect their subjects to OVirtualRobotComm.Effector.OCommandVectorData.O
+// (several subjects may). Each vector plays in 8 ms motion frames: a Joint2
+// element one frame per value, a Joint3 element (the ears) one value per
+// 128 ms, an LED2 element one value for `period` frames. The effector keeps
+// two vectors per subject, one playing and one waiting, and asserts ready to
+// a subject whenever fewer than two of its vectors are left: that is, when the
+// frames it received have been played (Level2 Reference §3.1). Joint targets
+// are clipped to the software limits (one warning per joint). Commands the
+// effector cannot play (unknown primitive, wrong data type, more than 16
+// frames, a null or malformed vector) are skipped with one log line each, and
+// the run goes on.
+//
+// Not here yet: the servos (targets are recorded, not tracked), sensors,
+// gains, sound, power, the camera.
+#pragma once
+
+#include <OPENR/ODataFormats.h>
+#include <OPENR/OObserver.h>
+
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "aperios/kernel.h"
+#include "body/ers210_primitives.h"
+
+namespace openr {
+namespace body {
+
+constexpr aperios::Micros MOTION_FRAME_US = 8000;
+// Joint3 outputs (the ears) are slow: one value per 16 motion frames.
+constexpr int EAR_FRAMES_PER_VALUE = 16;
+// How many vectors the effector holds per subject (one playing, one next).
+constexpr std::size_t EFFECTOR_BUFFERS = 2;
+
+// One output the effector set, for traces and tests.
+struct EffectorEvent {
+    enum Kind { JOINT, EAR, LED };
+    aperios::Micros at;
+    OPrimitiveID primitive;
+    Kind kind;
+    slongword value;  // µrad, ojoint3_STATE*, or oledON/oledOFF
+};
+
+class VirtualRobot {
+public:
+    explicit VirtualRobot(aperios::Kernel& kernel);
+    ~VirtualRobot();
+    VirtualRobot(const VirtualRobot&) = delete;
+    VirtualRobot& operator=(const VirtualRobot&) = delete;
+
+    // Adds OVirtualRobotComm to the kernel and registers its services; the
+    // runner then gives it the lifecycle hooks like any object.
+    OID Install();
+
+    // What the outputs are set to now; nullopt for one never commanded.
+    std::optional<slongword> Output(OPrimitiveID primitive) const;
+    void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
+
+private:
+    struct Playing {
+        RCRegion* region;
+        int frames;  // how long the vector plays, in motion frames
+        int played;
+    };
+    struct Channel {
+        SubjectID subject;
+        std::deque<Playing> vectors;
+        bool asked = false;  // asserted ready, no notify since
+    };
+
+    static void OnHook(void* msg);
+    static void OnStart(void* msg);
+    static void OnStop(void* msg);
+    static void OnConnect(void* msg);
+    static void OnNotify(void* msg);
+    static void OnFrame(void* msg);
+
+    void Start();
+    void Stop();
+    void Receive(const ONotifyEvent& event);
+    void Tick();
+    void Ask(Channel& channel);
+    Channel& ChannelFor(const SubjectID& subject);
+    // How many frames the vector plays, after checking it; 0 if it is unusable.
+    int Check(OCommandVectorData* vector, std::size_t size);
+    void PlayFrame(OCommandVectorData* vector, int frame);
+    void Set(OPrimitiveID id, EffectorEvent::Kind kind, slongword value);
+    void Complain(const std::string& what);
+
+    aperios::Kernel& m_kernel;
+    OID m_oid;
+    std::unique_ptr<OObserver> m_effector;
+    std::vector<Channel> m_channels;
+    longword m_frame_event = 0;
+    PrimitiveTable m_table;
+    std::map<OPrimitiveID, slongword> m_outputs;
+    std::set<std::string> m_complained;
+    std::set<OPrimitiveID> m_clipped;
+    std::function<void(const EffectorEvent&)> m_sink;
+};
+
+}  // namespace body
+}  // namespace openr

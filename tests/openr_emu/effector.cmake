@@ -1,0 +1,2 @@
+aibo_add_test(NAME effector_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/effector_test.cpp
+              LIBS aibo::body)
