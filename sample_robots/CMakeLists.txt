@@ -22,4 +22,9 @@ openr_add_object(TARGET Ticker STUB_CFG Ticker/Ticker/stub.cfg OCF Ticker/Ticker
 openr_add_memory_stick(TARGET Ticker_ms DIR Ticker/MS CONF_DIR Ticker/MS/OPEN-R/MW/CONF
                        DATA_DIR Ticker/MS/OPEN-R/MW/DATA OBJECTS Ticker)
 
-add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms)
+openr_add_object(TARGET Blink STUB_CFG Blink/Blink/stub.cfg OCF Blink/Blink/blink.ocf
+                 SOURCES Blink/Blink/Blink.cc INCLUDE_DIRS Blink/Blink BIN_NAME BLINK.BIN)
+openr_add_memory_stick(TARGET Blink_ms DIR Blink/MS CONF_DIR Blink/MS/OPEN-R/MW/CONF
+                       OBJECTS Blink)
+
+add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms)

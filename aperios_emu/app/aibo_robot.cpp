@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <vector>
 #include <string>
@@ -44,6 +45,7 @@ bool ParseDouble(const char* text, double* value) {
 int main(int argc, char** argv) {
     aperios::RunnerOptions options;
     bool print_hash = false;
+    std::string outputs_file;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -76,7 +78,14 @@ int main(int argc, char** argv) {
             }
             options.message_cost = static_cast<aperios::Micros>(number);
         } else if (arg == "--trace") {
-            options.trace_file = value("--trace");
+            std::string what = value("--trace");
+            if (what.rfind("outputs=", 0) == 0) {
+                outputs_file = what.substr(8);
+            } else if (what.rfind("messages=", 0) == 0) {
+                options.trace_file = what.substr(9);
+            } else {
+                options.trace_file = what;
+            }
         } else if (arg == "--trace-hash") {
             print_hash = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -98,8 +107,23 @@ int main(int argc, char** argv) {
     aperios::InstallCrashHandlers("aibo-robot");
 
     std::unique_ptr<openr::body::VirtualRobot> robot;
-    options.install_system_objects = [&robot](aperios::Kernel& kernel) {
+    std::unique_ptr<std::ofstream> outputs;
+    if (!outputs_file.empty()) {
+        outputs = std::make_unique<std::ofstream>(outputs_file);
+        if (!*outputs) {
+            std::fprintf(stderr, "aibo-robot: cannot write %s\n", outputs_file.c_str());
+            return 1;
+        }
+        *outputs << openr::body::EFFECTOR_CSV_HEADER;
+    }
+    options.install_system_objects = [&robot, &outputs](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
+        if (outputs) {
+            std::ofstream* out = outputs.get();
+            robot->SetEventSink([out](const openr::body::EffectorEvent& e) {
+                *out << openr::body::EffectorCsvLine(e);
+            });
+        }
         return std::vector<OID>{robot->Install()};
     };
     aperios::Runner runner(options);
@@ -111,6 +135,7 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long long>(runner.kernel().DispatchCount()));
     }
     std::fflush(stdout);
+    if (outputs) outputs->flush();
     // Objects' global destructors never run on the robot; skip them here too.
     _exit(status);
 }

@@ -89,6 +89,46 @@ TEST_F(BootTest, TickerFollowsVirtualTimeAndReadsTheStick) {
     EXPECT_NE(r.out.find("Ticker: 4 ticks"), std::string::npos);
 }
 
+// Blink drives the face LEDs and ears through OVirtualRobotComm's effector:
+// even and odd LEDs swap every 512 ms (period 64 frames), the ears with them.
+TEST_F(BootTest, BlinkAlternatesTheFaceLedsEvery512ms) {
+    auto csv = scratch / "outputs.csv";
+    RunResult r = RunRobot(BuiltTree("Blink"),
+                           "--duration 3 --trace outputs='" + csv.string() + "'", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> lines = Lines(Slurp(csv));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines[0], "time_s,locator,kind,value");
+    std::vector<long> l1_at, l2_at;
+    std::vector<int> l1, l2, ear;
+    std::regex row(R"((\d+)\.(\d{6}),([^,]+),(\w+),(-?\d+))");
+    for (const std::string& line : lines) {
+        std::smatch m;
+        if (!std::regex_match(line, m, row)) continue;
+        long at = std::stol(m[1]) * 1000000 + std::stol(m[2]);
+        if (m[3] == "PRM:/r1/c1/c2/c3/l1-LED2:l1") {
+            l1_at.push_back(at);
+            l1.push_back(std::stoi(m[5]));
+        } else if (m[3] == "PRM:/r1/c1/c2/c3/l2-LED2:l2") {
+            l2_at.push_back(at);
+            l2.push_back(std::stoi(m[5]));
+        } else if (m[3] == "PRM:/r1/c1/c2/c3/e1-Joint3:j5") {
+            ear.push_back(std::stoi(m[5]));
+        }
+    }
+    ASSERT_GE(l1.size(), 5u) << Slurp(csv);
+    ASSERT_EQ(l1.size(), l2.size());
+    for (size_t i = 0; i < l1.size(); ++i) {
+        EXPECT_NE(l1[i], l2[i]) << i;  // even against odd
+        if (i > 0) {
+            EXPECT_NE(l1[i], l1[i - 1]) << i;  // it toggles
+            EXPECT_EQ(l1_at[i] - l1_at[i - 1], 512000) << i;
+        }
+    }
+    ASSERT_EQ(ear.size(), l1.size());
+    EXPECT_NE(ear[0], ear[1]);
+}
+
 TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {
     auto hash = [&](const std::string& robot) {
         RunResult r = RunRobot(BuiltTree(robot), "--duration 1 --trace-hash", scratch);

@@ -24,6 +24,20 @@ const Selector FRAME = 6;
 
 }  // namespace
 
+const char* const EFFECTOR_CSV_HEADER = "time_s,locator,kind,value\n";
+
+std::string EffectorCsvLine(const EffectorEvent& event) {
+    static const char* const KINDS[] = {"joint", "ear", "led"};
+    PrimitiveTable table = Ers210Primitives();
+    int index = IndexOfPrimitiveID(table, event.primitive);
+    char line[256];
+    std::snprintf(line, sizeof(line), "%lld.%06lld,%s,%s,%d\n",
+                  static_cast<long long>(event.at / 1000000),
+                  static_cast<long long>(event.at % 1000000),
+                  index >= 0 ? table[index].locator : "?", KINDS[event.kind], event.value);
+    return line;
+}
+
 VirtualRobot::VirtualRobot(aperios::Kernel& kernel)
     : m_kernel(kernel), m_effector(new OObserver), m_table(Ers210Primitives()) {}
 

@@ -49,6 +49,10 @@ struct EffectorEvent {
     slongword value;  // µrad, ojoint3_STATE*, or oledON/oledOFF
 };
 
+// The CSV of --trace outputs=FILE: a header, then one line per event.
+extern const char* const EFFECTOR_CSV_HEADER;
+std::string EffectorCsvLine(const EffectorEvent& event);
+
 class VirtualRobot {
 public:
     explicit VirtualRobot(aperios::Kernel& kernel);
