@@ -13,6 +13,7 @@ add_library(OPENR SHARED
   src/openr/designdata.cpp
   src/openr/ms_files.cpp
   src/body/ers210_primitives.cpp
+  src/body/joints.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

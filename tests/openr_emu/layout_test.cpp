@@ -775,20 +775,18 @@ TEST(OpenrApiTest, PrimitivesOpenButAreNotControlledYet) {
     EXPECT_EQ(sv.value, 0);
 }
 
-TEST(OpenrApiTest, JointGainsAreNotEmulatedYet) {
+// The gain calls work on opened joints (joints_test); here nothing is open.
+TEST(OpenrApiTest, JointGainsNeedAnOpenedJoint) {
     EXPECT_EQ(OPENR::EnableJointGain(1), oINVALID_PRIMITIVE_ID);
-    EXPECT_EQ(OPENR::EnableJointGain(oprimitiveID_UNDEF), oNOT_SUPPORTED);
-    EXPECT_EQ(OPENR::DisableJointGain(oprimitiveID_UNDEF), oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::SetJointGain(1, 0x0A, 0x08, 0x0C, 0x0E, 0x02, 0x0F), oINVALID_PRIMITIVE_ID);
-    EXPECT_EQ(OPENR::RegisterDefaultJointGain(oprimitiveID_UNDEF, 1, 2, 3, 4, 5, 6),
-              oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::SetDefaultJointGain(2), oINVALID_PRIMITIVE_ID);
     word pg = 1, ig = 1, dg = 1, ps = 1, is = 1, ds = 1;
     EXPECT_EQ(OPENR::GetJointGain(1, &pg, &ig, &dg, &ps, &is, &ds), oINVALID_PRIMITIVE_ID);
     EXPECT_EQ(pg + ig + dg + ps + is + ds, 0);
-    pg = 1;
-    EXPECT_EQ(OPENR::GetDefaultJointGain(1, &pg, NULL, NULL, NULL, NULL, NULL), oFAIL);
-    EXPECT_EQ(pg, 0);
+    // The defaults are known for every joint, opened or not: head tilt's P is 0x0A.
+    EXPECT_EQ(OPENR::GetDefaultJointGain(1, &pg, NULL, NULL, NULL, NULL, NULL), oSUCCESS);
+    EXPECT_EQ(pg, 0x0A);
+    EXPECT_EQ(OPENR::GetDefaultJointGain(9999, &pg, NULL, NULL, NULL, NULL, NULL), oFAIL);
 }
 
 TEST(OpenrApiTest, VectorsAreNotEmulatedYet) {
@@ -833,7 +831,7 @@ TEST(OpenrApiTest, SyncKeysAreNotEmulatedYet) {
 }
 
 TEST(OpenrApiTest, PowerIsNotEmulatedYet) {
-    EXPECT_EQ(OPENR::SetMotorPower(opowerON), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::SetMotorPower(opowerON), oSUCCESS);  // the servos obey it (joints_test)
     EXPECT_EQ(OPENR::Shutdown(OBootCondition(obcbPAUSE_SW)), oNOT_SUPPORTED);
     OBootCondition boot(obcbBOOT_TIMER);
     EXPECT_EQ(OPENR::GetBootCondition(&boot), oNOT_SUPPORTED);

@@ -1,6 +1,8 @@
 // OVirtualRobotComm's effector: command vectors played in 8 ms frames.
 #include "body/virtual_robot.h"
 
+#include "body/joints.h"
+
 #include <MCOOP.h>
 #include <OPENR/OPENRMessages.h>
 #include <OPENR/OSyslog.h>
@@ -205,6 +207,7 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
 }
 
 void VirtualRobot::Tick() {
+    ProcessJoints().Step(static_cast<double>(MOTION_FRAME_US));
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;
         Playing& p = channel.vectors.front();
@@ -262,6 +265,7 @@ void VirtualRobot::Set(OPrimitiveID id, EffectorEvent::Kind kind, slongword valu
                     spec.locator, value, clipped);
         }
         value = clipped;
+        ProcessJoints().Command(id, value);
     }
     m_outputs[id] = value;
     if (m_sink) m_sink(EffectorEvent{m_kernel.Now(), id, kind, value});

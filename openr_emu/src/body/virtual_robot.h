@@ -13,8 +13,9 @@
 // frames, a null or malformed vector) are skipped with one log line each, and
 // the run goes on.
 //
-// Not here yet: the servos (targets are recorded, not tracked), sensors,
-// gains, sound, power, the camera.
+// Every frame the servos (body/joints.h) move towards their targets, before
+// the frame's new values are set. Not here yet: sensor frames, sound, power,
+// the camera.
 #pragma once
 
 #include <OPENR/ODataFormats.h>

@@ -29,6 +29,7 @@
 #include <string>
 
 #include "../body/ers210_primitives.h"
+#include "../body/joints.h"
 
 namespace openr {
 namespace {
@@ -139,11 +140,6 @@ int BandIndex(OFbkImageBand band) {
 
 // The joint gain setters: no joint's ID can be valid yet, and "every opened
 // joint" (oprimitiveID_UNDEF) is not supported yet.
-OStatus JointGainCall(const char* call, OPrimitiveID primitive_id) {
-    return Unsupported(call,
-                       primitive_id == oprimitiveID_UNDEF ? oNOT_SUPPORTED : oINVALID_PRIMITIVE_ID);
-}
-
 void ClearGains(word* pg, word* ig, word* dg, word* ps, word* is, word* ds) {
     word* gains[6] = {pg, ig, dg, ps, is, ds};
     for (int n = 0; n < 6; ++n) {
@@ -643,6 +639,26 @@ body::PrimitiveRegistry& Primitives() {
     return registry;
 }
 
+// A joint call on one opened Joint2 primitive, or, for oprimitiveID_UNDEF,
+// on every Joint2 primitive the objects have opened (Level2 §5, the gain calls).
+template <class Call>
+OStatus ForJoints(OPrimitiveID id, Call call) {
+    body::Joints& joints = body::ProcessJoints();
+    if (id != oprimitiveID_UNDEF) {
+        if (!Primitives().IsOpen(id) || !joints.IsJoint(id)) return oINVALID_PRIMITIVE_ID;
+        return call(joints, id);
+    }
+    OStatus result = oSUCCESS;
+    const body::PrimitiveTable& table = Primitives().Table();
+    for (size_t i = 0; i < table.size; ++i) {
+        OPrimitiveID each = body::PrimitiveIDOfIndex(i);
+        if (!Primitives().IsOpen(each) || !joints.IsJoint(each)) continue;
+        OStatus s = call(joints, each);
+        if (s != oSUCCESS) result = s;
+    }
+    return result;
+}
+
 // More command elements than any program needs: the ERS-210 has 31 primitives
 // that take commands (Joint2, Joint3, LED2). The cap keeps a garbage count
 // from wrapping the 32-bit totalSize; asking past it fails as an allocation
@@ -787,45 +803,78 @@ OStatus DeleteSoundVectorData(MemoryRegionID memID) {
 }
 
 OStatus EnableJointGain(OPrimitiveID primitiveID) {
-    return openr::JointGainCall("OPENR::EnableJointGain", primitiveID);
+    return openr::ForJoints(primitiveID, [](openr::body::Joints& j, OPrimitiveID id) {
+        return j.Enable(id);
+    });
 }
 
 OStatus DisableJointGain(OPrimitiveID primitiveID) {
-    return openr::JointGainCall("OPENR::DisableJointGain", primitiveID);
+    return openr::ForJoints(primitiveID, [](openr::body::Joints& j, OPrimitiveID id) {
+        return j.Disable(id);
+    });
 }
 
 OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps, word is,
                      word ds) {
-    return openr::JointGainCall("OPENR::SetJointGain", primitiveID);
+    openr::body::JointGains gains{pg, ig, dg, ps, is, ds};
+    return openr::ForJoints(primitiveID, [&](openr::body::Joints& j, OPrimitiveID id) {
+        return j.SetGain(id, gains);
+    });
 }
 
 OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps,
                                  word is, word ds) {
-    return openr::JointGainCall("OPENR::RegisterDefaultJointGain", primitiveID);
+    openr::body::JointGains gains{pg, ig, dg, ps, is, ds};
+    return openr::ForJoints(primitiveID, [&](openr::body::Joints& j, OPrimitiveID id) {
+        return j.RegisterDefault(id, gains);
+    });
 }
+
+namespace {
+
+OStatus ReadGains(OStatus status, const openr::body::JointGains& g, word* pg, word* ig, word* dg,
+                  word* ps, word* is, word* ds) {
+    openr::ClearGains(pg, ig, dg, ps, is, ds);
+    if (status != oSUCCESS) return status;
+    const word values[6] = {g.p, g.i, g.d, g.p_shift, g.i_shift, g.d_shift};
+    word* out[6] = {pg, ig, dg, ps, is, ds};
+    for (int n = 0; n < 6; ++n) {
+        if (out[n] != NULL) *out[n] = values[n];
+    }
+    return oSUCCESS;
+}
+
+}  // namespace
 
 OStatus GetJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps, word* is,
                      word* ds) {
-    openr::ClearGains(pg, ig, dg, ps, is, ds);
-    return Unsupported("OPENR::GetJointGain", oINVALID_PRIMITIVE_ID);
+    openr::body::JointGains g{};
+    OStatus status = oINVALID_PRIMITIVE_ID;
+    if (openr::Primitives().IsOpen(primitiveID)) {
+        status = openr::body::ProcessJoints().GetGain(primitiveID, &g);
+    }
+    return ReadGains(status, g, pg, ig, dg, ps, is, ds);
 }
 
 OStatus GetDefaultJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps,
                             word* is, word* ds) {
-    openr::ClearGains(pg, ig, dg, ps, is, ds);
-    return Unsupported("OPENR::GetDefaultJointGain", oFAIL);
+    openr::body::JointGains g{};
+    OStatus status = openr::body::ProcessJoints().GetDefault(primitiveID, &g);
+    return ReadGains(status, g, pg, ig, dg, ps, is, ds);
 }
 
 OStatus SetDefaultJointGain(OPrimitiveID primitiveID) {
-    return openr::JointGainCall("OPENR::SetDefaultJointGain", primitiveID);
+    return openr::ForJoints(primitiveID, [](openr::body::Joints& j, OPrimitiveID id) {
+        return j.SetDefault(id);
+    });
 }
 
 OStatus GetJointValue(OPrimitiveID primitiveID, OJointValue* value) {
-    if (value != NULL) {
-        *value = OJointValue(0, 0, 0, 0, 0);
-        value->padding[0] = 0;
-    }
-    return Unsupported("OPENR::GetJointValue", oINVALID_PRIMITIVE_ID);
+    if (value == NULL) return oINVALID_ARG;
+    *value = OJointValue(0, 0, 0, 0, 0);
+    value->padding[0] = 0;
+    if (!openr::Primitives().IsOpen(primitiveID)) return oINVALID_PRIMITIVE_ID;
+    return openr::body::ProcessJoints().Value(primitiveID, value);
 }
 
 OStatus GetSensorValue(OPrimitiveID primitiveID, OSensorValue* value) {
@@ -868,7 +917,10 @@ OStatus SetCdtVectorData(MemoryRegionID memID) {
     return Unsupported("OPENR::SetCdtVectorData", oNOT_SUPPORTED);
 }
 
-OStatus SetMotorPower(OPower power) { return Unsupported("OPENR::SetMotorPower", oNOT_SUPPORTED); }
+OStatus SetMotorPower(OPower power) {
+    openr::body::ProcessJoints().SetMotorPower(power == opowerON);
+    return oSUCCESS;
+}
 
 OStatus Shutdown(const OBootCondition& bootCondition) {
     return Unsupported("OPENR::Shutdown", oNOT_SUPPORTED);
