@@ -14,6 +14,7 @@ add_library(OPENR SHARED
   src/openr/ms_files.cpp
   src/body/ers210_primitives.cpp
   src/body/joints.cpp
+  src/body/sensors.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

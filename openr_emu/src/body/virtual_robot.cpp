@@ -2,12 +2,14 @@
 #include "body/virtual_robot.h"
 
 #include "body/joints.h"
+#include "body/sensors.h"
 
 #include <MCOOP.h>
 #include <OPENR/OPENRMessages.h>
 #include <OPENR/OSyslog.h>
 
 #include <cstdio>
+#include <cstring>
 
 namespace openr {
 namespace body {
@@ -18,11 +20,14 @@ namespace {
 VirtualRobot* g_robot = nullptr;
 
 const char* const EFFECTOR_SERVICE = "OVirtualRobotComm.Effector.OCommandVectorData.O";
+const char* const SENSOR_SERVICE = "OVirtualRobotComm.Sensor.OSensorFrameVectorData.S";
 
 // OVirtualRobotComm's entries after the four hooks.
 const Selector EFFECTOR_CONNECT = 4;
 const Selector EFFECTOR_NOTIFY = 5;
 const Selector FRAME = 6;
+const Selector SENSOR_CONTROL = 7;
+const Selector SENSOR_READY = 8;
 
 }  // namespace
 
@@ -41,12 +46,22 @@ std::string EffectorCsvLine(const EffectorEvent& event) {
 }
 
 VirtualRobot::VirtualRobot(aperios::Kernel& kernel)
-    : m_kernel(kernel), m_effector(new OObserver), m_table(Ers210Primitives()) {}
+    : m_kernel(kernel), m_effector(new OObserver), m_table(Ers210Primitives()),
+      m_sensor(new OSubject) {
+    m_sensor_entries.assign(ERS210_NUM_SENSOR_FRAMES, -1);
+    for (std::size_t i = 0; i < m_table.size; ++i) {
+        if (m_table[i].sensor_index >= 0)
+            m_sensor_entries[m_table[i].sensor_index] = static_cast<int>(i);
+    }
+    m_staging.resize(ERS210_NUM_SENSOR_FRAMES * SENSOR_FRAMES_PER_VECTOR);
+}
 
 VirtualRobot::~VirtualRobot() {
     for (Channel& c : m_channels) {
         for (Playing& p : c.vectors) p.region->RemoveReference();
     }
+    m_sensor.reset();
+    for (RCRegion* r : m_sensor_regions) r->RemoveReference();
     if (g_robot == this) g_robot = nullptr;
 }
 
@@ -64,6 +79,10 @@ OID VirtualRobot::Install() {
     // Sony's samples prime two vectors and notify once; take every unit.
     m_effector->SetBufCtrlParam(0, 1, MAX_NUM_DATA);
     m_kernel.RegisterService(EFFECTOR_SERVICE, OServiceEntry(m_oid, EFFECTOR_CONNECT));
+    m_kernel.SetEntry(m_oid, SENSOR_CONTROL, OnSensorControl, "Sensor.Control");
+    m_kernel.SetEntry(m_oid, SENSOR_READY, OnSensorReady, "Sensor.Ready");
+    m_sensor->SetReadyEntry(OServiceEntry(m_oid, SENSOR_READY));
+    m_kernel.RegisterService(SENSOR_SERVICE, OServiceEntry(m_oid, SENSOR_CONTROL));
     return m_oid;
 }
 
@@ -105,6 +124,14 @@ void VirtualRobot::OnNotify(void* msg) {
 }
 
 void VirtualRobot::OnFrame(void*) { g_robot->Tick(); }
+
+void VirtualRobot::OnSensorControl(void* msg) {
+    g_robot->m_sensor->ControlHandler(*static_cast<OControlMessage*>(msg));
+}
+
+void VirtualRobot::OnSensorReady(void* msg) {
+    g_robot->m_sensor->ReadyHandler(*static_cast<OReadyMessage*>(msg));
+}
 
 // The frames start with the objects: the first assert lets each subject send.
 void VirtualRobot::Start() {
@@ -218,6 +245,67 @@ void VirtualRobot::Tick() {
             Ask(channel);
         }
     }
+    SampleSensors();
+}
+
+void VirtualRobot::SampleSensors() {
+    m_frame = m_frame >= oframeMAX_NUMBER ? 1 : m_frame + 1;
+    for (int k = 0; k < ERS210_NUM_SENSOR_FRAMES; ++k) {
+        int entry = m_sensor_entries[k];
+        ReadSensor(m_table[entry], PrimitiveIDOfIndex(entry),
+                   &m_staging[k * SENSOR_FRAMES_PER_VECTOR + m_in_batch]);
+    }
+    if (++m_in_batch < SENSOR_FRAMES_PER_VECTOR) return;
+    m_in_batch = 0;
+    longword first = m_frame - (SENSOR_FRAMES_PER_VECTOR - 1);
+    if (m_frame < SENSOR_FRAMES_PER_VECTOR) first += oframeMAX_NUMBER;  // wrapped in this batch
+    SendSensors(first);
+}
+
+void VirtualRobot::SendSensors(longword first_frame) {
+    if (m_sensor->NumberOfObservers() == 0) return;
+    const std::size_t n = ERS210_NUM_SENSOR_FRAMES;
+    const std::size_t info_offset = sizeof(ODataVectorInfo);
+    const std::size_t data_offset = info_offset + n * sizeof(OSensorFrameInfo);
+    const std::size_t total = data_offset + n * sizeof(OSensorFrameData);
+    RCRegion* region = nullptr;
+    for (RCRegion* r : m_sensor_regions) {
+        if (r->NumberOfReference() == 1) {
+            region = r;
+            break;
+        }
+    }
+    if (region == nullptr) {
+        region = new RCRegion(total);
+        m_sensor_regions.push_back(region);
+    }
+    auto* vector = reinterpret_cast<OSensorFrameVectorData*>(region->Base());
+    std::memset(vector, 0, total);
+    ODataVectorInfo& v = vector->vectorInfo;
+    v.totalSize = static_cast<longword>(total);
+    v.type = odataSENSOR_FRAME_VECTOR;
+    v.infoOffset = static_cast<longword>(info_offset);
+    v.infoSize = sizeof(OSensorFrameInfo);
+    v.maxNumData = static_cast<longword>(n);
+    v.numData = static_cast<longword>(n);
+    v.syncKey = ovrsynckeyUNDEF;
+    for (std::size_t k = 0; k < n; ++k) {
+        OSensorFrameInfo* info = vector->GetInfo(static_cast<int>(k));
+        int entry = m_sensor_entries[k];
+        info->type = SensorDataType(m_table[entry]);
+        info->primitiveID = PrimitiveIDOfIndex(entry);
+        info->frameNumber = first_frame;
+        info->numFrames = SENSOR_FRAMES_PER_VECTOR;
+        info->frameSize = sizeof(OSensorValue);
+        info->dataOffset = static_cast<longword>(data_offset + k * sizeof(OSensorFrameData));
+        info->dataSize = sizeof(OSensorFrameData);
+        OSensorFrameData* data = vector->GetData(static_cast<int>(k));
+        for (unsigned f = 0; f < SENSOR_FRAMES_PER_VECTOR; ++f) {
+            data->frame[f] = m_staging[k * SENSOR_FRAMES_PER_VECTOR + f];
+        }
+    }
+    m_sensor->SetData(region);
+    m_sensor->NotifyObservers();
 }
 
 void VirtualRobot::PlayFrame(OCommandVectorData* vector, int frame) {

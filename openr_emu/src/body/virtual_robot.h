@@ -14,12 +14,16 @@
 // the run goes on.
 //
 // Every frame the servos (body/joints.h) move towards their targets, before
-// the frame's new values are set. Not here yet: sensor frames, sound, power,
-// the camera.
+// the frame's new values are set. OVirtualRobotComm.Sensor.OSensorFrameVectorData.S
+// notifies every 32 ms with the 31 ERS-210 sensors in the Model
+// Information's order, four 8 ms frames each, numbered on the motion-frame
+// counter (body/sensors.h says what they read). Not here yet: sound, power,
+// the camera, the body's own motion.
 #pragma once
 
 #include <OPENR/ODataFormats.h>
 #include <OPENR/OObserver.h>
+#include <OPENR/OSubject.h>
 
 #include <deque>
 #include <functional>
@@ -87,6 +91,8 @@ private:
     static void OnConnect(void* msg);
     static void OnNotify(void* msg);
     static void OnFrame(void* msg);
+    static void OnSensorControl(void* msg);
+    static void OnSensorReady(void* msg);
 
     void Start();
     void Stop();
@@ -99,6 +105,8 @@ private:
     void PlayFrame(OCommandVectorData* vector, int frame);
     void Set(OPrimitiveID id, EffectorEvent::Kind kind, slongword value);
     void Complain(const std::string& what);
+    void SampleSensors();
+    void SendSensors(longword first_frame);
 
     aperios::Kernel& m_kernel;
     OID m_oid;
@@ -110,7 +118,19 @@ private:
     std::set<std::string> m_complained;
     std::set<OPrimitiveID> m_clipped;
     std::function<void(const EffectorEvent&)> m_sink;
+
+    // Sensor frames: which table entry each of the 31 elements is, the four
+    // frames gathered since the last notify, and the regions they go in.
+    std::unique_ptr<OSubject> m_sensor;
+    std::vector<int> m_sensor_entries;
+    std::vector<OSensorValue> m_staging;  // [element * 4 + frame]
+    std::vector<RCRegion*> m_sensor_regions;
+    longword m_frame = 0;     // the 8 ms counter, 1 .. oframeMAX_NUMBER
+    unsigned m_in_batch = 0;  // frames gathered for the next notify
 };
+
+// Frames per sensor notify: 4 of 8 ms, every 32 ms.
+constexpr unsigned SENSOR_FRAMES_PER_VECTOR = 4;
 
 }  // namespace body
 }  // namespace openr

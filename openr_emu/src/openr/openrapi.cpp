@@ -30,6 +30,7 @@
 
 #include "../body/ers210_primitives.h"
 #include "../body/joints.h"
+#include "../body/sensors.h"
 
 namespace openr {
 namespace {
@@ -878,8 +879,15 @@ OStatus GetJointValue(OPrimitiveID primitiveID, OJointValue* value) {
 }
 
 OStatus GetSensorValue(OPrimitiveID primitiveID, OSensorValue* value) {
-    if (value != NULL) std::memset(value, 0, sizeof(*value));
-    return Unsupported("OPENR::GetSensorValue", oINVALID_PRIMITIVE_ID);
+    if (value == NULL) return oINVALID_ARG;
+    std::memset(value, 0, sizeof(*value));
+    const openr::body::PrimitiveTable& table = openr::Primitives().Table();
+    int index = openr::body::IndexOfPrimitiveID(table, primitiveID);
+    if (index < 0 || !openr::Primitives().IsOpen(primitiveID) || table[index].sensor_index < 0) {
+        return oINVALID_PRIMITIVE_ID;
+    }
+    openr::body::ReadSensor(table[index], primitiveID, value);
+    return oSUCCESS;
 }
 
 OStatus NewSyncKey(OVRSyncKey* key) {
