@@ -1,6 +1,6 @@
-// Tests OVirtualRobotComm's effector: vectors play in 8 ms frames, two are
-// held per subject and the effector asks for the next one when the frames it
-// received have been played; Joint3 values last 128 ms and LED2 values their
+// Tests OVirtualRobotComm's effector: vectors play in 8 ms frames and the
+// effector asks for the next one when the frames it received have been
+// played (a subject may keep a second one waiting); Joint3 values last 128 ms and LED2 values their
 // period; joint targets are clipped to the software limits; commands it
 // cannot play are skipped and the rest plays on.
 #include <MCOOP.h>
@@ -125,13 +125,12 @@ TEST_F(EffectorTest, FramesPlayEvery8msAndReadyComesWhenAVectorHasPlayed) {
     for (int i = 0; i < 4; ++i) AddPan(16, 1000 * i);
     StartRobot();
     kernel.RunUntil(600000);
-    // Asked at start, asked again at once (one vector held, room for two),
-    // then each time a 16-frame vector (128 ms) has played.
+    // Asked at start, then each time a 16-frame vector (128 ms) has played;
+    // the next vector arrives before the next frame, so the motion has no gap.
     ASSERT_GE(ready_at.size(), 5u);
     EXPECT_LT(ready_at[0], 1000);
-    EXPECT_LT(ready_at[1], 1000);
-    for (std::size_t i = 2; i < 5; ++i) {
-        EXPECT_EQ(ready_at[i] / 8000, static_cast<Micros>(16 * (i - 1))) << i;
+    for (std::size_t i = 1; i < 5; ++i) {
+        EXPECT_EQ(ready_at[i] / 8000, static_cast<Micros>(16 * i)) << i;
     }
     std::vector<Micros> t = TimesOf(pan);
     ASSERT_EQ(t.size(), 64u);  // four vectors of 16 frames
@@ -170,14 +169,15 @@ TEST_F(EffectorTest, LedValuesHoldForTheirPeriod) {
     AddVector(blink);
     AddVector(blink);
     StartRobot();
-    kernel.RunUntil(2000000);
+    kernel.RunUntil(2100000);
     std::vector<Micros> t = TimesOf(led);
     ASSERT_EQ(t.size(), 4u);
     for (std::size_t i = 1; i < t.size(); ++i) EXPECT_EQ(t[i] - t[i - 1], 64 * 8000);  // 512 ms
     EXPECT_EQ(robot->Output(led).value(), static_cast<slongword>(oledOFF));
     // A vector lasts its 128 frames: the effector asked again then.
     ASSERT_GE(ready_at.size(), 3u);
-    EXPECT_EQ(ready_at[2] / 8000, 128);
+    EXPECT_EQ(ready_at[1] / 8000, 128);
+    EXPECT_EQ(ready_at[2] / 8000, 256);
 }
 
 TEST_F(EffectorTest, EarValuesLast128ms) {

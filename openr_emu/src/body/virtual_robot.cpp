@@ -156,7 +156,7 @@ VirtualRobot::Channel& VirtualRobot::ChannelFor(const SubjectID& subject) {
 }
 
 void VirtualRobot::Ask(Channel& channel) {
-    if (channel.asked || channel.vectors.size() >= EFFECTOR_BUFFERS) return;
+    if (channel.asked) return;
     channel.asked = true;
     m_effector->AssertReady(channel.subject);
 }
@@ -230,7 +230,8 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
         region->AddReference();
         channel.vectors.push_back(Playing{region, frames, 0});
     }
-    Ask(channel);
+    // Nothing to play (every vector was refused): ask again, so the run goes on.
+    if (channel.vectors.empty()) Ask(channel);
 }
 
 void VirtualRobot::Tick() {

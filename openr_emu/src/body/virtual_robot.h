@@ -4,10 +4,13 @@
 // Programs connect their subjects to OVirtualRobotComm.Effector.OCommandVectorData.O
 // (several subjects may). Each vector plays in 8 ms motion frames: a Joint2
 // element one frame per value, a Joint3 element (the ears) one value per
-// 128 ms, an LED2 element one value for `period` frames. The effector keeps
-// two vectors per subject, one playing and one waiting, and asserts ready to
-// a subject whenever fewer than two of its vectors are left: that is, when the
-// frames it received have been played (Level2 Reference §3.1). Joint targets
+// 128 ms, an LED2 element one value for `period` frames. The effector asserts
+// ready to a subject once at start and then each time one of its vectors
+// has been played (Level2 Reference §3.1: READY "after the output of the
+// received OCommandVectorData is completed"); a subject that sends two at
+// once (Sony's samples prime two regions) keeps one waiting behind the one
+// playing. Sony's MovingHead relies on this: after its first, single vector
+// it primes two regions and has only two. Joint targets
 // are clipped to the software limits (one warning per joint). Commands the
 // effector cannot play (unknown primitive, wrong data type, more than 16
 // frames, a null or malformed vector) are skipped with one log line each, and
@@ -42,8 +45,6 @@ namespace body {
 constexpr aperios::Micros MOTION_FRAME_US = 8000;
 // Joint3 outputs (the ears) are slow: one value per 16 motion frames.
 constexpr int EAR_FRAMES_PER_VALUE = 16;
-// How many vectors the effector holds per subject (one playing, one next).
-constexpr std::size_t EFFECTOR_BUFFERS = 2;
 
 // One output the effector set, for traces and tests.
 struct EffectorEvent {
