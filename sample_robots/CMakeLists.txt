@@ -27,4 +27,9 @@ openr_add_object(TARGET Blink STUB_CFG Blink/Blink/stub.cfg OCF Blink/Blink/blin
 openr_add_memory_stick(TARGET Blink_ms DIR Blink/MS CONF_DIR Blink/MS/OPEN-R/MW/CONF
                        OBJECTS Blink)
 
-add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms)
+openr_add_object(TARGET HeadPan STUB_CFG HeadPan/HeadPan/stub.cfg OCF HeadPan/HeadPan/headPan.ocf
+                 SOURCES HeadPan/HeadPan/HeadPan.cc INCLUDE_DIRS HeadPan/HeadPan BIN_NAME HEADPAN.BIN)
+openr_add_memory_stick(TARGET HeadPan_ms DIR HeadPan/MS CONF_DIR HeadPan/MS/OPEN-R/MW/CONF
+                       OBJECTS HeadPan)
+
+add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms)

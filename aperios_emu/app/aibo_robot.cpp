@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
     aperios::RunnerOptions options;
     bool print_hash = false;
     std::string outputs_file;
+    std::string joints_file;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
             std::string what = value("--trace");
             if (what.rfind("outputs=", 0) == 0) {
                 outputs_file = what.substr(8);
+            } else if (what.rfind("joints=", 0) == 0) {
+                joints_file = what.substr(7);
             } else if (what.rfind("messages=", 0) == 0) {
                 options.trace_file = what.substr(9);
             } else {
@@ -116,8 +119,21 @@ int main(int argc, char** argv) {
         }
         *outputs << openr::body::EFFECTOR_CSV_HEADER;
     }
-    options.install_system_objects = [&robot, &outputs](aperios::Kernel& kernel) {
+    std::unique_ptr<std::ofstream> joints;
+    if (!joints_file.empty()) {
+        joints = std::make_unique<std::ofstream>(joints_file);
+        if (!*joints) {
+            std::fprintf(stderr, "aibo-robot: cannot write %s\n", joints_file.c_str());
+            return 1;
+        }
+        *joints << openr::body::JOINTS_CSV_HEADER;
+    }
+    options.install_system_objects = [&robot, &outputs, &joints](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
+        if (joints) {
+            std::ofstream* out = joints.get();
+            robot->SetJointSink([out](const std::string& line) { *out << line; });
+        }
         if (outputs) {
             std::ofstream* out = outputs.get();
             robot->SetEventSink([out](const openr::body::EffectorEvent& e) {
@@ -136,6 +152,7 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
     if (outputs) outputs->flush();
+    if (joints) joints->flush();
     // Objects' global destructors never run on the robot; skip them here too.
     _exit(status);
 }

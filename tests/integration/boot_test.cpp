@@ -4,6 +4,8 @@
 // Sony-style Makefile build with only OPENRSDK_ROOT changed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -127,6 +129,37 @@ TEST_F(BootTest, BlinkAlternatesTheFaceLedsEvery512ms) {
     }
     ASSERT_EQ(ear.size(), l1.size());
     EXPECT_NE(ear[0], ear[1]);
+}
+
+// HeadPan gives its head joints gains and pans: the measured pan follows the
+// command with a lag, reaches its +-60 degree peaks, and tilt stays at zero.
+TEST_F(BootTest, HeadPanTracksItsCommandWithALag) {
+    auto csv = scratch / "joints.csv";
+    RunResult r = RunRobot(BuiltTree("HeadPan"),
+                           "--duration 8 --trace joints='" + csv.string() + "'", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::regex row(R"((\d+)\.(\d{6}),([^,]+),(-?\d+),(-?\d+))");
+    double max_pan = 0, max_lag = 0, max_tilt = 0;
+    int pan_rows = 0;
+    for (const std::string& line : Lines(Slurp(csv))) {
+        std::smatch m;
+        if (!std::regex_match(line, m, row)) continue;
+        double command = std::stod(m[4]) * 180e-6 / M_PI,
+               measured = std::stod(m[5]) * 180e-6 / M_PI;
+        if (m[3] == "PRM:/r1/c1/c2-Joint2:j2") {
+            ++pan_rows;
+            max_pan = std::max(max_pan, measured);
+            max_lag = std::max(max_lag, std::abs(command - measured));
+        } else if (m[3] == "PRM:/r1/c1-Joint2:j1") {
+            max_tilt = std::max(max_tilt, std::abs(measured));
+        }
+    }
+    // Every 8 ms for 8 s, counted from the first frame just after start.
+    EXPECT_EQ(pan_rows, 999);
+    EXPECT_NEAR(max_pan, 60.0, 1.5);
+    EXPECT_GT(max_lag, 0.5);  // it lags ...
+    EXPECT_LT(max_lag, 5.0);  // ... but follows
+    EXPECT_LT(max_tilt, 0.01);
 }
 
 TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {

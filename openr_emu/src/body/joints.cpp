@@ -24,6 +24,12 @@ const JointState* Joints::Find(OPrimitiveID id) const {
 
 bool Joints::IsJoint(OPrimitiveID id) const { return Find(id) != nullptr; }
 
+bool Joints::IsCommanded(OPrimitiveID id) const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const JointState* j = Find(id);
+    return j != nullptr && j->commanded;
+}
+
 OStatus Joints::Enable(OPrimitiveID id) {
     std::lock_guard<std::mutex> lock(m_mutex);
     JointState* j = Find(id);

@@ -48,6 +48,7 @@ public:
     OStatus GetDefault(OPrimitiveID id, JointGains* gains) const;
     OStatus Value(OPrimitiveID id, OJointValue* value) const;
     bool IsJoint(OPrimitiveID id) const;
+    bool IsCommanded(OPrimitiveID id) const;
 
     void SetMotorPower(bool on);
     // A new target from the effector (already clipped to the limits).

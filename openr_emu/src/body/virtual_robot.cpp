@@ -32,6 +32,7 @@ const Selector SENSOR_READY = 8;
 }  // namespace
 
 const char* const EFFECTOR_CSV_HEADER = "time_s,locator,kind,value\n";
+const char* const JOINTS_CSV_HEADER = "time_s,locator,command_urad,measured_urad\n";
 
 std::string EffectorCsvLine(const EffectorEvent& event) {
     static const char* const KINDS[] = {"joint", "ear", "led"};
@@ -247,6 +248,23 @@ void VirtualRobot::Tick() {
         }
     }
     SampleSensors();
+    if (m_joint_sink) TraceJoints();
+}
+
+void VirtualRobot::TraceJoints() {
+    Joints& joints = ProcessJoints();
+    for (std::size_t i = 0; i < m_table.size; ++i) {
+        OPrimitiveID id = PrimitiveIDOfIndex(i);
+        if (!joints.IsJoint(id) || !joints.IsCommanded(id)) continue;
+        OJointValue v;
+        joints.Value(id, &v);
+        char line[192];
+        std::snprintf(line, sizeof(line), "%lld.%06lld,%s,%d,%d\n",
+                      static_cast<long long>(m_kernel.Now() / 1000000),
+                      static_cast<long long>(m_kernel.Now() % 1000000), m_table[i].locator,
+                      v.refValue, v.value);
+        m_joint_sink(line);
+    }
 }
 
 void VirtualRobot::SampleSensors() {

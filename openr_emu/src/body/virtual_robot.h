@@ -59,6 +59,11 @@ struct EffectorEvent {
 extern const char* const EFFECTOR_CSV_HEADER;
 std::string EffectorCsvLine(const EffectorEvent& event);
 
+// The CSV of --trace joints=FILE: every 8 ms, each commanded joint's
+// command and measured angle.
+extern const char* const JOINTS_CSV_HEADER;
+using JointSink = std::function<void(const std::string& csv_line)>;
+
 class VirtualRobot {
 public:
     explicit VirtualRobot(aperios::Kernel& kernel);
@@ -73,6 +78,7 @@ public:
     // What the outputs are set to now; nullopt for one never commanded.
     std::optional<slongword> Output(OPrimitiveID primitive) const;
     void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
+    void SetJointSink(JointSink sink) { m_joint_sink = std::move(sink); }
 
 private:
     struct Playing {
@@ -119,6 +125,8 @@ private:
     std::set<std::string> m_complained;
     std::set<OPrimitiveID> m_clipped;
     std::function<void(const EffectorEvent&)> m_sink;
+    JointSink m_joint_sink;
+    void TraceJoints();
 
     // Sensor frames: which table entry each of the 31 elements is, the four
     // frames gathered since the last notify, and the regions they go in.
