@@ -32,4 +32,11 @@ openr_add_object(TARGET HeadPan STUB_CFG HeadPan/HeadPan/stub.cfg OCF HeadPan/He
 openr_add_memory_stick(TARGET HeadPan_ms DIR HeadPan/MS CONF_DIR HeadPan/MS/OPEN-R/MW/CONF
                        OBJECTS HeadPan)
 
-add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms)
+openr_add_object(TARGET PowerWatch STUB_CFG PowerWatch/PowerWatch/stub.cfg
+                 OCF PowerWatch/PowerWatch/powerWatch.ocf SOURCES PowerWatch/PowerWatch/PowerWatch.cc
+                 INCLUDE_DIRS PowerWatch/PowerWatch BIN_NAME POWERWCH.BIN)
+openr_add_memory_stick(TARGET PowerWatch_ms DIR PowerWatch/MS
+                       CONF_DIR PowerWatch/MS/OPEN-R/MW/CONF OBJECTS PowerWatch)
+
+add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
+                                            PowerWatch_ms)

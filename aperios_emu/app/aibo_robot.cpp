@@ -10,6 +10,7 @@
 
 #include "aperios/crash.h"
 #include "aperios/runner.h"
+#include "body/power.h"
 #include "body/virtual_robot.h"
 
 namespace {
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     bool print_hash = false;
     std::string outputs_file;
     std::string joints_file;
+    double pause_at = -1;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -67,6 +69,13 @@ int main(int argc, char** argv) {
                 return 1;
             }
             options.duration_s = number;
+        } else if (arg == "--pause-at") {
+            const char* text = value("--pause-at");
+            if (!ParseDouble(text, &number)) {
+                std::fprintf(stderr, "aibo-robot: --pause-at: not a number of seconds: %s\n", text);
+                return 1;
+            }
+            pause_at = number;
         } else if (arg == "--realtime") {
             options.realtime = true;
         } else if (arg == "--design") {
@@ -128,7 +137,8 @@ int main(int argc, char** argv) {
         }
         *joints << openr::body::JOINTS_CSV_HEADER;
     }
-    options.install_system_objects = [&robot, &outputs, &joints](aperios::Kernel& kernel) {
+    options.install_system_objects = [&robot, &outputs, &joints,
+                                      pause_at](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         if (joints) {
             std::ofstream* out = joints.get();
@@ -140,11 +150,16 @@ int main(int argc, char** argv) {
                 *out << openr::body::EffectorCsvLine(e);
             });
         }
-        return std::vector<OID>{robot->Install()};
+        OID oid = robot->Install();
+        if (pause_at >= 0) robot->SchedulePause(static_cast<aperios::Micros>(pause_at * 1e6));
+        return std::vector<OID>{oid};
     };
     aperios::Runner runner(options);
     if (int status = runner.Boot(); status != 0) return status;
     int status = runner.Run();
+    if (openr::body::ProcessPower().ShutdownRequested()) {
+        std::fprintf(stderr, "aibo-robot: the robot shut down (OPENR::Shutdown)\n");
+    }
     if (print_hash) {
         std::fprintf(stderr, "trace hash %016llx after %llu messages\n",
                      static_cast<unsigned long long>(runner.kernel().TraceHash()),

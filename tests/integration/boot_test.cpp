@@ -162,6 +162,20 @@ TEST_F(BootTest, HeadPanTracksItsCommandWithALag) {
     EXPECT_LT(max_tilt, 0.01);
 }
 
+// The pause switch reaches an observer of the power status, which turns the
+// motors off and calls Shutdown: the run ends there, with DoStop.
+TEST_F(BootTest, ThePauseSwitchShutsTheRobotDown) {
+    RunResult r = RunRobot(BuiltTree("PowerWatch"), "--duration 60 --pause-at 2.5", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("PowerWatch: battery 100 %, 7400 mV, motors on"), std::string::npos)
+        << r.out;
+    EXPECT_TRUE(
+        std::regex_search(r.out, std::regex(R"(pause switch at 2\.5000\d\d s, shutting down)")))
+        << r.out;
+    EXPECT_NE(r.out.find("PowerWatch: stopped"), std::string::npos);
+    EXPECT_NE(r.err.find("the robot shut down (OPENR::Shutdown)"), std::string::npos) << r.err;
+}
+
 TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {
     auto hash = [&](const std::string& robot) {
         RunResult r = RunRobot(BuiltTree(robot), "--duration 1 --trace-hash", scratch);

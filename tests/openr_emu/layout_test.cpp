@@ -830,20 +830,23 @@ TEST(OpenrApiTest, SyncKeysAreNotEmulatedYet) {
     EXPECT_EQ(k2, ovrsynckeyUNDEF);
 }
 
-TEST(OpenrApiTest, PowerIsNotEmulatedYet) {
-    EXPECT_EQ(OPENR::SetMotorPower(opowerON), oSUCCESS);  // the servos obey it (joints_test)
-    EXPECT_EQ(OPENR::Shutdown(OBootCondition(obcbPAUSE_SW)), oNOT_SUPPORTED);
+// Power is emulated (the PowerWatch integration test presses the pause
+// switch); what is left is the boot condition, and argument errors.
+TEST(OpenrApiTest, PowerCallsCheckTheirArguments) {
+    EXPECT_EQ(OPENR::SetMotorPower(opowerON), oSUCCESS);
     OBootCondition boot(obcbBOOT_TIMER);
     EXPECT_EQ(OPENR::GetBootCondition(&boot), oNOT_SUPPORTED);
     EXPECT_EQ(boot.bitmap, 0);
     EXPECT_EQ(OPENR::GetBootCondition(NULL), oINVALID_ARG);
-    OPowerStatus status(orsbPAUSE, 0, 0, 0, 0, 0, 0, 0, 0);
-    EXPECT_EQ(OPENR::GetPowerStatus(&status), oNOT_SUPPORTED);
-    EXPECT_EQ(status.robotStatus, 0u);
+    OPowerStatus status;
+    ASSERT_EQ(OPENR::GetPowerStatus(&status), oSUCCESS);
+    EXPECT_TRUE(status.robotStatus & orsbMOTOR_POWER);
+    EXPECT_EQ(status.remainingCapacity, 100);
     EXPECT_EQ(OPENR::GetPowerStatus(NULL), oINVALID_ARG);
     OServiceEntry entry(OID(reinterpret_cast<void*>(0x80000043)), 5);
-    EXPECT_EQ(OPENR::ObservePowerStatus(status, entry), oNOT_SUPPORTED);
-    EXPECT_EQ(OPENR::UnobservePowerStatus(entry), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::ObservePowerStatus(status, entry), oSUCCESS);
+    EXPECT_EQ(OPENR::UnobservePowerStatus(entry), oSUCCESS);
+    EXPECT_EQ(OPENR::UnobservePowerStatus(entry), oINVALID_ARG);  // not observing any more
     EXPECT_EQ(OPENR::UnobservePowerStatus(OServiceEntry()), oINVALID_ARG);
 }
 

@@ -2,6 +2,7 @@
 #include "body/virtual_robot.h"
 
 #include "body/joints.h"
+#include "body/power.h"
 #include "body/sensors.h"
 
 #include <MCOOP.h>
@@ -28,6 +29,7 @@ const Selector EFFECTOR_NOTIFY = 5;
 const Selector FRAME = 6;
 const Selector SENSOR_CONTROL = 7;
 const Selector SENSOR_READY = 8;
+const Selector PAUSE = 9;
 
 }  // namespace
 
@@ -84,6 +86,7 @@ OID VirtualRobot::Install() {
     m_kernel.SetEntry(m_oid, SENSOR_READY, OnSensorReady, "Sensor.Ready");
     m_sensor->SetReadyEntry(OServiceEntry(m_oid, SENSOR_READY));
     m_kernel.RegisterService(SENSOR_SERVICE, OServiceEntry(m_oid, SENSOR_CONTROL));
+    m_kernel.SetEntry(m_oid, PAUSE, OnPause, "PauseSwitch");
     return m_oid;
 }
 
@@ -125,6 +128,12 @@ void VirtualRobot::OnNotify(void* msg) {
 }
 
 void VirtualRobot::OnFrame(void*) { g_robot->Tick(); }
+
+void VirtualRobot::SchedulePause(aperios::Micros at) {
+    m_kernel.SetTimeEvent(at - m_kernel.Now(), 0, m_oid, PAUSE, nullptr, 0);
+}
+
+void VirtualRobot::OnPause(void*) { ProcessPower().SetRobotStatus(orsbPAUSE, true); }
 
 void VirtualRobot::OnSensorControl(void* msg) {
     g_robot->m_sensor->ControlHandler(*static_cast<OControlMessage*>(msg));

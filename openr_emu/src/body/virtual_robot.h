@@ -79,6 +79,8 @@ public:
     std::optional<slongword> Output(OPrimitiveID primitive) const;
     void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
     void SetJointSink(JointSink sink) { m_joint_sink = std::move(sink); }
+    // Presses the pause switch at virtual time at (after Install).
+    void SchedulePause(aperios::Micros at);
 
 private:
     struct Playing {
@@ -100,6 +102,7 @@ private:
     static void OnFrame(void* msg);
     static void OnSensorControl(void* msg);
     static void OnSensorReady(void* msg);
+    static void OnPause(void* msg);
 
     void Start();
     void Stop();

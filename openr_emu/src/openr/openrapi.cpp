@@ -31,6 +31,7 @@
 #include "../body/ers210_primitives.h"
 #include "../body/joints.h"
 #include "../body/sensors.h"
+#include "../body/power.h"
 
 namespace openr {
 namespace {
@@ -926,12 +927,13 @@ OStatus SetCdtVectorData(MemoryRegionID memID) {
 }
 
 OStatus SetMotorPower(OPower power) {
-    openr::body::ProcessJoints().SetMotorPower(power == opowerON);
+    openr::body::ProcessPower().SetMotorPower(power == opowerON);
     return oSUCCESS;
 }
 
 OStatus Shutdown(const OBootCondition& bootCondition) {
-    return Unsupported("OPENR::Shutdown", oNOT_SUPPORTED);
+    openr::body::ProcessPower().RequestShutdown(bootCondition);
+    return oSUCCESS;
 }
 
 OStatus GetBootCondition(OBootCondition* bootCondition) {
@@ -942,19 +944,20 @@ OStatus GetBootCondition(OBootCondition* bootCondition) {
 }
 
 OStatus GetPowerStatus(OPowerStatus* powerStatus) {
-    const char* call = "OPENR::GetPowerStatus";
-    if (powerStatus == NULL) return Unsupported(call, oINVALID_ARG);
-    *powerStatus = OPowerStatus();
-    return Unsupported(call, oNOT_SUPPORTED);
+    if (powerStatus == NULL) return oINVALID_ARG;
+    *powerStatus = openr::body::ProcessPower().Status();
+    return oSUCCESS;
 }
 
 OStatus ObservePowerStatus(const OPowerStatus& notifyStatus, const OServiceEntry& entry) {
-    return Unsupported("OPENR::ObservePowerStatus", oNOT_SUPPORTED);
+    if (!entry.IsValid()) return oINVALID_ARG;
+    openr::body::ProcessPower().Observe(notifyStatus, entry);
+    return oSUCCESS;
 }
 
 OStatus UnobservePowerStatus(const OServiceEntry& entry) {
-    return Unsupported("OPENR::UnobservePowerStatus",
-                       entry.IsValid() ? oNOT_SUPPORTED : oINVALID_ARG);
+    if (!entry.IsValid()) return oINVALID_ARG;
+    return openr::body::ProcessPower().Unobserve(entry) ? oSUCCESS : oINVALID_ARG;
 }
 
 OStatus GetRobotDesign(char* robotDesign) {
