@@ -16,6 +16,7 @@ add_library(OPENR SHARED
   src/body/joints.cpp
   src/body/sensors.cpp
   src/body/power.cpp
+  src/body/ers210_geometry.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)
