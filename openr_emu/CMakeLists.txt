@@ -17,6 +17,7 @@ add_library(OPENR SHARED
   src/body/sensors.cpp
   src/body/power.cpp
   src/body/ers210_geometry.cpp
+  src/body/stance.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

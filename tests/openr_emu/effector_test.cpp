@@ -56,6 +56,7 @@ protected:
     void TearDown() override {
         robot.reset();
         subject.reset();
+        for (RCRegion* r : regions) r->RemoveReference();
         for (auto& v : vectors) OPENR::DeleteCommandVectorData(v.first);
         aperios::SetActiveKernel(nullptr);
     }

@@ -1,0 +1,276 @@
+// The body's rest pose on its paws and the body motion that planted paws
+// imply.
+//
+// The rest pose is a search over the few planes four paws allow: a plane on
+// which the body can rest touches the lower convex hull of the paw centres
+// (the balls all have one radius, so the ground is that plane moved down by
+// the radius). Four paws give at most four triples, so the search is a loop,
+// not a hull algorithm.
+#include "stance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace openr {
+namespace body {
+
+namespace {
+
+// Below these, a paw "under" a plane is rounding, three paws are collinear,
+// and a ground normal with no upward part would stand the body on its side.
+constexpr double ABOVE_EPSILON_MM = 1e-6;
+constexpr double DEGENERATE_AREA_MM2 = 1e-6;
+constexpr double INSIDE_EPSILON_MM = 1e-9;
+constexpr double MIN_UP_Z = 1e-9;
+
+struct Vec2 {
+    double x = 0.0;
+    double y = 0.0;
+};
+
+Vec3 Sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vec3 Scale(const Vec3& a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double Dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 Cross(const Vec3& a, const Vec3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double Norm(const Vec3& a) { return std::sqrt(Dot(a, a)); }
+
+double Cross2(const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const double ex = b.x - a.x;
+    const double ey = b.y - a.y;
+    const double length2 = ex * ex + ey * ey;
+    double t = 0.0;
+    if (length2 > 0.0) t = std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / length2, 0.0, 1.0);
+    return std::hypot(p.x - (a.x + t * ex), p.y - (a.y + t * ey));
+}
+
+// How far p lies outside the convex hull of the points; zero inside or on
+// the boundary. Monotone chain: with at most four points any hull method
+// does, this one also copes with duplicates and collinear points.
+double DistanceOutsideHull(const Vec2& p, std::vector<Vec2> points) {
+    std::sort(points.begin(), points.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    std::vector<Vec2> hull;
+    for (int pass = 0; pass < 2; ++pass) {
+        const size_t start = hull.size();
+        for (const Vec2& q : points) {
+            while (hull.size() >= start + 2 && Cross2(hull[hull.size() - 2], hull.back(), q) <= 0.0)
+                hull.pop_back();
+            hull.push_back(q);
+        }
+        hull.pop_back();  // the last point starts the other chain
+        std::reverse(points.begin(), points.end());
+    }
+    if (hull.empty()) return std::hypot(p.x - points[0].x, p.y - points[0].y);
+    if (hull.size() == 1) return std::hypot(p.x - hull[0].x, p.y - hull[0].y);
+    bool inside = hull.size() >= 3;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < hull.size(); ++i) {
+        const Vec2& a = hull[i];
+        const Vec2& b = hull[(i + 1) % hull.size()];
+        const double edge = std::hypot(b.x - a.x, b.y - a.y);
+        if (Cross2(a, b, p) < -INSIDE_EPSILON_MM * edge) inside = false;
+        nearest = std::min(nearest, DistanceToSegment(p, a, b));
+    }
+    return inside ? 0.0 : nearest;
+}
+
+// A plane the paws could rest on: upward unit normal and the lowest paw
+// centre's offset along it.
+struct Candidate {
+    Vec3 up;
+    double offset = 0.0;
+    bool contact[4] = {false, false, false, false};
+    double com_outside_mm = 0.0;  // centre of mass outside the support polygon
+};
+
+// Fills in the contacts and the centre of mass's place over the support
+// polygon; false when the normal has no upward part.
+bool Evaluate(const Vec3 paws[4], const Vec3& com, const Vec3& up, Candidate& candidate) {
+    if (up.z < MIN_UP_Z) return false;
+    candidate.up = up;
+    candidate.offset = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i) candidate.offset = std::min(candidate.offset, Dot(up, paws[i]));
+    // In-plane axes: any two perpendicular to the normal.
+    const Vec3 helper = std::fabs(up.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
+    Vec3 e1 = Cross(helper, up);
+    e1 = Scale(e1, 1.0 / Norm(e1));
+    const Vec3 e2 = Cross(up, e1);
+    std::vector<Vec2> support;
+    for (int i = 0; i < 4; ++i) {
+        candidate.contact[i] = Dot(up, paws[i]) <= candidate.offset + CONTACT_TOLERANCE_MM;
+        if (candidate.contact[i]) support.push_back({Dot(e1, paws[i]), Dot(e2, paws[i])});
+    }
+    // Projecting along the normal keeps only the in-plane coordinates.
+    candidate.com_outside_mm = DistanceOutsideHull({Dot(e1, com), Dot(e2, com)}, support);
+    return true;
+}
+
+// The offset is the lowest paw's, so a paw below the plane through the
+// chosen ones shows as the chosen ones lying above the offset.
+bool DefinedBy(const Vec3 paws[4], const Candidate& candidate, const int* chosen, int count) {
+    for (int k = 0; k < count; ++k)
+        if (Dot(candidate.up, paws[chosen[k]]) > candidate.offset + ABOVE_EPSILON_MM) return false;
+    return true;
+}
+
+// Picks the candidate the body rests on: one holding the centre of mass;
+// otherwise the one nearest to holding it. Two can hold it where the paws
+// make a crease (a leg held low but clear of the ground): the body rests on
+// the one nearest its own level rather than tipping onto the lifted leg,
+// as a body that was standing level would.
+const Candidate* Choose(const std::vector<Candidate>& candidates, bool& falls) {
+    const Candidate* best = nullptr;
+    for (const Candidate& c : candidates) {
+        if (c.com_outside_mm > 0.0) continue;
+        if (best == nullptr || c.up.z > best->up.z) best = &c;
+    }
+    falls = best == nullptr;
+    if (best != nullptr) return best;
+    for (const Candidate& c : candidates)
+        if (best == nullptr || c.com_outside_mm < best->com_outside_mm) best = &c;
+    return best;
+}
+
+Stance ToStance(const Ers210Geometry& geometry, const Candidate& c, bool falls) {
+    Stance stance;
+    stance.up = c.up;
+    stance.height_mm = geometry.paw_radius - c.offset;
+    // The body's orientation over the ground is Ry(-pitch) Rx(roll), so the
+    // ground's up in the body frame is (sin p, sin r cos p, cos r cos p).
+    stance.pitch_rad = std::asin(std::clamp(c.up.x, -1.0, 1.0));
+    stance.roll_rad = std::atan2(c.up.y, c.up.z);
+    for (int i = 0; i < 4; ++i) stance.contact[i] = c.contact[i];
+    stance.falls = falls;
+    return stance;
+}
+
+}  // namespace
+
+Stance StanceOnFlatGround(const Ers210Geometry& geometry, const Vec3 paws[4],
+                          const Vec3& centre_of_mass) {
+    std::vector<Candidate> candidates;
+    for (int skip = 3; skip >= 0; --skip) {
+        int chosen[3];
+        int count = 0;
+        for (int i = 0; i < 4; ++i)
+            if (i != skip) chosen[count++] = i;
+        Vec3 normal =
+            Cross(Sub(paws[chosen[1]], paws[chosen[0]]), Sub(paws[chosen[2]], paws[chosen[0]]));
+        const double area2 = Norm(normal);
+        if (area2 < DEGENERATE_AREA_MM2) continue;
+        normal = Scale(normal, (normal.z < 0.0 ? -1.0 : 1.0) / area2);
+        Candidate c;
+        if (Evaluate(paws, centre_of_mass, normal, c) && DefinedBy(paws, c, chosen, 3))
+            candidates.push_back(c);
+    }
+    // Collinear paws: balanced on an edge, the centre of mass straight above
+    // the line through two paws.
+    if (candidates.empty()) {
+        for (int a = 0; a < 4; ++a) {
+            for (int b = a + 1; b < 4; ++b) {
+                const Vec3 line = Sub(paws[b], paws[a]);
+                const double length = Norm(line);
+                if (length < ABOVE_EPSILON_MM) continue;
+                const Vec3 u = Scale(line, 1.0 / length);
+                const Vec3 to_com = Sub(centre_of_mass, paws[a]);
+                Vec3 normal = Sub(to_com, Scale(u, Dot(to_com, u)));
+                const double n = Norm(normal);
+                if (n < ABOVE_EPSILON_MM) continue;
+                normal = Scale(normal, 1.0 / n);
+                const int chosen[2] = {a, b};
+                Candidate c;
+                if (Evaluate(paws, centre_of_mass, normal, c) && DefinedBy(paws, c, chosen, 2))
+                    candidates.push_back(c);
+            }
+        }
+    }
+    // All paws in one point: balanced on it.
+    if (candidates.empty()) {
+        for (int a = 0; a < 4; ++a) {
+            const Vec3 to_com = Sub(centre_of_mass, paws[a]);
+            const double n = Norm(to_com);
+            const Vec3 normal = n < ABOVE_EPSILON_MM ? Vec3{0.0, 0.0, 1.0} : Scale(to_com, 1.0 / n);
+            Candidate c;
+            if (Evaluate(paws, centre_of_mass, normal, c) && DefinedBy(paws, c, &a, 1))
+                candidates.push_back(c);
+        }
+    }
+    // Nothing supports the body from below (it would lie on its side or
+    // back): report it as falling on flat ground under its lowest paw.
+    if (candidates.empty()) {
+        Candidate c;
+        Evaluate(paws, centre_of_mass, Vec3{0.0, 0.0, 1.0}, c);
+        return ToStance(geometry, c, true);
+    }
+    bool falls = false;
+    const Candidate* chosen = Choose(candidates, falls);
+    return ToStance(geometry, *chosen, falls);
+}
+
+Step2D ContactDisplacement(const Vec3 before[4], const Vec3 after[4], const bool contact_before[4],
+                           const bool contact_after[4]) {
+    int count = 0;
+    Vec2 mean_before;
+    Vec2 mean_after;
+    for (int i = 0; i < 4; ++i) {
+        if (!contact_before[i] || !contact_after[i]) continue;
+        ++count;
+        mean_before.x += before[i].x;
+        mean_before.y += before[i].y;
+        mean_after.x += after[i].x;
+        mean_after.y += after[i].y;
+    }
+    if (count == 0) return {};
+    mean_before = {mean_before.x / count, mean_before.y / count};
+    mean_after = {mean_after.x / count, mean_after.y / count};
+    // The rotation that best maps the centred "before" points onto the
+    // centred "after" ones: atan2 of the summed cross and dot products.
+    double cross = 0.0;
+    double dot = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        if (!contact_before[i] || !contact_after[i]) continue;
+        const Vec2 b{before[i].x - mean_before.x, before[i].y - mean_before.y};
+        const Vec2 a{after[i].x - mean_after.x, after[i].y - mean_after.y};
+        cross += b.x * a.y - b.y * a.x;
+        dot += b.x * a.x + b.y * a.y;
+    }
+    // One paw, or paws that did not move apart from a common shift, fix no
+    // rotation: atan2(0, 0) is 0, a translation only.
+    const double phi = std::atan2(cross, dot);
+    const double c = std::cos(phi);
+    const double s = std::sin(phi);
+    // The paws move as after = R(phi) before + t in the body frame. The body
+    // moves by the inverse: R(-phi) and -R(-phi) t.
+    const double tx = mean_after.x - (c * mean_before.x - s * mean_before.y);
+    const double ty = mean_after.y - (s * mean_before.x + c * mean_before.y);
+    Step2D step;
+    step.dx_mm = -(c * tx + s * ty);
+    step.dy_mm = -(-s * tx + c * ty);
+    step.dtheta_rad = -phi;
+    return step;
+}
+
+Step2D AddSlipNoise(const Step2D& step, double slip_sigma, std::mt19937& rng) {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const double length = std::hypot(step.dx_mm, step.dy_mm);
+    // Drawn in a fixed order so one seed gives one sequence.
+    const double nx = unit(rng);
+    const double ny = unit(rng);
+    const double nt = unit(rng);
+    Step2D noisy = step;
+    noisy.dx_mm += slip_sigma * length * nx;
+    noisy.dy_mm += slip_sigma * length * ny;
+    noisy.dtheta_rad += slip_sigma * std::fabs(step.dtheta_rad) * nt;
+    return noisy;
+}
+
+}  // namespace body
+}  // namespace openr
