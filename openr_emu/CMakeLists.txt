@@ -18,6 +18,7 @@ add_library(OPENR SHARED
   src/body/power.cpp
   src/body/ers210_geometry.cpp
   src/body/stance.cpp
+  src/body/body_state.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

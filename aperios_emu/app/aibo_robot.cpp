@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     bool print_hash = false;
     std::string outputs_file;
     std::string joints_file;
+    std::string body_file;
     double pause_at = -1;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
                 outputs_file = what.substr(8);
             } else if (what.rfind("joints=", 0) == 0) {
                 joints_file = what.substr(7);
+            } else if (what.rfind("body=", 0) == 0) {
+                body_file = what.substr(5);
             } else if (what.rfind("messages=", 0) == 0) {
                 options.trace_file = what.substr(9);
             } else {
@@ -119,30 +122,32 @@ int main(int argc, char** argv) {
     aperios::InstallCrashHandlers("aibo-robot");
 
     std::unique_ptr<openr::body::VirtualRobot> robot;
-    std::unique_ptr<std::ofstream> outputs;
-    if (!outputs_file.empty()) {
-        outputs = std::make_unique<std::ofstream>(outputs_file);
-        if (!*outputs) {
-            std::fprintf(stderr, "aibo-robot: cannot write %s\n", outputs_file.c_str());
-            return 1;
+    // The CSV traces: none, or a file that opens, with its header line.
+    auto open_csv = [](const std::string& path, const char* header) {
+        std::unique_ptr<std::ofstream> out;
+        if (path.empty()) return out;
+        out = std::make_unique<std::ofstream>(path);
+        if (!*out) {
+            std::fprintf(stderr, "aibo-robot: cannot write %s\n", path.c_str());
+            std::exit(1);
         }
-        *outputs << openr::body::EFFECTOR_CSV_HEADER;
-    }
-    std::unique_ptr<std::ofstream> joints;
-    if (!joints_file.empty()) {
-        joints = std::make_unique<std::ofstream>(joints_file);
-        if (!*joints) {
-            std::fprintf(stderr, "aibo-robot: cannot write %s\n", joints_file.c_str());
-            return 1;
-        }
-        *joints << openr::body::JOINTS_CSV_HEADER;
-    }
-    options.install_system_objects = [&robot, &outputs, &joints,
+        *out << header;
+        return out;
+    };
+    std::unique_ptr<std::ofstream> outputs =
+        open_csv(outputs_file, openr::body::EFFECTOR_CSV_HEADER);
+    std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
+    std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
+    options.install_system_objects = [&robot, &outputs, &joints, &body,
                                       pause_at](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         if (joints) {
             std::ofstream* out = joints.get();
             robot->SetJointSink([out](const std::string& line) { *out << line; });
+        }
+        if (body) {
+            std::ofstream* out = body.get();
+            robot->SetBodySink([out](const std::string& line) { *out << line; });
         }
         if (outputs) {
             std::ofstream* out = outputs.get();
@@ -168,6 +173,7 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (outputs) outputs->flush();
     if (joints) joints->flush();
+    if (body) body->flush();
     // Objects' global destructors never run on the robot; skip them here too.
     _exit(status);
 }

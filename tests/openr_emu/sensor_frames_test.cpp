@@ -1,7 +1,8 @@
 // Tests OVirtualRobotComm's sensor frames: a notify every 32 ms carrying the
 // 31 ERS-210 sensors in the Model Information's order, four 8 ms frames each,
 // numbered on the motion-frame counter; joints read their servos, the
-// accelerometer reads gravity; GetSensorValue reads the same sensors.
+// accelerometer reads the floor's push as the stance tilts the body;
+// GetSensorValue reads the same sensors.
 #include <OPENR/OObserver.h>
 #include <OPENR/OPENRAPI.h>
 
@@ -125,7 +126,10 @@ TEST_F(SensorFramesTest, ThirtyOneSensorsInTheModelInformationsOrder) {
     }
     int accel_z = openr::body::FindPrimitive(table, "PRM:/a3-Sensor:a3");
     EXPECT_EQ(frames[0].ids[30], openr::body::PrimitiveIDOfIndex(accel_z));
-    EXPECT_EQ(frames[0].accel_z, openr::body::GRAVITY_UM_S2);
+    // Standing on straight legs the body pitches 0.46 degrees nose-down (the
+    // hind legs are 1 mm longer): a3 reads g cos(pitch).
+    EXPECT_NEAR(frames[0].accel_z, openr::body::GRAVITY_UM_S2, 1000);
+    EXPECT_LT(frames[0].accel_z, openr::body::GRAVITY_UM_S2);
 }
 
 TEST_F(SensorFramesTest, JointsReadTheirServos) {

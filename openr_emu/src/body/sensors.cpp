@@ -1,8 +1,10 @@
 // Sensor readings.
 #include "sensors.h"
 
+#include <cmath>
 #include <cstring>
 
+#include "body_state.h"
 #include "joints.h"
 
 namespace openr {
@@ -42,7 +44,18 @@ void ReadSensor(const PrimitiveSpec& spec, OPrimitiveID id, OSensorValue* value)
         return;
     }
     const char* name = ShortName(spec);
-    if (std::strcmp(name, "a3") == 0) value->value = GRAVITY_UM_S2;
+    if (name[0] == 'a') {
+        // At rest an accelerometer reads the floor's push, g along the ground's
+        // upward normal; a1 points forward, a2 right, a3 up.
+        Vec3 up = ProcessBody().Pose().stance.up;
+        double g = GRAVITY_UM_S2;
+        double reading = name[1] == '1' ? up.x * g : name[1] == '2' ? -up.y * g : up.z * g;
+        value->value = static_cast<slongword>(std::lround(reading));
+    }
+    if (std::strcmp(name, "s4") == 0) {
+        int leg = LegOfLocator(spec.locator);
+        value->value = leg >= 0 && ProcessBody().Pose().stance.contact[leg] ? 1 : 0;
+    }
     if (name[0] == 'p') value->value = PSD_FAR_UM;
     if (name[0] == 't') value->value = ROOM_TEMPERATURE;
 }

@@ -2,10 +2,11 @@
 // sensor frames and OPENR::GetSensorValue deliver them.
 //
 // Joints read their servo (measured angle, commanded angle, drive). The
-// body does not move yet, so the rest reads a robot standing level on an
-// empty floor: the accelerometers the reaction to gravity (a3, z up, +1 g;
-// a1 and a2 zero), the PSD its far end (nothing in range), 25 °C on the
-// thermometer, and every touch sensor, switch and paw open.
+// accelerometers read the floor's push along the ground's normal as the
+// body's stance tilts it (a3 up, a1 forward, a2 right; +1 g on a3 standing
+// level), and a paw switch is closed while its paw is in contact
+// (body_state.h). The rest reads an empty floor: the PSD its far end
+// (nothing in range), 25 °C on the thermometer, every touch sensor open.
 #pragma once
 
 #include <OPENR/ODataFormats.h>

@@ -1,6 +1,7 @@
 // OVirtualRobotComm's effector: command vectors played in 8 ms frames.
 #include "body/virtual_robot.h"
 
+#include "body/body_state.h"
 #include "body/joints.h"
 #include "body/power.h"
 #include "body/sensors.h"
@@ -35,6 +36,8 @@ const Selector PAUSE = 9;
 
 const char* const EFFECTOR_CSV_HEADER = "time_s,locator,kind,value\n";
 const char* const JOINTS_CSV_HEADER = "time_s,locator,command_urad,measured_urad\n";
+const char* const BODY_CSV_HEADER =
+    "time_s,x_mm,y_mm,heading_deg,height_mm,pitch_deg,roll_deg,contacts_lf_lh_rf_rh,falls\n";
 
 std::string EffectorCsvLine(const EffectorEvent& event) {
     static const char* const KINDS[] = {"joint", "ear", "led"};
@@ -246,6 +249,8 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
 
 void VirtualRobot::Tick() {
     ProcessJoints().Step(static_cast<double>(MOTION_FRAME_US));
+    ProcessBody().Update();
+    if (m_body_sink) TraceBody();
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;
         Playing& p = channel.vectors.front();
@@ -258,6 +263,19 @@ void VirtualRobot::Tick() {
     }
     SampleSensors();
     if (m_joint_sink) TraceJoints();
+}
+
+void VirtualRobot::TraceBody() {
+    BodyPose p = ProcessBody().Pose();
+    const double DEG = 180.0 / 3.14159265358979;
+    char line[256];
+    std::snprintf(line, sizeof(line), "%lld.%06lld,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d\n",
+                  static_cast<long long>(m_kernel.Now() / 1000000),
+                  static_cast<long long>(m_kernel.Now() % 1000000), p.x_mm, p.y_mm,
+                  p.heading_rad * DEG, p.stance.height_mm, p.stance.pitch_rad * DEG,
+                  p.stance.roll_rad * DEG, p.stance.contact[0], p.stance.contact[1],
+                  p.stance.contact[2], p.stance.contact[3], p.stance.falls ? 1 : 0);
+    m_body_sink(line);
 }
 
 void VirtualRobot::TraceJoints() {

@@ -62,6 +62,8 @@ std::string EffectorCsvLine(const EffectorEvent& event);
 // The CSV of --trace joints=FILE: every 8 ms, each commanded joint's
 // command and measured angle.
 extern const char* const JOINTS_CSV_HEADER;
+// The CSV of --trace body=FILE: every 8 ms, the body's pose and stance.
+extern const char* const BODY_CSV_HEADER;
 using JointSink = std::function<void(const std::string& csv_line)>;
 
 class VirtualRobot {
@@ -79,6 +81,7 @@ public:
     std::optional<slongword> Output(OPrimitiveID primitive) const;
     void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
     void SetJointSink(JointSink sink) { m_joint_sink = std::move(sink); }
+    void SetBodySink(JointSink sink) { m_body_sink = std::move(sink); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
 
@@ -129,7 +132,9 @@ private:
     std::set<OPrimitiveID> m_clipped;
     std::function<void(const EffectorEvent&)> m_sink;
     JointSink m_joint_sink;
+    JointSink m_body_sink;
     void TraceJoints();
+    void TraceBody();
 
     // Sensor frames: which table entry each of the 31 elements is, the four
     // frames gathered since the last notify, and the regions they go in.

@@ -1,0 +1,81 @@
+// The body's stance and pose.
+#include "body_state.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "ers210_primitives.h"
+#include "joints.h"
+
+namespace openr {
+namespace body {
+
+namespace {
+
+// The three Joint2 locators of each leg, in Leg order (r2, r3, r4, r5).
+const char* const LEG_JOINTS[4][3] = {
+    {"PRM:/r2/c1-Joint2:j1", "PRM:/r2/c1/c2-Joint2:j2", "PRM:/r2/c1/c2/c3-Joint2:j3"},
+    {"PRM:/r3/c1-Joint2:j1", "PRM:/r3/c1/c2-Joint2:j2", "PRM:/r3/c1/c2/c3-Joint2:j3"},
+    {"PRM:/r4/c1-Joint2:j1", "PRM:/r4/c1/c2-Joint2:j2", "PRM:/r4/c1/c2/c3-Joint2:j3"},
+    {"PRM:/r5/c1-Joint2:j1", "PRM:/r5/c1/c2-Joint2:j2", "PRM:/r5/c1/c2/c3-Joint2:j3"},
+};
+
+double MeasuredRadians(const PrimitiveTable& table, const char* locator) {
+    OJointValue v;
+    ProcessJoints().Value(PrimitiveIDOfIndex(FindPrimitive(table, locator)), &v);
+    return v.value * 1e-6;
+}
+
+void Paws(Vec3 out[4]) {
+    PrimitiveTable table = Ers210Primitives();
+    for (int leg = 0; leg < 4; ++leg) {
+        out[leg] = LegForward(
+            Ers210(), static_cast<Leg>(leg), MeasuredRadians(table, LEG_JOINTS[leg][0]),
+            MeasuredRadians(table, LEG_JOINTS[leg][1]), MeasuredRadians(table, LEG_JOINTS[leg][2]));
+    }
+}
+
+}  // namespace
+
+Body::Body() {
+    Paws(m_pose.paws);
+    m_pose.stance = StanceOnFlatGround(Ers210(), m_pose.paws);
+}
+
+void Body::Update() {
+    Vec3 paws[4];
+    Paws(paws);
+    Stance stance = StanceOnFlatGround(Ers210(), paws);
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_started) {
+        Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance.contact, stance.contact);
+        double c = std::cos(m_pose.heading_rad), s = std::sin(m_pose.heading_rad);
+        m_pose.x_mm += c * step.dx_mm - s * step.dy_mm;
+        m_pose.y_mm += s * step.dx_mm + c * step.dy_mm;
+        m_pose.heading_rad += step.dtheta_rad;
+    }
+    m_started = true;
+    for (int leg = 0; leg < 4; ++leg) m_pose.paws[leg] = paws[leg];
+    m_pose.stance = stance;
+}
+
+BodyPose Body::Pose() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_pose;
+}
+
+Body& ProcessBody() {
+    static Body body;
+    return body;
+}
+
+int LegOfLocator(const char* locator) {
+    static const char* const PREFIXES[4] = {"PRM:/r2/", "PRM:/r3/", "PRM:/r4/", "PRM:/r5/"};
+    for (int leg = 0; leg < 4; ++leg) {
+        if (std::strncmp(locator, PREFIXES[leg], std::strlen(PREFIXES[leg])) == 0) return leg;
+    }
+    return -1;
+}
+
+}  // namespace body
+}  // namespace openr

@@ -1,0 +1,45 @@
+// Where the body is: its stance over the flat floor, from the legs' measured
+// angles, and its pose on the floor, moved each frame by what the feet in
+// contact did (they do not slip). The virtual robot updates it every 8 ms;
+// the accelerometers and paw switches read it. This is the embedded field's
+// body; the world server will take over the pose.
+#pragma once
+
+#include <mutex>
+
+#include "ers210_geometry.h"
+#include "stance.h"
+
+namespace openr {
+namespace body {
+
+struct BodyPose {
+    double x_mm = 0.0;  // on the floor, from where the run began
+    double y_mm = 0.0;
+    double heading_rad = 0.0;  // counter-clockwise seen from above
+    Stance stance;
+    Vec3 paws[4];  // paw ball centres, body frame, Leg order
+};
+
+class Body {
+public:
+    Body();
+    // Recomputes the stance from the joints' measured angles and moves the
+    // pose by the contact feet's motion since the last update.
+    void Update();
+    BodyPose Pose() const;
+
+private:
+    mutable std::mutex m_mutex;
+    BodyPose m_pose;
+    bool m_started = false;
+};
+
+Body& ProcessBody();
+
+// The leg a paw switch locator belongs to, or -1 (r2 left fore, r3 left
+// hind, r4 right fore, r5 right hind).
+int LegOfLocator(const char* locator);
+
+}  // namespace body
+}  // namespace openr

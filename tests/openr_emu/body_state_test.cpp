@@ -1,0 +1,74 @@
+// Tests the body's stance from the legs' measured angles: straight legs
+// stand 148 mm high on four paws; the sleeping pose lowers the body; the paw
+// switches and the accelerometers read the stance.
+#include <OPENR/OPENRAPI.h>
+#include <OPENR/OUnits.h>
+
+#include <gtest/gtest.h>
+
+#include "body/body_state.h"
+#include "body/ers210_primitives.h"
+#include "body/joints.h"
+#include "body/sensors.h"
+
+namespace {
+
+using namespace openr::body;
+
+// Sony's MovingLegs sleeping pose (degrees): fore J1 60 J2 0 J3 30, hind J1 -117 J2 0 J3 147.
+void Pose(double fore_j1, double fore_j3, double hind_j1, double hind_j3) {
+    const char* const LEGS[4] = {"PRM:/r2", "PRM:/r3", "PRM:/r4", "PRM:/r5"};
+    PrimitiveTable table = Ers210Primitives();
+    for (int leg = 0; leg < 4; ++leg) {
+        bool fore = leg == 0 || leg == 2;
+        std::string base = LEGS[leg];
+        OPrimitiveID j1 =
+            PrimitiveIDOfIndex(FindPrimitive(table, (base + "/c1-Joint2:j1").c_str()));
+        OPrimitiveID j2 =
+            PrimitiveIDOfIndex(FindPrimitive(table, (base + "/c1/c2-Joint2:j2").c_str()));
+        OPrimitiveID j3 =
+            PrimitiveIDOfIndex(FindPrimitive(table, (base + "/c1/c2/c3-Joint2:j3").c_str()));
+        ProcessJoints().MoveByHand(j1, oradians(fore ? fore_j1 : hind_j1));
+        ProcessJoints().MoveByHand(j2, 0);
+        ProcessJoints().MoveByHand(j3, oradians(fore ? fore_j3 : hind_j3));
+    }
+    ProcessBody().Update();
+}
+
+slongword Read(const char* locator) {
+    PrimitiveTable table = Ers210Primitives();
+    int index = FindPrimitive(table, locator);
+    OSensorValue v;
+    ReadSensor(table[index], PrimitiveIDOfIndex(index), &v);
+    return v.value;
+}
+
+TEST(BodyState, StraightLegsStandOnFourPaws) {
+    Pose(0, 0, 0, 0);
+    BodyPose p = ProcessBody().Pose();
+    EXPECT_NEAR(p.stance.height_mm, 148.29, 0.1);
+    for (int leg = 0; leg < 4; ++leg) EXPECT_TRUE(p.stance.contact[leg]) << leg;
+    EXPECT_EQ(Read("PRM:/r2/c1/c2/c3/c4-Sensor:s4"), 1);
+    EXPECT_NEAR(Read("PRM:/a3-Sensor:a3"), GRAVITY_UM_S2, 1000);
+}
+
+TEST(BodyState, LyingDownLowersTheBody) {
+    Pose(0, 0, 0, 0);
+    double standing = ProcessBody().Pose().stance.height_mm;
+    Pose(60, 30, -117, 147);
+    BodyPose lying = ProcessBody().Pose();
+    EXPECT_LT(lying.stance.height_mm, standing - 50);
+    Pose(0, 0, 0, 0);
+}
+
+TEST(BodyState, BentForeKneesPitchTheBodyNoseDownAndTheAccelerometerSeesIt) {
+    Pose(0, 60, 0, 0);
+    BodyPose p = ProcessBody().Pose();
+    EXPECT_LT(p.stance.pitch_rad, -0.1);
+    // Nose down: the floor's push leans towards the tail, a1 (forward) negative.
+    EXPECT_LT(Read("PRM:/a1-Sensor:a1"), -GRAVITY_UM_S2 / 20);
+    EXPECT_LT(Read("PRM:/a3-Sensor:a3"), GRAVITY_UM_S2);
+    Pose(0, 0, 0, 0);
+}
+
+}  // namespace
