@@ -38,5 +38,10 @@ openr_add_object(TARGET PowerWatch STUB_CFG PowerWatch/PowerWatch/stub.cfg
 openr_add_memory_stick(TARGET PowerWatch_ms DIR PowerWatch/MS
                        CONF_DIR PowerWatch/MS/OPEN-R/MW/CONF OBJECTS PowerWatch)
 
+openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/crawl.ocf
+                 SOURCES Crawl/Crawl/Crawl.cc INCLUDE_DIRS Crawl/Crawl BIN_NAME CRAWL.BIN)
+openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
+                       OBJECTS Crawl)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms)
+                                            PowerWatch_ms Crawl_ms)
