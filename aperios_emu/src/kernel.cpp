@@ -18,6 +18,12 @@ std::size_t OidIndex(OID oid) {
 
 }  // namespace
 
+std::string SecondsText(Micros t) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%" PRId64 ".%06" PRId64, t / 1000000, t % 1000000);
+    return text;
+}
+
 Kernel* ActiveKernel() { return g_active_kernel; }
 void SetActiveKernel(Kernel* kernel) { g_active_kernel = kernel; }
 
@@ -244,8 +250,8 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     HashWord(size);
     if (m_trace) {
         char line[256];
-        std::snprintf(line, sizeof(line), "%" PRId64 ".%06" PRId64 " %s %s %zu\n", m_now / 1000000,
-                      m_now % 1000000, info->name.c_str(), entry->second.name.c_str(), size);
+        std::snprintf(line, sizeof(line), "%s %s %s %zu\n", SecondsText(m_now).c_str(),
+                      info->name.c_str(), entry->second.name.c_str(), size);
         m_trace(line);
     }
     OID saved_current = m_current;

@@ -179,7 +179,7 @@ int Runner::Boot() {
         if (!entry) {
             std::string hint;
             if (IsSonySystemObject(name.object)) {
-                hint = " (" + name.object + " is one of Sony's system objects, not emulated yet)";
+                hint = " (a service of Sony's system object " + name.object + ", not emulated yet)";
             } else if (std::string closest = ClosestName(full, services); !closest.empty()) {
                 hint = " (did you mean " + closest + "?)";
             }

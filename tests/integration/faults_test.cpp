@@ -100,7 +100,7 @@ TEST_F(FaultsTest, SystemObjectsNotYetEmulatedAreNamedAsSuch) {
     Conf("CONNECT.CFG", "Pinger.Ball.PingData.S TCPGateway.Ball.PingData.O\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("TCPGateway is one of Sony's system objects, not emulated yet"),
+    EXPECT_NE(r.err.find("(a service of Sony's system object TCPGateway, not emulated yet)"),
               std::string::npos)
         << r.err;
 }

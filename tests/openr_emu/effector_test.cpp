@@ -216,4 +216,21 @@ TEST_F(EffectorTest, CommandsItCannotPlayAreSkippedAndTheRestPlays) {
     EXPECT_EQ(next, regions.size());  // every vector was taken; the run went on
 }
 
+// One element of a vector may be wrong while the others are right: only the
+// right ones play, and the wrong one never reaches its primitive.
+TEST_F(EffectorTest, AWrongElementIsSkippedWithinAVector) {
+    AddVector([&](OCommandVectorData* v) {
+        v->SetNumData(2);
+        v->GetInfo(0)->Set(odataJOINT_COMMAND2, led, 4);  // joint data for an LED
+        v->GetInfo(1)->Set(odataJOINT_COMMAND2, pan, 4);
+        auto* jv = reinterpret_cast<OJointCommandValue2*>(v->GetData(1));
+        for (int f = 0; f < 4; ++f) jv[f].value = 700;
+    });
+    StartRobot();
+    kernel.RunUntil(100000);
+    EXPECT_EQ(TimesOf(pan).size(), 4u);
+    EXPECT_TRUE(TimesOf(led).empty());
+    EXPECT_FALSE(robot->Output(led).has_value());
+}
+
 }  // namespace

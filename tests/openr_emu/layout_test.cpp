@@ -789,7 +789,7 @@ TEST(OpenrApiTest, JointGainsNeedAnOpenedJoint) {
     EXPECT_EQ(OPENR::GetDefaultJointGain(9999, &pg, NULL, NULL, NULL, NULL, NULL), oFAIL);
 }
 
-TEST(OpenrApiTest, VectorsAreNotEmulatedYet) {
+TEST(OpenrApiTest, VectorsNeedAnActiveKernel) {
     // Command vectors are emulated (primitives_test); without an active
     // kernel there is no shared memory to put one in.
     MemoryRegionID mem = 7;
@@ -842,6 +842,10 @@ TEST(OpenrApiTest, PowerCallsCheckTheirArguments) {
     ASSERT_EQ(OPENR::GetPowerStatus(&status), oSUCCESS);
     EXPECT_TRUE(status.robotStatus & orsbMOTOR_POWER);
     EXPECT_EQ(status.remainingCapacity, 100);
+    ASSERT_EQ(OPENR::SetMotorPower(opowerOFF), oSUCCESS);
+    ASSERT_EQ(OPENR::GetPowerStatus(&status), oSUCCESS);
+    EXPECT_FALSE(status.robotStatus & orsbMOTOR_POWER);
+    OPENR::SetMotorPower(opowerON);
     EXPECT_EQ(OPENR::GetPowerStatus(NULL), oINVALID_ARG);
     OServiceEntry entry(OID(reinterpret_cast<void*>(0x80000043)), 5);
     EXPECT_EQ(OPENR::ObservePowerStatus(status, entry), oSUCCESS);

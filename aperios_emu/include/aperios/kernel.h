@@ -211,6 +211,9 @@ private:
     std::uint64_t m_dispatch_count = 0;
 };
 
+// Virtual time as every trace writes it: seconds with six decimals ("1.000010").
+std::string SecondsText(Micros t);
+
 // The kernel the mCOOP API acts on; null until one is activated.
 Kernel* ActiveKernel();
 void SetActiveKernel(Kernel* kernel);

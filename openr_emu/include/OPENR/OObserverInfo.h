@@ -19,17 +19,15 @@ struct _OObserverInfo {
     int ready_flag;
     size_t n_notify;      // NotifyObserver() calls not yet delivered
     size_t n_data;        // SetData() calls, for the skip counter
-    size_t skip_counter;
     std::deque<RCRegion_p> queue; // data waiting for delivery, oldest first
     ObjcommVersion version;
-    bool ever_asserted;   // tells "initial" from "sent" when ready_flag is 0
 
     _OObserverInfo()
         : id(), d_skip(0), d_min(1), d_max(1), ready_flag(0), n_notify(0), n_data(0),
-          skip_counter(0), version(objcommVERSION_UNDEF), ever_asserted(false) {}
+          version(objcommVERSION_UNDEF) {}
     _OObserverInfo(ObserverID i, size_t skip, size_t min, size_t max, ObjcommVersion v)
         : id(i), d_skip(skip), d_min(min), d_max(max), ready_flag(0), n_notify(0), n_data(0),
-          skip_counter(0), version(v), ever_asserted(false) {}
+          version(v) {}
 };
 
 class OObserverInfo {

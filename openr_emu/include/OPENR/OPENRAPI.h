@@ -57,32 +57,34 @@ OStatus DeleteSoundVectorData(MemoryRegionID memID);
 
 // ---- Joint gains (oprimitiveID_UNDEF: every opened joint) ------------------
 
-// Not emulated yet: oINVALID_PRIMITIVE_ID for a joint's ID, oNOT_SUPPORTED
-// for oprimitiveID_UNDEF.
+// Makes an opened Joint2's gain effective (the joint is still limp until a
+// gain is set). oINVALID_PRIMITIVE_ID for anything but an opened Joint2.
 OStatus EnableJointGain(OPrimitiveID primitiveID);
-// Not emulated yet: as EnableJointGain.
+// Sets the gain to zero and ineffective: the joint goes limp.
 OStatus DisableJointGain(OPrimitiveID primitiveID);
-// Not emulated yet: as EnableJointGain.
+// oGAIN_DISABLED unless EnableJointGain came first; a nonzero P drives the
+// joint (docs/servo.md: a first-order lag whose time scales as 1/P; I and D
+// are kept but do not act yet).
 OStatus SetJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps, word is,
                      word ds);
-// Not emulated yet: as EnableJointGain.
+// Replaces the joint's default gains (initially the Model Information's, §2.3).
 OStatus RegisterDefaultJointGain(OPrimitiveID primitiveID, word pg, word ig, word dg, word ps,
                                  word is, word ds);
-// Not emulated yet: oINVALID_PRIMITIVE_ID; the gains it can are set to 0.
+// The gains set now (zero at boot); oINVALID_PRIMITIVE_ID for an unopened joint.
 OStatus GetJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps, word* is,
                      word* ds);
-// Not emulated yet: oFAIL (the only failure documented); the gains it can
-// are set to 0.
+// The default gains of any Joint2, opened or not; oFAIL for anything else.
 OStatus GetDefaultJointGain(OPrimitiveID primitiveID, word* pg, word* ig, word* dg, word* ps,
                             word* is, word* ds);
-// Not emulated yet: as EnableJointGain.
+// SetJointGain with the default gains.
 OStatus SetDefaultJointGain(OPrimitiveID primitiveID);
 
 // ---- Direct reads --------------------------------------------------------
 
-// Not emulated yet: oINVALID_PRIMITIVE_ID; *value is cleared.
+// The measured angle (value), the command (refValue) and the drive (pwmDuty)
+// of an opened Joint2; oINVALID_ARG for a null value.
 OStatus GetJointValue(OPrimitiveID primitiveID, OJointValue* value);
-// Not emulated yet: oINVALID_PRIMITIVE_ID; *value is cleared.
+// What an opened sensed primitive reads now, as in the sensor frames.
 OStatus GetSensorValue(OPrimitiveID primitiveID, OSensorValue* value);
 
 // ---- Synchronization keys (at most ovrsynckeyMAX_NUM_KEY) ----------------
@@ -105,17 +107,18 @@ OStatus SetCdtVectorData(MemoryRegionID memID);
 
 // ---- Power ---------------------------------------------------------------
 
-// Not emulated yet: oNOT_SUPPORTED.
+// Turns the servos' power on or off; off, no joint moves. oSUCCESS.
 OStatus SetMotorPower(OPower power);
-// Not emulated yet: oNOT_SUPPORTED.
+// Ends the run cleanly (DoStop, then DoDestroy on every object). oSUCCESS.
 OStatus Shutdown(const OBootCondition& bootCondition);
 // Not emulated yet: oNOT_SUPPORTED; *bootCondition is reset to OBootCondition().
 OStatus GetBootCondition(OBootCondition* bootCondition);
-// Not emulated yet: oNOT_SUPPORTED; *powerStatus is reset to OPowerStatus().
+// A fixed, full battery, the motor power bit and the pause switch.
 OStatus GetPowerStatus(OPowerStatus* powerStatus);
-// Not emulated yet: oNOT_SUPPORTED.
+// entry (an Extra entry) gets an OPowerStatusMessage whenever a robot-status
+// bit set in notifyStatus changes (the pause switch: aibo-robot --pause-at).
 OStatus ObservePowerStatus(const OPowerStatus& notifyStatus, const OServiceEntry& entry);
-// Not emulated yet: oINVALID_ARG for an invalid entry, else oNOT_SUPPORTED.
+// oINVALID_ARG for an invalid entry or one that is not observing.
 OStatus UnobservePowerStatus(const OServiceEntry& entry);
 
 // ---- Design data and the robot -------------------------------------------

@@ -20,18 +20,37 @@ const char* const LEG_JOINTS[4][3] = {
     {"PRM:/r5/c1-Joint2:j1", "PRM:/r5/c1/c2-Joint2:j2", "PRM:/r5/c1/c2/c3-Joint2:j3"},
 };
 
-double MeasuredRadians(const PrimitiveTable& table, const char* locator) {
+// The leg joints' primitive IDs, looked up once: Paws runs every frame.
+struct LegJoints {
+    OPrimitiveID id[4][3];
+};
+
+const LegJoints& LegJointIDs() {
+    static const LegJoints ids = [] {
+        LegJoints found{};
+        PrimitiveTable table = Ers210Primitives();
+        for (int leg = 0; leg < 4; ++leg) {
+            for (int j = 0; j < 3; ++j) {
+                found.id[leg][j] = PrimitiveIDOfIndex(FindPrimitive(table, LEG_JOINTS[leg][j]));
+            }
+        }
+        return found;
+    }();
+    return ids;
+}
+
+double MeasuredRadians(OPrimitiveID id) {
     OJointValue v;
-    ProcessJoints().Value(PrimitiveIDOfIndex(FindPrimitive(table, locator)), &v);
+    ProcessJoints().Value(id, &v);
     return v.value * 1e-6;
 }
 
 void Paws(Vec3 out[4]) {
-    PrimitiveTable table = Ers210Primitives();
+    const LegJoints& joints = LegJointIDs();
     for (int leg = 0; leg < 4; ++leg) {
-        out[leg] = LegForward(
-            Ers210(), static_cast<Leg>(leg), MeasuredRadians(table, LEG_JOINTS[leg][0]),
-            MeasuredRadians(table, LEG_JOINTS[leg][1]), MeasuredRadians(table, LEG_JOINTS[leg][2]));
+        const OPrimitiveID* id = joints.id[leg];
+        out[leg] = LegForward(Ers210(), static_cast<Leg>(leg), MeasuredRadians(id[0]),
+                              MeasuredRadians(id[1]), MeasuredRadians(id[2]));
     }
 }
 

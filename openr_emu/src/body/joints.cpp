@@ -114,6 +114,11 @@ void Joints::SetMotorPower(bool on) {
     m_power = on;
 }
 
+bool Joints::MotorPower() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_power;
+}
+
 void Joints::Command(OPrimitiveID id, slongword target) {
     std::lock_guard<std::mutex> lock(m_mutex);
     if (JointState* j = Find(id)) {

@@ -51,6 +51,7 @@ public:
     bool IsCommanded(OPrimitiveID id) const;
 
     void SetMotorPower(bool on);
+    bool MotorPower() const;
     // A new target from the effector (already clipped to the limits).
     void Command(OPrimitiveID id, slongword target);
     // A hand moving a limp joint; a driven joint resists and stays.

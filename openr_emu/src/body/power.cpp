@@ -12,24 +12,29 @@ namespace body {
 
 namespace {
 
-const longword POWERED = orsbMOTOR_POWER | orsbBATTERY_CONNECTED | orsbOPEN_R_POWER_GOOD;
+const longword POWERED = orsbBATTERY_CONNECTED | orsbOPEN_R_POWER_GOOD;
 
 }  // namespace
 
 Power::Power()
     : m_status(POWERED, obsbINITIALIZED | obsbDISCHARGING, 100, 3000, 1300, 7400, -1000, 0, 3) {}
 
+// The motor power bit is the servos' own state (Joints), not a copy of it.
 OPowerStatus Power::Status() const {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    return m_status;
+    OPowerStatus status;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        status = m_status;
+    }
+    if (ProcessJoints().MotorPower()) {
+        status.robotStatus |= orsbMOTOR_POWER;
+    } else {
+        status.robotStatus &= ~orsbMOTOR_POWER;
+    }
+    return status;
 }
 
-void Power::SetMotorPower(bool on) {
-    ProcessJoints().SetMotorPower(on);
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_status.robotStatus =
-        on ? (m_status.robotStatus | orsbMOTOR_POWER) : (m_status.robotStatus & ~orsbMOTOR_POWER);
-}
+void Power::SetMotorPower(bool on) { ProcessJoints().SetMotorPower(on); }
 
 void Power::Observe(const OPowerStatus& mask, const OServiceEntry& entry) {
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -55,7 +60,6 @@ bool Power::Unobserve(const OServiceEntry& entry) {
 
 void Power::SetRobotStatus(longword bits, bool on) {
     std::vector<OServiceEntry> notify;
-    OPowerStatusMessage msg;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
         longword before = m_status.robotStatus;
@@ -65,8 +69,8 @@ void Power::SetRobotStatus(longword bits, bool on) {
         for (const Observer& o : m_observers) {
             if (o.mask.robotStatus & changed) notify.push_back(o.entry);
         }
-        msg = OPowerStatusMessage(m_status);
     }
+    OPowerStatusMessage msg(Status());
     for (const OServiceEntry& e : notify) Send(e.oid, e.selector, &msg, sizeof(msg));
 }
 

@@ -44,9 +44,7 @@ std::string EffectorCsvLine(const EffectorEvent& event) {
     PrimitiveTable table = Ers210Primitives();
     int index = IndexOfPrimitiveID(table, event.primitive);
     char line[256];
-    std::snprintf(line, sizeof(line), "%lld.%06lld,%s,%s,%d\n",
-                  static_cast<long long>(event.at / 1000000),
-                  static_cast<long long>(event.at % 1000000),
+    std::snprintf(line, sizeof(line), "%s,%s,%s,%d\n", aperios::SecondsText(event.at).c_str(),
                   index >= 0 ? table[index].locator : "?", KINDS[event.kind], event.value);
     return line;
 }
@@ -180,7 +178,7 @@ void VirtualRobot::Complain(const std::string& what) {
     }
 }
 
-int VirtualRobot::Check(OCommandVectorData* vector, std::size_t size) {
+int VirtualRobot::Check(OCommandVectorData* vector, std::size_t size, std::vector<int>* elements) {
     if (vector == nullptr || size < sizeof(ODataVectorInfo)) {
         Complain("ignored a notify without a command vector");
         return 0;
@@ -224,6 +222,7 @@ int VirtualRobot::Check(OCommandVectorData* vector, std::size_t size) {
                      m_table[index].locator);
             continue;
         }
+        elements->push_back(static_cast<int>(i));
         if (length > frames) frames = length;
     }
     return frames;
@@ -236,12 +235,13 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
         RCRegion* region = event.RCData(i);
         OCommandVectorData* vector =
             region ? reinterpret_cast<OCommandVectorData*>(region->Base()) : nullptr;
-        int frames = Check(vector, region ? region->Size() : 0);
+        std::vector<int> elements;
+        int frames = Check(vector, region ? region->Size() : 0, &elements);
         if (frames == 0) continue;
         // Our own reference: the region stays with us until it has played,
         // after the next assert has handed the notify's references back.
         region->AddReference();
-        channel.vectors.push_back(Playing{region, frames, 0});
+        channel.vectors.push_back(Playing{region, std::move(elements), frames, 0});
     }
     // Nothing to play (every vector was refused): ask again, so the run goes on.
     if (channel.vectors.empty()) Ask(channel);
@@ -254,7 +254,7 @@ void VirtualRobot::Tick() {
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;
         Playing& p = channel.vectors.front();
-        PlayFrame(reinterpret_cast<OCommandVectorData*>(p.region->Base()), p.played);
+        PlayFrame(reinterpret_cast<OCommandVectorData*>(p.region->Base()), p.elements, p.played);
         if (++p.played >= p.frames) {
             p.region->RemoveReference();
             channel.vectors.pop_front();
@@ -269,12 +269,11 @@ void VirtualRobot::TraceBody() {
     BodyPose p = ProcessBody().Pose();
     const double DEG = 180.0 / 3.14159265358979;
     char line[256];
-    std::snprintf(line, sizeof(line), "%lld.%06lld,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d\n",
-                  static_cast<long long>(m_kernel.Now() / 1000000),
-                  static_cast<long long>(m_kernel.Now() % 1000000), p.x_mm, p.y_mm,
-                  p.heading_rad * DEG, p.stance.height_mm, p.stance.pitch_rad * DEG,
-                  p.stance.roll_rad * DEG, p.stance.contact[0], p.stance.contact[1],
-                  p.stance.contact[2], p.stance.contact[3], p.stance.falls ? 1 : 0);
+    std::snprintf(line, sizeof(line), "%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d\n",
+                  aperios::SecondsText(m_kernel.Now()).c_str(), p.x_mm, p.y_mm, p.heading_rad * DEG,
+                  p.stance.height_mm, p.stance.pitch_rad * DEG, p.stance.roll_rad * DEG,
+                  p.stance.contact[0], p.stance.contact[1], p.stance.contact[2],
+                  p.stance.contact[3], p.stance.falls ? 1 : 0);
     m_body_sink(line);
 }
 
@@ -286,10 +285,9 @@ void VirtualRobot::TraceJoints() {
         OJointValue v;
         joints.Value(id, &v);
         char line[192];
-        std::snprintf(line, sizeof(line), "%lld.%06lld,%s,%d,%d\n",
-                      static_cast<long long>(m_kernel.Now() / 1000000),
-                      static_cast<long long>(m_kernel.Now() % 1000000), m_table[i].locator,
-                      v.refValue, v.value);
+        std::snprintf(line, sizeof(line), "%s,%s,%d,%d\n",
+                      aperios::SecondsText(m_kernel.Now()).c_str(), m_table[i].locator, v.refValue,
+                      v.value);
         m_joint_sink(line);
     }
 }
@@ -354,14 +352,11 @@ void VirtualRobot::SendSensors(longword first_frame) {
     m_sensor->NotifyObservers();
 }
 
-void VirtualRobot::PlayFrame(OCommandVectorData* vector, int frame) {
-    for (longword i = 0; i < vector->vectorInfo.numData; ++i) {
-        OCommandInfo* info = vector->GetInfo(static_cast<int>(i));
-        if (IndexOfPrimitiveID(m_table, info->primitiveID) < 0 ||
-            info->numFrames > static_cast<longword>(ocommandMAX_FRAMES)) {
-            continue;
-        }
-        OCommandData* data = vector->GetData(static_cast<int>(i));
+void VirtualRobot::PlayFrame(OCommandVectorData* vector, const std::vector<int>& elements,
+                             int frame) {
+    for (int i : elements) {
+        OCommandInfo* info = vector->GetInfo(i);
+        OCommandData* data = vector->GetData(i);
         if (info->type == odataJOINT_COMMAND2) {
             if (frame < static_cast<int>(info->numFrames)) {
                 const OJointCommandValue2* v = reinterpret_cast<const OJointCommandValue2*>(data);

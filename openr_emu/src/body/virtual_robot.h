@@ -88,7 +88,8 @@ public:
 private:
     struct Playing {
         RCRegion* region;
-        int frames;  // how long the vector plays, in motion frames
+        std::vector<int> elements;  // the elements Check found playable
+        int frames;                 // how long the vector plays, in motion frames
         int played;
     };
     struct Channel {
@@ -113,9 +114,10 @@ private:
     void Tick();
     void Ask(Channel& channel);
     Channel& ChannelFor(const SubjectID& subject);
-    // How many frames the vector plays, after checking it; 0 if it is unusable.
-    int Check(OCommandVectorData* vector, std::size_t size);
-    void PlayFrame(OCommandVectorData* vector, int frame);
+    // How many frames the vector plays, after checking it (0 if it is
+    // unusable), and which of its elements can be played.
+    int Check(OCommandVectorData* vector, std::size_t size, std::vector<int>* elements);
+    void PlayFrame(OCommandVectorData* vector, const std::vector<int>& elements, int frame);
     void Set(OPrimitiveID id, EffectorEvent::Kind kind, slongword value);
     void Complain(const std::string& what);
     void SampleSensors();

@@ -255,7 +255,6 @@ OStatus OSubject::ReadyHandler(const OReadyMessage& msg) {
     _OObserverInfo& o = *it->impl_;
     if (msg.command == objcommCMD_ASSERT_READY) {
         o.ready_flag = 1;
-        o.ever_asserted = true;
         if (o.n_notify > 0 && !o.queue.empty() && o.queue.size() >= o.d_min) return SendNotify(o);
     } else if (msg.command == objcommCMD_DEASSERT_READY) {
         o.ready_flag = -1;
