@@ -42,6 +42,7 @@ endif()
 
 add_subdirectory(aperios_emu)
 add_subdirectory(openr_emu)
+add_subdirectory(camera_model)
 include(OpenR)
 add_subdirectory(sample_robots)
 

@@ -2,4 +2,5 @@
 # integration tests that boot the sample robots' memory-stick trees.
 add_subdirectory(aperios_emu)
 add_subdirectory(openr_emu)
+add_subdirectory(camera_model)
 add_subdirectory(integration)

@@ -1,0 +1,1 @@
+# Tests of camera_model: image effects on synthetic images, the renderer, the filters.
