@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -69,6 +70,10 @@ protected:
         self->subject->ReadyHandler(*m);
         if (m->command != objcommCMD_ASSERT_READY) return;
         self->ready_at.push_back(self->kernel.Now());
+        if (self->on_ready) {
+            self->on_ready();
+            return;
+        }
         if (self->next < self->regions.size()) {
             self->subject->SetData(self->regions[self->next++]);
             self->subject->NotifyObservers();
@@ -118,6 +123,7 @@ protected:
     std::size_t next = 0;
     std::vector<Micros> ready_at;
     std::vector<EffectorEvent> events;
+    std::function<void()> on_ready;  // replaces the one-vector-per-ready motion
 };
 
 EffectorTest* EffectorTest::self = nullptr;
@@ -148,6 +154,40 @@ TEST_F(EffectorTest, RegionsComeBackAfterPlaying) {
     kernel.RunUntil(400000);
     EXPECT_EQ(regions[0]->NumberOfReference(), 1);  // free for reuse
     EXPECT_EQ(regions[1]->NumberOfReference(), 1);
+}
+
+// Sony's MoNet primes two vectors at every change of motion and then sends
+// one per ready, from a pool of four regions that it reuses when free. The
+// effector double-buffers: with two vectors in hand it asks for no more, so
+// however often a subject primes, no more than two wait and the pool never
+// runs dry.
+TEST_F(EffectorTest, PrimingAgainAndAgainKeepsAtMostTwoVectorsInHand) {
+    for (int i = 0; i < 4; ++i) AddPan(4, 1000 * i);
+    int readies = 0;
+    int dry = 0;
+    auto send_free = [&] {
+        for (RCRegion* r : regions) {
+            if (r->NumberOfReference() == 1) {
+                subject->SetData(r);
+                return;
+            }
+        }
+        ++dry;
+    };
+    on_ready = [&] {
+        ++readies;
+        send_free();
+        if (readies % 5 == 1) send_free();  // prime a second one now and then
+        subject->NotifyObservers();
+    };
+    StartRobot();
+    kernel.RunUntil(2000000);
+    EXPECT_EQ(dry, 0);
+    EXPECT_GT(readies, 40);
+    // Every frame of the run played: the motion never starved.
+    std::vector<Micros> t = TimesOf(pan);
+    ASSERT_GT(t.size(), 200u);
+    for (std::size_t i = 1; i < t.size(); ++i) ASSERT_EQ(t[i] - t[i - 1], 8000) << i;
 }
 
 TEST_F(EffectorTest, JointTargetsAreClippedToTheSoftwareLimits) {

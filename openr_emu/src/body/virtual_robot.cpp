@@ -258,7 +258,10 @@ void VirtualRobot::Tick() {
         if (++p.played >= p.frames) {
             p.region->RemoveReference();
             channel.vectors.pop_front();
-            Ask(channel);
+            // Double-buffered: one vector playing and one waiting is all the
+            // effector holds, so a subject that primes again (MoNet does at
+            // every change of motion) is not asked until one of the two is left.
+            if (channel.vectors.size() < 2) Ask(channel);
         }
     }
     SampleSensors();

@@ -9,7 +9,9 @@
 // has been played (Level2 Reference §3.1: READY "after the output of the
 // received OCommandVectorData is completed"); a subject that sends two at
 // once (Sony's samples prime two regions) keeps one waiting behind the one
-// playing. Sony's MovingHead relies on this: after its first, single vector
+// playing, and with two in hand the effector asks for no more until one is
+// left (MoNet primes two at every change of motion from a pool of four
+// regions). Sony's MovingHead relies on this: after its first, single vector
 // it primes two regions and has only two. Joint targets
 // are clipped to the software limits (one warning per joint). Commands the
 // effector cannot play (unknown primitive, wrong data type, more than 16
