@@ -37,7 +37,7 @@ aibo_target_warnings(ObjectComm)
 
 # The virtual ERS-210's system objects (OVirtualRobotComm), linked into the
 # runner: they use libObjectComm as any object does.
-add_library(openr_body STATIC src/body/virtual_robot.cpp)
+add_library(openr_body STATIC src/body/virtual_robot.cpp src/body/image_sensor.cpp)
 add_library(aibo::body ALIAS openr_body)
 target_include_directories(openr_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(openr_body PUBLIC aibo::openr aibo::objectcomm aibo::aperios)

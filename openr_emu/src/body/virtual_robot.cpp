@@ -2,6 +2,7 @@
 #include "body/virtual_robot.h"
 
 #include "body/body_state.h"
+#include "body/image_sensor.h"
 #include "body/joints.h"
 #include "body/power.h"
 #include "body/sensors.h"
@@ -23,6 +24,7 @@ VirtualRobot* g_robot = nullptr;
 
 const char* const EFFECTOR_SERVICE = "OVirtualRobotComm.Effector.OCommandVectorData.O";
 const char* const SENSOR_SERVICE = "OVirtualRobotComm.Sensor.OSensorFrameVectorData.S";
+const char* const IMAGE_SERVICE = "OVirtualRobotComm.FbkImageSensor.OFbkImageVectorData.S";
 
 // OVirtualRobotComm's entries after the four hooks.
 const Selector EFFECTOR_CONNECT = 4;
@@ -31,6 +33,8 @@ const Selector FRAME = 6;
 const Selector SENSOR_CONTROL = 7;
 const Selector SENSOR_READY = 8;
 const Selector PAUSE = 9;
+const Selector IMAGE_CONTROL = 10;
+const Selector IMAGE_READY = 11;
 
 }  // namespace
 
@@ -51,7 +55,7 @@ std::string EffectorCsvLine(const EffectorEvent& event) {
 
 VirtualRobot::VirtualRobot(aperios::Kernel& kernel)
     : m_kernel(kernel), m_effector(new OObserver), m_table(Ers210Primitives()),
-      m_sensor(new OSubject) {
+      m_sensor(new OSubject), m_camera(new ImageSensor) {
     m_sensor_entries.assign(ERS210_NUM_SENSOR_FRAMES, -1);
     for (std::size_t i = 0; i < m_table.size; ++i) {
         if (m_table[i].sensor_index >= 0)
@@ -88,6 +92,10 @@ OID VirtualRobot::Install() {
     m_sensor->SetReadyEntry(OServiceEntry(m_oid, SENSOR_READY));
     m_kernel.RegisterService(SENSOR_SERVICE, OServiceEntry(m_oid, SENSOR_CONTROL));
     m_kernel.SetEntry(m_oid, PAUSE, OnPause, "PauseSwitch");
+    m_kernel.SetEntry(m_oid, IMAGE_CONTROL, OnImageControl, "FbkImageSensor.Control");
+    m_kernel.SetEntry(m_oid, IMAGE_READY, OnImageReady, "FbkImageSensor.Ready");
+    m_camera->Subject().SetReadyEntry(OServiceEntry(m_oid, IMAGE_READY));
+    m_kernel.RegisterService(IMAGE_SERVICE, OServiceEntry(m_oid, IMAGE_CONTROL));
     return m_oid;
 }
 
@@ -142,6 +150,18 @@ void VirtualRobot::OnSensorControl(void* msg) {
 
 void VirtualRobot::OnSensorReady(void* msg) {
     g_robot->m_sensor->ReadyHandler(*static_cast<OReadyMessage*>(msg));
+}
+
+void VirtualRobot::OnImageControl(void* msg) {
+    g_robot->m_camera->Subject().ControlHandler(*static_cast<OControlMessage*>(msg));
+}
+
+void VirtualRobot::OnImageReady(void* msg) {
+    g_robot->m_camera->Subject().ReadyHandler(*static_cast<OReadyMessage*>(msg));
+}
+
+void VirtualRobot::SetImageSource(std::unique_ptr<ImageSource> source) {
+    m_camera->SetSource(std::move(source));
 }
 
 // The frames start with the objects: the first assert lets each subject send.
@@ -265,6 +285,7 @@ void VirtualRobot::Tick() {
         }
     }
     SampleSensors();
+    m_camera->OnFrame(m_kernel.Now(), m_frame);
     if (m_joint_sink) TraceJoints();
 }
 

@@ -44,6 +44,9 @@
 namespace openr {
 namespace body {
 
+class ImageSensor;
+class ImageSource;
+
 constexpr aperios::Micros MOTION_FRAME_US = 8000;
 // Joint3 outputs (the ears) are slow: one value per 16 motion frames.
 constexpr int EAR_FRAMES_PER_VALUE = 16;
@@ -86,6 +89,9 @@ public:
     void SetBodySink(JointSink sink) { m_body_sink = std::move(sink); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
+    // What OVirtualRobotComm.FbkImageSensor's images are made of (the camera
+    // pipeline); without one the camera sends nothing.
+    void SetImageSource(std::unique_ptr<ImageSource> source);
 
 private:
     struct Playing {
@@ -109,6 +115,8 @@ private:
     static void OnSensorControl(void* msg);
     static void OnSensorReady(void* msg);
     static void OnPause(void* msg);
+    static void OnImageControl(void* msg);
+    static void OnImageReady(void* msg);
 
     void Start();
     void Stop();
@@ -148,6 +156,8 @@ private:
     std::vector<RCRegion*> m_sensor_regions;
     longword m_frame = 0;     // the 8 ms counter, 1 .. oframeMAX_NUMBER
     unsigned m_in_batch = 0;  // frames gathered for the next notify
+
+    std::unique_ptr<ImageSensor> m_camera;
 };
 
 // Frames per sensor notify: 4 of 8 ms, every 32 ms.

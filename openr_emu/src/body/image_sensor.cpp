@@ -1,0 +1,60 @@
+// The camera's subject: one image vector every fifth motion frame.
+#include "body/image_sensor.h"
+
+#include <OPENR/OSyslog.h>
+
+#include <cstring>
+
+namespace openr {
+namespace body {
+
+namespace {
+
+// Observers that keep images (BallTrackingHead adds a reference to the
+// image it is working on) hold regions; a few let the camera go on meanwhile.
+constexpr std::size_t MAX_IMAGE_REGIONS = 4;
+
+}  // namespace
+
+ImageSensor::ImageSensor() : m_subject(new OSubject) {}
+
+ImageSensor::~ImageSensor() {
+    m_subject.reset();
+    for (RCRegion* r : m_regions) r->RemoveReference();
+}
+
+RCRegion* ImageSensor::FreeRegion(std::size_t size) {
+    for (RCRegion* r : m_regions) {
+        if (r->NumberOfReference() == 1 && r->Size() >= size) return r;
+    }
+    if (m_regions.size() >= MAX_IMAGE_REGIONS) return nullptr;
+    m_regions.push_back(new RCRegion(size));
+    return m_regions.back();
+}
+
+void ImageSensor::OnFrame(aperios::Micros now, longword frame) {
+    if (++m_phase < IMAGE_FRAMES_PER_CAPTURE) return;
+    m_phase = 0;
+    if (!m_source || m_subject->NumberOfObservers() == 0) return;
+    std::size_t size = m_source->VectorSize();
+    RCRegion* region = FreeRegion(size);
+    if (region == nullptr) {
+        // Every region is still held: the real camera overwrites the oldest
+        // frame the same way, and the program simply misses this one.
+        if (m_skipped++ == 0) {
+            osyslog(osyslogWARNING,
+                    "OVirtualRobotComm: FbkImageSensor: observers hold every image region; "
+                    "frames are skipped until one is released");
+        }
+        return;
+    }
+    auto* vector = reinterpret_cast<OFbkImageVectorData*>(region->Base());
+    std::memset(vector, 0, size);
+    m_source->Capture(now, frame, vector);
+    m_subject->SetData(region);
+    m_subject->NotifyObservers();
+    ++m_sent;
+}
+
+}  // namespace body
+}  // namespace openr
