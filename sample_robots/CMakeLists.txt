@@ -43,5 +43,11 @@ openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/craw
 openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
                        OBJECTS Crawl)
 
+openr_add_object(TARGET BallTrack STUB_CFG BallTrack/BallTrack/stub.cfg
+                 OCF BallTrack/BallTrack/ballTrack.ocf SOURCES BallTrack/BallTrack/BallTrack.cc
+                 INCLUDE_DIRS BallTrack/BallTrack BIN_NAME BALLTRAK.BIN)
+openr_add_memory_stick(TARGET BallTrack_ms DIR BallTrack/MS CONF_DIR BallTrack/MS/OPEN-R/MW/CONF
+                       DATA_DIR BallTrack/MS/OPEN-R/MW/DATA OBJECTS BallTrack)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms)
+                                            PowerWatch_ms Crawl_ms BallTrack_ms)
