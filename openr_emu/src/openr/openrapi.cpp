@@ -32,6 +32,7 @@
 #include "../body/joints.h"
 #include "../body/sensors.h"
 #include "../body/power.h"
+#include "../camera/camera_settings.h"
 
 namespace openr {
 namespace {
@@ -756,7 +757,16 @@ OStatus ClosePrimitive(OPrimitiveID primitiveID) {
 
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
                          size_t paramSize, void* result, size_t resultSize) {
-    return Unsupported("OPENR::ControlPrimitive", oINVALID_PRIMITIVE_ID);
+    int index = openr::body::IndexOfPrimitiveID(openr::body::Ers210Primitives(), primitiveID);
+    if (index < 0) return oINVALID_PRIMITIVE_ID;
+    if (request >= oprmreqCAM_BASE && request < oprmreqBT_BASE) {
+        if (std::strcmp(openr::body::Ers210Primitives()[index].locator,
+                        "PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1") != 0) {
+            return oINVALID_ARG;
+        }
+        return openr::image::ProcessCameraSettings().Control(request, param, paramSize);
+    }
+    return Unsupported("OPENR::ControlPrimitive", oINVALID_ARG);
 }
 
 OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
