@@ -748,9 +748,9 @@ TEST(OpenrApiTest, GetTimeIsTheHostClockSince2000) {
     EXPECT_EQ(dif, now.GetTimeDif());
 }
 
-TEST(OpenrApiTest, PrimitivesOpenButAreNotControlledYet) {
-    // Opening is emulated (primitives_test covers it); the calls on an ID
-    // below are not, so they still reject it.
+TEST(OpenrApiTest, CallsOnAnUnopenedPrimitiveAreRefused) {
+    // Opening is tested in primitives_test; ID 1 (the first primitive of the
+    // table) is never opened here, so every call on it is refused.
     OPrimitiveID id = 5;
     EXPECT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1-Joint2:j9", &id), oNOT_FOUND);
     EXPECT_EQ(id, oprimitiveID_UNDEF);

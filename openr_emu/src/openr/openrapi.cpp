@@ -757,8 +757,8 @@ OStatus ClosePrimitive(OPrimitiveID primitiveID) {
 
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
                          size_t paramSize, void* result, size_t resultSize) {
+    if (!openr::Primitives().IsOpen(primitiveID)) return oINVALID_PRIMITIVE_ID;
     int index = openr::body::IndexOfPrimitiveID(openr::body::Ers210Primitives(), primitiveID);
-    if (index < 0) return oINVALID_PRIMITIVE_ID;
     if (request >= oprmreqCAM_BASE && request < oprmreqBT_BASE) {
         if (std::strcmp(openr::body::Ers210Primitives()[index].locator,
                         "PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1") != 0) {
