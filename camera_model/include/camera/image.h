@@ -53,8 +53,9 @@ struct YCrCbImage {
 };
 
 // Where the camera is and where it looks, in the field frame: x and y on the
-// floor (mm), z up; `rotation` is column-major and takes camera-frame vectors
-// to field-frame vectors. Camera frame: x to the image's right, y down the
+// floor (mm), z up; `rotation` is the 3 x 3 matrix M that takes camera-frame
+// vectors to field-frame vectors, stored row by row (rotation[3 * r + c] is
+// row r, column c), so its columns are the camera's axes in the field frame. Camera frame: x to the image's right, y down the
 // image, z along the optical axis (out of the lens).
 struct CameraPose {
     double position[3] = {0.0, 0.0, 0.0};
