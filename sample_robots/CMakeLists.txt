@@ -43,5 +43,19 @@ openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/craw
 openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
                        OBJECTS Crawl)
 
+openr_add_object(TARGET MasterSlave STUB_CFG MasterSlave/MasterSlave/stub.cfg
+                 OCF MasterSlave/MasterSlave/masterSlave.ocf
+                 SOURCES MasterSlave/MasterSlave/MasterSlave.cc INCLUDE_DIRS MasterSlave/MasterSlave
+                 BIN_NAME MASTERSL.BIN)
+openr_add_memory_stick(TARGET MasterSlave_ms DIR MasterSlave/MS
+                       CONF_DIR MasterSlave/MS/OPEN-R/MW/CONF OBJECTS MasterSlave)
+
+openr_add_object(TARGET SensorPrint STUB_CFG SensorPrint/SensorPrint/stub.cfg
+                 OCF SensorPrint/SensorPrint/sensorPrint.ocf
+                 SOURCES SensorPrint/SensorPrint/SensorPrint.cc INCLUDE_DIRS SensorPrint/SensorPrint
+                 BIN_NAME SENSORPR.BIN)
+openr_add_memory_stick(TARGET SensorPrint_ms DIR SensorPrint/MS
+                       CONF_DIR SensorPrint/MS/OPEN-R/MW/CONF OBJECTS SensorPrint)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms)
+                                            PowerWatch_ms Crawl_ms MasterSlave_ms SensorPrint_ms)

@@ -132,14 +132,15 @@ TEST_F(BootTest, BlinkAlternatesTheFaceLedsEvery512ms) {
 }
 
 // HeadPan gives its head joints gains and pans: the measured pan follows the
-// command with a lag, reaches its +-60 degree peaks, and tilt stays at zero.
+// command with a lag, reaches its +-60 degree peaks, and tilt, after gravity's
+// first sag has been taken out by the I term, stays at zero.
 TEST_F(BootTest, HeadPanTracksItsCommandWithALag) {
     auto csv = scratch / "joints.csv";
     RunResult r = RunRobot(BuiltTree("HeadPan"),
                            "--duration 8 --trace joints='" + csv.string() + "'", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::regex row(R"((\d+)\.(\d{6}),([^,]+),(-?\d+),(-?\d+))");
-    double max_pan = 0, max_lag = 0, max_tilt = 0;
+    double max_pan = 0, max_lag = 0, max_tilt = 0, max_sag = 0;
     int pan_rows = 0;
     for (const std::string& line : Lines(Slurp(csv))) {
         std::smatch m;
@@ -151,7 +152,8 @@ TEST_F(BootTest, HeadPanTracksItsCommandWithALag) {
             max_pan = std::max(max_pan, measured);
             max_lag = std::max(max_lag, std::abs(command - measured));
         } else if (m[3] == "PRM:/r1/c1-Joint2:j1") {
-            max_tilt = std::max(max_tilt, std::abs(measured));
+            max_sag = std::max(max_sag, std::abs(measured));
+            if (std::stoi(m[1]) >= 2) max_tilt = std::max(max_tilt, std::abs(measured));
         }
     }
     // Every 8 ms for 8 s, counted from the first frame just after start.
@@ -159,6 +161,7 @@ TEST_F(BootTest, HeadPanTracksItsCommandWithALag) {
     EXPECT_NEAR(max_pan, 60.0, 1.5);
     EXPECT_GT(max_lag, 0.5);  // it lags ...
     EXPECT_LT(max_lag, 5.0);  // ... but follows
+    EXPECT_LT(max_sag, 3.0);  // the head's weight, before I holds it
     EXPECT_LT(max_tilt, 0.01);
 }
 
