@@ -18,3 +18,11 @@ target_compile_definitions(roundtrip_bench PRIVATE AIBO_BENCH_DIR="${CMAKE_CURRE
 set_target_properties(roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(roundtrip_bench roundtrip_ms)
 aibo_target_warnings(roundtrip_bench)
+
+# --- Scene and renderer
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE aibo::camera benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE AIBO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(render_bench)
+# --- end scene and renderer

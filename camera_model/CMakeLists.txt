@@ -1,6 +1,22 @@
 # camera_model: the ERS-210 camera. Scene rendering (OSMesa), the CMOS model's
 # effects as pure functions on images, the multiresolution filter and the
 # colour detection engine.
-add_library(camera_model INTERFACE)
+add_library(camera_model STATIC)
 add_library(aibo::camera ALIAS camera_model)
-target_include_directories(camera_model INTERFACE include)
+target_include_directories(camera_model PUBLIC include)
+aibo_target_warnings(camera_model)
+
+# --- Scene and renderer: the field and scenario files, the ERS-210 figure,
+# OSMesa offscreen rendering, PNG output.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(glm CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+target_sources(camera_model PRIVATE src/pose.cpp src/png.cpp src/renderer.cpp src/robot.cpp
+                                    src/scene.cpp)
+target_link_libraries(camera_model PRIVATE PkgConfig::OSMESA glm::glm ZLIB::ZLIB)
+
+add_executable(aibo-camera app/aibo_camera.cpp)
+target_link_libraries(aibo-camera PRIVATE camera_model)
+aibo_target_warnings(aibo-camera)
+# --- end scene and renderer

@@ -1,0 +1,470 @@
+// The OSMesa renderer: one context per renderer, the field's shapes in one
+// display list each, the ball as two prebuilt spheres (orange and pink), the
+// robots rebuilt from their joint angles every frame.
+#include "camera/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "camera/pose.h"
+#include "camera/robot.h"
+
+namespace camera {
+
+namespace {
+
+constexpr double PI = 3.14159265358979323846;
+// Near enough for a ball the camera almost touches, far enough for a 24-bit
+// depth buffer to keep 1 mm lines off the carpet across the field (0.3 mm
+// resolution at 5 m).
+constexpr double NEAR_MM = 5.0;
+constexpr double FAR_MM = 20000.0;
+constexpr int CYLINDER_SEGMENTS = 32;
+constexpr int RING_SEGMENTS = 64;
+constexpr int SPHERE_STACKS = 16;
+constexpr int SPHERE_SLICES = 24;
+
+struct Vertex {
+    float x, y, z;
+    std::uint8_t r, g, b, a;
+};
+
+// Triangles with their colours already lit.
+class Mesh {
+public:
+    Mesh(const FieldScene& scene) : m_scene(scene) {}
+
+    std::vector<Vertex> vertices;
+
+    Vertex Lit(const Vec3d& p, const Vec3d& n, const Rgb& c) const {
+        const double d = n.x * m_scene.light[0] + n.y * m_scene.light[1] + n.z * m_scene.light[2];
+        const double s = m_scene.ambient + (1.0 - m_scene.ambient) * std::max(0.0, d);
+        auto ch = [s](std::uint8_t v) {
+            return static_cast<std::uint8_t>(std::min(255.0, std::round(v * s)));
+        };
+        return {static_cast<float>(p.x),
+                static_cast<float>(p.y),
+                static_cast<float>(p.z),
+                ch(c.r),
+                ch(c.g),
+                ch(c.b),
+                255};
+    }
+    void Triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+        vertices.push_back(a);
+        vertices.push_back(b);
+        vertices.push_back(c);
+    }
+    // A flat quad a b c d (either winding; nothing is back-face culled).
+    void Quad(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& n,
+              const Rgb& colour) {
+        const Vertex va = Lit(a, n, colour), vb = Lit(b, n, colour), vc = Lit(c, n, colour),
+                     vd = Lit(d, n, colour);
+        Triangle(va, vb, vc);
+        Triangle(va, vc, vd);
+    }
+    void OrientedBoxFaces(const OrientedBox& box, const Rgb& colour) {
+        for (int axis = 0; axis < 3; ++axis) {
+            const Vec3d& n0 = box.axis[axis];
+            const Vec3d& u = box.axis[(axis + 1) % 3];
+            const Vec3d& v = box.axis[(axis + 2) % 3];
+            const double hu = box.half[(axis + 1) % 3], hv = box.half[(axis + 2) % 3];
+            for (double side : {-1.0, 1.0}) {
+                const double h = box.half[axis] * side;
+                const Vec3d c{box.centre.x + n0.x * h, box.centre.y + n0.y * h,
+                              box.centre.z + n0.z * h};
+                auto corner = [&](double a, double b) {
+                    return Vec3d{c.x + u.x * hu * a + v.x * hv * b,
+                                 c.y + u.y * hu * a + v.y * hv * b,
+                                 c.z + u.z * hu * a + v.z * hv * b};
+                };
+                Quad(corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1),
+                     {n0.x * side, n0.y * side, n0.z * side}, colour);
+            }
+        }
+    }
+    void AxisBox(const Box& b, const Rgb& colour) {
+        OrientedBox box;
+        box.centre = {(b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, (b.lo[2] + b.hi[2]) / 2};
+        box.axis[0] = {1, 0, 0};
+        box.axis[1] = {0, 1, 0};
+        box.axis[2] = {0, 0, 1};
+        for (int i = 0; i < 3; ++i) box.half[i] = (b.hi[i] - b.lo[i]) / 2;
+        OrientedBoxFaces(box, colour);
+    }
+    void UprightCylinder(const Cylinder& c, const Rgb& colour) {
+        for (int i = 0; i < CYLINDER_SEGMENTS; ++i) {
+            const double a0 = 2 * PI * i / CYLINDER_SEGMENTS;
+            const double a1 = 2 * PI * (i + 1) / CYLINDER_SEGMENTS;
+            const Vec3d n0{std::cos(a0), std::sin(a0), 0}, n1{std::cos(a1), std::sin(a1), 0};
+            const Vec3d b0{c.x + c.radius * n0.x, c.y + c.radius * n0.y, c.z0};
+            const Vec3d b1{c.x + c.radius * n1.x, c.y + c.radius * n1.y, c.z0};
+            const Vec3d t0{b0.x, b0.y, c.z1}, t1{b1.x, b1.y, c.z1};
+            const Vertex vb0 = Lit(b0, n0, colour), vb1 = Lit(b1, n1, colour),
+                         vt0 = Lit(t0, n0, colour), vt1 = Lit(t1, n1, colour);
+            Triangle(vb0, vb1, vt1);
+            Triangle(vb0, vt1, vt0);
+            Triangle(Lit({c.x, c.y, c.z1}, {0, 0, 1}, colour), Lit(t0, {0, 0, 1}, colour),
+                     Lit(t1, {0, 0, 1}, colour));
+            Triangle(Lit({c.x, c.y, c.z0}, {0, 0, -1}, colour), Lit(b0, {0, 0, -1}, colour),
+                     Lit(b1, {0, 0, -1}, colour));
+        }
+    }
+    void FlatRing(const Ring& r, const Rgb& colour) {
+        for (int i = 0; i < RING_SEGMENTS; ++i) {
+            const double a0 = 2 * PI * i / RING_SEGMENTS, a1 = 2 * PI * (i + 1) / RING_SEGMENTS;
+            auto at = [&](double a, double rad) {
+                return Vec3d{r.x + rad * std::cos(a), r.y + rad * std::sin(a), r.z};
+            };
+            Quad(at(a0, r.inner), at(a0, r.outer), at(a1, r.outer), at(a1, r.inner), {0, 0, 1},
+                 colour);
+        }
+    }
+    // A unit sphere at the origin, lit as it will stand in the field (only
+    // moved and scaled, never turned).
+    void UnitSphere(const Rgb& colour) {
+        auto at = [](int stack, int slice) {
+            const double th = PI * stack / SPHERE_STACKS;
+            const double ph = 2 * PI * slice / SPHERE_SLICES;
+            return Vec3d{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+        };
+        for (int i = 0; i < SPHERE_STACKS; ++i) {
+            for (int j = 0; j < SPHERE_SLICES; ++j) {
+                const Vec3d a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+                const Vertex va = Lit(a, a, colour), vb = Lit(b, b, colour), vc = Lit(c, c, colour),
+                             vd = Lit(d, d, colour);
+                Triangle(va, vb, vc);
+                Triangle(va, vc, vd);
+            }
+        }
+    }
+
+private:
+    const FieldScene& m_scene;
+};
+
+void DrawVertices(const std::vector<Vertex>& v) {
+    if (v.empty()) return;
+    glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &v[0].x);
+    glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &v[0].r);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size()));
+}
+
+GLuint CompileList(const std::vector<Vertex>& v) {
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    DrawVertices(v);
+    glEndList();
+    return list;
+}
+
+// A static shape: its display list and a sphere around it for culling.
+struct StaticObject {
+    GLuint list = 0;
+    Vec3d centre;
+    double radius = 0.0;
+};
+
+StaticObject Bounded(const std::vector<Vertex>& v) {
+    StaticObject o;
+    if (v.empty()) return o;
+    double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
+    for (const Vertex& p : v) {
+        const double c[3] = {p.x, p.y, p.z};
+        for (int i = 0; i < 3; ++i) {
+            lo[i] = std::min(lo[i], c[i]);
+            hi[i] = std::max(hi[i], c[i]);
+        }
+    }
+    o.centre = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
+    const double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    o.radius = std::sqrt(dx * dx + dy * dy + dz * dz) / 2;
+    o.list = CompileList(v);
+    return o;
+}
+
+}  // namespace
+
+Intrinsics Ers210Intrinsics(int width, int height) {
+    Intrinsics k;
+    k.width = width;
+    k.height = height;
+    k.cx = width / 2.0;
+    k.cy = height / 2.0;
+    k.fx = k.cx / std::tan(FOV_ACROSS_DEG / 2 * PI / 180.0);
+    k.fy = k.cy / std::tan(FOV_DOWN_DEG / 2 * PI / 180.0);
+    return k;
+}
+
+struct Renderer::Impl {
+    FieldScene scene;
+    Intrinsics k;
+    OSMesaContext context = nullptr;
+    std::vector<std::uint8_t> buffer;    // OSMesa's RGBA colour buffer
+    std::vector<std::uint8_t> readback;  // rows read back, bottom row first
+    std::vector<StaticObject> statics;
+    GLuint ball_lists[2] = {0, 0};  // orange, pink
+    std::vector<Vertex> robot_vertices;
+    RenderStats stats;
+    const char* driver = "";
+
+    void MakeCurrent() {
+        if (OSMesaGetCurrentContext() == context) return;
+        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, k.height)) {
+            throw std::runtime_error("OSMesaMakeCurrent failed");
+        }
+    }
+
+    // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
+    bool Visible(const CameraPose& pose, const Vec3d& centre, double radius, int row_begin,
+                 int row_end) const {
+        const Vec3d c = FieldPointToCamera(pose, centre);
+        if (c.z + radius < NEAR_MM || c.z - radius > FAR_MM) return false;
+        const double left = k.cx / k.fx, right = (k.width - k.cx) / k.fx;
+        const double top = (k.cy - row_begin) / k.fy, bottom = (row_end - k.cy) / k.fy;
+        auto beyond = [&](double coord, double tan_half) {
+            // Distance from the plane coord = tan_half * Z, outward positive.
+            return (coord - tan_half * c.z) / std::sqrt(1 + tan_half * tan_half) > radius;
+        };
+        if (beyond(c.x, right) || beyond(-c.x, left)) return false;
+        if (beyond(c.y, bottom) || beyond(-c.y, top)) return false;
+        return true;
+    }
+
+    bool LensInBall(const CameraPose& pose, const BallState& ball) const {
+        const double dx = ball.position[0] - pose.position[0];
+        const double dy = ball.position[1] - pose.position[1];
+        const double dz = ball.position[2] - pose.position[2];
+        return std::sqrt(dx * dx + dy * dy + dz * dz) < scene.ball_radius + NEAR_MM;
+    }
+
+    void Draw(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
+              int own_robot) {
+        MakeCurrent();
+        stats = RenderStats();
+        const int rows = row_end - row_begin;
+        glViewport(0, 0, k.width, k.height);
+        glEnable(GL_SCISSOR_TEST);
+        // OpenGL counts rows from the bottom.
+        glScissor(0, k.height - row_end, k.width, rows);
+        Rgb bg = scene.background;
+        const bool lens_covered = state.has_ball && LensInBall(pose, state.ball);
+        if (lens_covered) {
+            // The ball touches or holds the lens: no part of it lies beyond
+            // the near plane to draw, and the real camera would see the
+            // ball's shadowed surface all over. Every pixel takes the ball's
+            // colour at ambient light; nothing else is drawn.
+            const Rgb c = scene
+                              .materials[scene.FindMaterial(
+                                  state.ball.colour == BallColour::PINK ? BALL_PINK : BALL_ORANGE)]
+                              .colour;
+            auto dim = [this](std::uint8_t v) {
+                return static_cast<std::uint8_t>(std::round(v * scene.ambient));
+            };
+            bg = {dim(c.r), dim(c.g), dim(c.b)};
+        }
+        glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (lens_covered) {
+            stats.ball_drawn = true;
+            stats.objects_drawn = 1;
+            glFinish();
+            return;
+        }
+
+        // Projection from the pinhole (see Intrinsics), into GL's eye frame
+        // (x right, y up, looking along -z).
+        const double w = k.width, h = k.height;
+        glm::dmat4 proj(0.0);
+        proj[0][0] = 2 * k.fx / w;
+        proj[2][0] = (w - 2 * k.cx) / w;
+        proj[1][1] = 2 * k.fy / h;
+        proj[2][1] = (2 * k.cy - h) / h;
+        proj[2][2] = -(FAR_MM + NEAR_MM) / (FAR_MM - NEAR_MM);
+        proj[3][2] = -2 * FAR_MM * NEAR_MM / (FAR_MM - NEAR_MM);
+        proj[2][3] = -1.0;
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixd(glm::value_ptr(proj));
+
+        // View: field to camera frame, then camera (y down, z forward) to
+        // GL eye (y up, z backward).
+        glm::dmat4 view(1.0);
+        const Vec3d ax[3] = {CameraToField(pose, {1, 0, 0}), CameraToField(pose, {0, 1, 0}),
+                             CameraToField(pose, {0, 0, 1})};
+        const double flip[3] = {1.0, -1.0, -1.0};
+        for (int r = 0; r < 3; ++r) {
+            view[0][r] = flip[r] * ax[r].x;
+            view[1][r] = flip[r] * ax[r].y;
+            view[2][r] = flip[r] * ax[r].z;
+            view[3][r] = -flip[r] * (ax[r].x * pose.position[0] + ax[r].y * pose.position[1] +
+                                     ax[r].z * pose.position[2]);
+        }
+        glMatrixMode(GL_MODELVIEW);
+        glLoadMatrixd(glm::value_ptr(view));
+
+        for (const StaticObject& o : statics) {
+            if (Visible(pose, o.centre, o.radius, row_begin, row_end)) {
+                glCallList(o.list);
+                ++stats.objects_drawn;
+            } else {
+                ++stats.objects_culled;
+            }
+        }
+
+        if (state.has_ball) {
+            const Vec3d c{state.ball.position[0], state.ball.position[1], state.ball.position[2]};
+            if (Visible(pose, c, scene.ball_radius, row_begin, row_end)) {
+                glPushMatrix();
+                glTranslated(c.x, c.y, c.z);
+                glScaled(scene.ball_radius, scene.ball_radius, scene.ball_radius);
+                glCallList(ball_lists[state.ball.colour == BallColour::PINK ? 1 : 0]);
+                glPopMatrix();
+                ++stats.objects_drawn;
+                stats.ball_drawn = true;
+            } else {
+                ++stats.objects_culled;
+            }
+        }
+
+        Mesh mesh(scene);
+        const Rgb red = scene.materials[scene.FindMaterial(ROBOT_RED)].colour;
+        const Rgb blue = scene.materials[scene.FindMaterial(ROBOT_BLUE)].colour;
+        for (std::size_t i = 0; i < state.robots.size(); ++i) {
+            const RobotState& robot = state.robots[i];
+            const RobotFigure fig = PoseRobot(robot);
+            if (!Visible(pose, fig.bound_centre, fig.bound_radius, row_begin, row_end)) {
+                ++stats.objects_culled;
+                continue;
+            }
+            for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
+                if (static_cast<int>(i) == own_robot && fig.parts[b] == RobotPart::HEAD) continue;
+                mesh.OrientedBoxFaces(fig.boxes[b], robot.team == Team::RED ? red : blue);
+            }
+            ++stats.objects_drawn;
+            ++stats.robots_drawn;
+        }
+        robot_vertices.swap(mesh.vertices);
+        DrawVertices(robot_vertices);
+        glFinish();
+    }
+
+    void ReadRows(int row_begin, int row_end, RgbImage& out) {
+        const int rows = row_end - row_begin;
+        readback.resize(static_cast<std::size_t>(k.width) * rows * 4);
+        glReadPixels(0, k.height - row_end, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
+                     readback.data());
+        for (int i = 0; i < rows; ++i) {
+            // readback's row 0 is the band's bottom row.
+            const std::uint8_t* src = readback.data() + static_cast<std::size_t>(i) * k.width * 4;
+            std::uint8_t* dst = out.Row(row_end - 1 - i);
+            for (int x = 0; x < k.width; ++x) {
+                dst[3 * x + 0] = src[4 * x + 0];
+                dst[3 * x + 1] = src[4 * x + 1];
+                dst[3 * x + 2] = src[4 * x + 2];
+            }
+        }
+    }
+};
+
+Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new Impl) {
+    if (width <= 0 || height <= 0) throw std::runtime_error("renderer size must be positive");
+    // One llvmpipe thread unless the user chose otherwise: the emulator runs
+    // one renderer per robot, and its frames are small.
+    setenv("LP_NUM_THREADS", "0", 0);
+    Impl& m = *m_impl;
+    m.scene = scene;
+    m.k = Ers210Intrinsics(width, height);
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           2,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           1,
+                           0};
+    m.context = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (m.context == nullptr) throw std::runtime_error("OSMesa cannot make a GL 2.1 context");
+    m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
+    m.MakeCurrent();
+    m.driver = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (m.driver == nullptr) m.driver = "";
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_CULL_FACE);
+    glShadeModel(GL_SMOOTH);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+
+    const FieldScene& s = m.scene;
+    for (const Box& b : s.boxes) {
+        Mesh mesh(s);
+        mesh.AxisBox(b, s.materials[b.material].colour);
+        m.statics.push_back(Bounded(mesh.vertices));
+    }
+    for (const Cylinder& c : s.cylinders) {
+        Mesh mesh(s);
+        mesh.UprightCylinder(c, s.materials[c.material].colour);
+        m.statics.push_back(Bounded(mesh.vertices));
+    }
+    for (const Ring& r : s.rings) {
+        Mesh mesh(s);
+        mesh.FlatRing(r, s.materials[r.material].colour);
+        m.statics.push_back(Bounded(mesh.vertices));
+    }
+    const char* balls[2] = {BALL_ORANGE, BALL_PINK};
+    for (int i = 0; i < 2; ++i) {
+        Mesh mesh(s);
+        mesh.UnitSphere(s.materials[s.FindMaterial(balls[i])].colour);
+        m.ball_lists[i] = CompileList(mesh.vertices);
+    }
+}
+
+Renderer::~Renderer() {
+    if (m_impl->context != nullptr) OSMesaDestroyContext(m_impl->context);
+}
+
+void Renderer::Render(const CameraPose& pose, const WorldState& state, RgbImage& out,
+                      int own_robot) {
+    RenderRows(pose, state, 0, m_impl->k.height, out, own_robot);
+}
+
+void Renderer::RenderRows(const CameraPose& pose, const WorldState& state, int row_begin,
+                          int row_end, RgbImage& out, int own_robot) {
+    Impl& m = *m_impl;
+    if (out.width != m.k.width || out.height != m.k.height) out = RgbImage(m.k.width, m.k.height);
+    row_begin = std::clamp(row_begin, 0, m.k.height);
+    row_end = std::clamp(row_end, 0, m.k.height);
+    if (row_end <= row_begin) {
+        m.stats = RenderStats();
+        return;
+    }
+    m.Draw(pose, state, row_begin, row_end, own_robot);
+    m.ReadRows(row_begin, row_end, out);
+}
+
+const RenderStats& Renderer::LastStats() const { return m_impl->stats; }
+const Intrinsics& Renderer::GetIntrinsics() const { return m_impl->k; }
+const FieldScene& Renderer::Scene() const { return m_impl->scene; }
+const char* Renderer::DriverName() const { return m_impl->driver; }
+
+}  // namespace camera
