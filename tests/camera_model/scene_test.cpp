@@ -74,7 +74,7 @@ TEST(Scenario, ShippedScenariosLoad) {
     EXPECT_EQ(pink.ball.colour, camera::BallColour::PINK);
     EXPECT_DOUBLE_EQ(pink.ball.position[2], 42.0);
     ASSERT_EQ(pink.robots.size(), 1u);
-    EXPECT_NEAR(pink.robots[0].joints.tilt, -10.0 * PI / 180.0, 1e-12);
+    EXPECT_NEAR(pink.robots[0].joints.tilt, -20.0 * PI / 180.0, 1e-12);
     const camera::WorldState match = camera::LoadScenario(DATA + "scenarios/match_2v2.scenario");
     EXPECT_EQ(match.ball.colour, camera::BallColour::ORANGE);
     EXPECT_EQ(match.robots.size(), 4u);
