@@ -3,4 +3,18 @@
 # --- Scene and renderer
 aibo_add_test(NAME scene_test SOURCES scene_test.cpp LIBS aibo::camera)
 aibo_add_test(NAME render_test SOURCES render_test.cpp LIBS aibo::camera)
+find_package(ZLIB REQUIRED)
+aibo_add_test(NAME png_test SOURCES png_test.cpp LIBS aibo::camera ZLIB::ZLIB)
+# aibo-camera end to end: one image written; a bad scene named by file and line.
+add_test(NAME AiboCamera.WritesPng
+         COMMAND aibo-camera --scene ${CMAKE_SOURCE_DIR}/data/scenes/field_2004.scene
+                 --scenario ${CMAKE_SOURCE_DIR}/data/scenarios/pink_ball.scenario --robot 0
+                 -o ${CMAKE_BINARY_DIR}/aibo_camera_test.png)
+set_tests_properties(AiboCamera.WritesPng PROPERTIES PASS_REGULAR_EXPRESSION "352 x 288")
+add_test(NAME AiboCamera.BadScenarioNamesFileAndLine
+         COMMAND aibo-camera --scene ${CMAKE_SOURCE_DIR}/data/scenes/field_2004.scene
+                 --scenario ${CMAKE_CURRENT_SOURCE_DIR}/bad.scenario --camera 0,0,200,0,0,0
+                 -o ${CMAKE_BINARY_DIR}/aibo_camera_bad.png)
+set_tests_properties(AiboCamera.BadScenarioNamesFileAndLine PROPERTIES
+                     PASS_REGULAR_EXPRESSION "bad.scenario:3: team must be red or blue")
 # --- end scene and renderer

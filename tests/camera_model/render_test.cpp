@@ -271,6 +271,23 @@ TEST_F(RenderTest, BandRendersOnlyItsRows) {
     EXPECT_EQ(before.rgb, band.rgb);
 }
 
+TEST_F(RenderTest, RenderersTakeTurnsInOneThread) {
+    // Each renderer makes its own context current: two of them, used in
+    // turn, give the images each gives alone.
+    const camera::CameraPose pose = camera::MakeCameraPose(-1000, 0, 200, 0, -10 * DEG, 0);
+    const camera::WorldState state = camera::LoadScenario(DATA + "scenarios/match_2v2.scenario");
+    camera::RgbImage alone, small_alone;
+    s_renderer->Render(pose, state, alone);
+    camera::Renderer small(*s_scene, 176, 144);
+    small.Render(pose, state, small_alone);
+    EXPECT_EQ(small_alone.width, 176);
+    camera::RgbImage again, small_again;
+    s_renderer->Render(pose, state, again);
+    small.Render(pose, state, small_again);
+    EXPECT_EQ(alone.rgb, again.rgb);
+    EXPECT_EQ(small_alone.rgb, small_again.rgb);
+}
+
 TEST(RobotCamera, HeadCameraFollowsTheJoints) {
     camera::RobotState robot;
     robot.joints = camera::JointAngles();  // all zero: both leg links hang down
