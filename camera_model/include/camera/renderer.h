@@ -14,6 +14,10 @@
 // the field and nothing turns the ball's shading), so an unlit material
 // seen face-on to the light shows its colour from the scene file.
 //
+// There is no anti-aliasing: a pixel takes the colour of the surface at its
+// centre, so a line thinner than a pixel far away breaks into dashes; the
+// CMOS model's blur is where the real lens's smoothing belongs.
+//
 // OSMesa through Mesa's llvmpipe: a renderer sets LP_NUM_THREADS=0 (one
 // thread, rasterising in the caller) unless the environment sets it first;
 // Mesa reads it once, when the first context of the process is made.
@@ -56,6 +60,9 @@ struct RenderStats {
     int robots_drawn = 0;
 };
 
+// A renderer owns an OSMesa context and is used from one thread at a time;
+// several renderers may take turns in one thread (each call makes its own
+// context current).
 class Renderer {
 public:
     // Makes the OSMesa context and uploads the field's static geometry once.
