@@ -18,3 +18,9 @@ target_compile_definitions(roundtrip_bench PRIVATE AIBO_BENCH_DIR="${CMAKE_CURRE
 set_target_properties(roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(roundtrip_bench roundtrip_ms)
 aibo_target_warnings(roundtrip_bench)
+
+# The multiresolution filter and the colour detection engine (camera_model).
+add_executable(multires_bench multires_bench.cpp)
+target_link_libraries(multires_bench PRIVATE aibo::camera benchmark::benchmark)
+set_target_properties(multires_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(multires_bench)

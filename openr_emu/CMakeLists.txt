@@ -5,6 +5,7 @@
 # The OPENR:: API calls (primitives, design data, power, ...).
 add_library(openr_api OBJECT src/openr/openrapi.cpp)
 target_include_directories(openr_api PUBLIC include ${CMAKE_SOURCE_DIR}/aperios_emu/include)
+target_link_libraries(openr_api PRIVATE aibo::camera)
 aibo_target_warnings(openr_api)
 
 add_library(OPENR SHARED
@@ -19,10 +20,14 @@ add_library(OPENR SHARED
   src/body/ers210_geometry.cpp
   src/body/stance.cpp
   src/body/body_state.cpp
+  src/camera/cdt_state.cpp
+  src/camera/fbk_image_vector.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)
 target_link_libraries(OPENR PUBLIC aibo::aperios)
+# The image sensor's filter and colour detection engine (camera_model, static).
+target_link_libraries(OPENR PRIVATE aibo::camera)
 aibo_target_warnings(OPENR)
 
 add_library(ObjectComm SHARED

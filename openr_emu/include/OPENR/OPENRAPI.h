@@ -98,11 +98,21 @@ OStatus DivideSyncKey(OVRSyncKey key, OVRSyncKey* key1, OVRSyncKey* key2);
 
 // ---- Color detection tables ----------------------------------------------
 
-// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+// A shared region for an OCdtVectorData: numData 0, eight records for the
+// program to Init and Set. oNO_MEMORY if it cannot be had; null arguments
+// oINVALID_ARG (*memID = 0, *baseAddr = 0 on failure).
 OStatus NewCdtVectorData(MemoryRegionID* memID, OCdtVectorData** baseAddr);
-// Not emulated yet: oNOT_SUPPORTED.
+// Frees a region NewCdtVectorData made; any other memID gives oFAIL. The
+// tables already set stay set.
 OStatus DeleteCdtVectorData(MemoryRegionID memID);
-// Not emulated yet: oNOT_SUPPORTED.
+// Gives the first numData tables to the camera; layer C follows them from the
+// next frame, other channels keep theirs. Every record must be odataCDT (else
+// oINVALID_DATA_TYPE, as for a vector that is not odataCDT_VECTOR), name the
+// opened FbkImageSensor (else oINVALID_PRIMITIVE_ID) and one ocdtCHANNELk
+// (else oINVALID_ARG); a region NewCdtVectorData did not make, or numData
+// past 8, gives oFAIL. On any error no table changes. Bounds are inclusive:
+// Cr_min <= Cr <= Cr_max and Cb_min <= Cb <= Cb_max, so ocdtINIT matches
+// only Cr = Cb = 0x80 (camera/cdt.h).
 OStatus SetCdtVectorData(MemoryRegionID memID);
 
 // ---- Power ---------------------------------------------------------------

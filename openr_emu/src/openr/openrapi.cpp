@@ -20,6 +20,7 @@
 #include <MCOOP.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -32,6 +33,7 @@
 #include "../body/joints.h"
 #include "../body/sensors.h"
 #include "../body/power.h"
+#include "../camera/cdt_state.h"
 
 namespace openr {
 namespace {
@@ -667,16 +669,17 @@ OStatus ForJoints(OPrimitiveID id, Call call) {
 // the robot could not make would.
 const size_t MAX_COMMAND_VECTOR_DATA = 1024;
 
-// The regions NewCommandVectorData made, each with the base it was given, so
-// DeleteCommandVectorData frees nothing else: not a region some other call
-// made, nor one the kernel has already dropped (same ID, other base).
-class CommandVectorRegions {
+// The regions one New...VectorData call made, each with the base it was
+// given, so that its Delete... call frees nothing else: not a region some
+// other call made, nor one the kernel has already dropped (same ID, other
+// base). One set per kind of vector.
+class VectorRegions {
 public:
     void Add(MemoryRegionID mem_id, void* base) {
         std::lock_guard<std::mutex> lock(m_mutex);
         m_bases[mem_id] = base;
     }
-    // Removes mem_id and tells whether it was a command vector still at base.
+    // Removes mem_id and tells whether it was one of these vectors still at base.
     bool Remove(MemoryRegionID mem_id, void* base) {
         std::lock_guard<std::mutex> lock(m_mutex);
         auto it = m_bases.find(mem_id);
@@ -685,15 +688,34 @@ public:
         m_bases.erase(it);
         return same;
     }
+    // The base mem_id was made at, or NULL when it is not one of these vectors.
+    void* Find(MemoryRegionID mem_id) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        auto it = m_bases.find(mem_id);
+        return it == m_bases.end() ? NULL : it->second;
+    }
 
 private:
     std::mutex m_mutex;
     std::map<MemoryRegionID, void*> m_bases;
 };
 
-CommandVectorRegions& CommandVectors() {
-    static CommandVectorRegions regions;
+VectorRegions& CommandVectors() {
+    static VectorRegions regions;
     return regions;
+}
+
+VectorRegions& CdtVectors() {
+    static VectorRegions regions;
+    return regions;
+}
+
+// The index (0..7) of a channel that names exactly one ocdtCHANNELk, or -1.
+int CdtChannelIndex(OCdtChannel channel) {
+    for (int k = 0; k < ocdtNUM_CHANNELS; ++k) {
+        if (channel == ((OCdtChannel)1 << k)) return k;
+    }
+    return -1;
 }
 
 // Fills the header and the info records of a fresh command vector of
@@ -911,19 +933,77 @@ OStatus DivideSyncKey(OVRSyncKey key, OVRSyncKey* key1, OVRSyncKey* key2) {
 }
 
 OStatus NewCdtVectorData(MemoryRegionID* memID, OCdtVectorData** baseAddr) {
-    const char* call = "OPENR::NewCdtVectorData";
-    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
-    *memID = 0;
-    *baseAddr = NULL;
-    return Unsupported(call, oNOT_SUPPORTED);
+    if (memID != NULL) *memID = 0;
+    if (baseAddr != NULL) *baseAddr = NULL;
+    if (memID == NULL || baseAddr == NULL) return oINVALID_ARG;
+    const size_t total_size = sizeof(OCdtVectorData);
+    MemoryRegionID mem_id = 0;
+    void* base = NULL;
+    if (NewSharedMemoryRegion(total_size, MEMPROTINFO_RW, &mem_id, &base) != sSUCCESS ||
+        base == NULL) {
+        return oNO_MEMORY;
+    }
+    OCdtVectorData* vec = static_cast<OCdtVectorData*>(base);
+    std::memset(vec, 0, total_size);
+    ODataVectorInfo& header = vec->vectorInfo;
+    header.memRegionID = mem_id;
+    header.totalSize = (longword)total_size;
+    header.type = odataCDT_VECTOR;
+    header.infoOffset = (longword)offsetof(OCdtVectorData, info);
+    header.infoSize = (longword)sizeof(OCdtInfo);
+    header.maxNumData = ocdtNUM_CHANNELS;
+    header.numData = 0;  // Level2 p.69: "vectorInfo.numData is initialized to 0"
+    header.syncKey = ovrsynckeyUNDEF;
+    for (int n = 0; n < ocdtNUM_CHANNELS; ++n) {
+        vec->GetInfo(n)->Init(oprimitiveID_UNDEF, ocdtCHANNEL_UNDEF);
+        vec->GetInfo(n)->type = odataUNDEF;  // a record the program has not Init'ed
+    }
+    openr::CdtVectors().Add(mem_id, base);
+    *memID = mem_id;
+    *baseAddr = vec;
+    return oSUCCESS;
 }
 
 OStatus DeleteCdtVectorData(MemoryRegionID memID) {
-    return Unsupported("OPENR::DeleteCdtVectorData", oNOT_SUPPORTED);
+    void* base = NULL;
+    if (AttachMemoryRegion(memID, MEMPROTINFO_RW, &base) != sSUCCESS) base = NULL;
+    if (!openr::CdtVectors().Remove(memID, base) || base == NULL) return oFAIL;
+    return DeleteSharedMemoryRegion(memID) == sSUCCESS ? oSUCCESS : oFAIL;
 }
 
 OStatus SetCdtVectorData(MemoryRegionID memID) {
-    return Unsupported("OPENR::SetCdtVectorData", oNOT_SUPPORTED);
+    // Level2 p.70: oINVALID_ARG for a bad channel, oINVALID_PRIMITIVE_ID, and
+    // oINVALID_DATA_TYPE when the type is not odataCDT_VECTOR; every other
+    // failure (a region that is no CDT vector, numData past 8) is oFAIL.
+    // Nothing is set unless every record is good, so a program never runs
+    // with half its tables.
+    void* base = NULL;
+    if (AttachMemoryRegion(memID, MEMPROTINFO_RW, &base) != sSUCCESS || base == NULL) return oFAIL;
+    if (openr::CdtVectors().Find(memID) != base) return oFAIL;
+    const OCdtVectorData* vec = static_cast<const OCdtVectorData*>(base);
+    if (vec->vectorInfo.type != odataCDT_VECTOR) return oINVALID_DATA_TYPE;
+    const longword num_data = vec->vectorInfo.numData;
+    if (num_data > (longword)ocdtNUM_CHANNELS) return oFAIL;
+    const OPrimitiveID camera_id = openr::image::FbkImageSensorID();
+    ::camera::CdtTable table;
+    std::uint8_t channels = 0;
+    for (longword n = 0; n < num_data; ++n) {
+        const OCdtInfo& info = vec->info[n];
+        if (info.type != odataCDT) return oINVALID_DATA_TYPE;
+        if (info.primitiveID != camera_id || !openr::Primitives().IsOpen(info.primitiveID)) {
+            return oINVALID_PRIMITIVE_ID;
+        }
+        const int channel = openr::CdtChannelIndex(info.channel);
+        if (channel < 0) return oINVALID_ARG;
+        // Two records for one channel: the later one wins, as it would
+        // written to the hardware one after the other.
+        for (int segment = 0; segment < ocdtMAX_Y_SEGMENT; ++segment) {
+            table.entry[channel][segment] = (std::uint32_t)info.table[segment];
+        }
+        channels = (std::uint8_t)(channels | (1u << channel));
+    }
+    if (channels != 0) openr::image::ProcessCdt().Set(table, channels);
+    return oSUCCESS;
 }
 
 OStatus SetMotorPower(OPower power) {
