@@ -804,11 +804,15 @@ TEST(OpenrApiTest, VectorsNeedAnActiveKernel) {
     EXPECT_EQ(OPENR::NewSoundVectorData(1, 256, &mem, &sound), oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::DeleteSoundVectorData(1), oINVALID_ARG);
 
-    OCdtVectorData* cdt = NULL;
-    EXPECT_EQ(OPENR::NewCdtVectorData(&mem, &cdt), oNOT_SUPPORTED);
+    // CDT vectors likewise (cdt_api_test).
+    OCdtVectorData* cdt = reinterpret_cast<OCdtVectorData*>(&mem);
+    mem = 7;
+    EXPECT_EQ(OPENR::NewCdtVectorData(&mem, &cdt), oNO_MEMORY);
+    EXPECT_EQ(mem, 0u);
+    EXPECT_EQ(cdt, static_cast<OCdtVectorData*>(NULL));
     EXPECT_EQ(OPENR::NewCdtVectorData(&mem, NULL), oINVALID_ARG);
-    EXPECT_EQ(OPENR::SetCdtVectorData(1), oNOT_SUPPORTED);
-    EXPECT_EQ(OPENR::DeleteCdtVectorData(1), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::SetCdtVectorData(1), oFAIL);
+    EXPECT_EQ(OPENR::DeleteCdtVectorData(1), oFAIL);
 
     OSensorFrameVectorData* sensors = NULL;
     EXPECT_EQ(OPENR::NewSensorFrameVectorData(1, &mem, &sensors), oNOT_SUPPORTED);
