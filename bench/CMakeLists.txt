@@ -26,3 +26,8 @@ target_compile_definitions(render_bench PRIVATE AIBO_SOURCE_DIR="${CMAKE_SOURCE_
 set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(render_bench)
 # --- end scene and renderer
+# The multiresolution filter and the colour detection engine (camera_model).
+add_executable(multires_bench multires_bench.cpp)
+target_link_libraries(multires_bench PRIVATE aibo::camera benchmark::benchmark)
+set_target_properties(multires_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(multires_bench)

@@ -1,6 +1,6 @@
 # camera_model: the ERS-210 camera. Scene rendering (OSMesa), the CMOS model's
 # effects as pure functions on images, the multiresolution filter and the
-# colour detection engine.
+# colour detection engine. A static library; each part adds its sources below.
 add_library(camera_model STATIC)
 add_library(aibo::camera ALIAS camera_model)
 target_include_directories(camera_model PUBLIC include)
@@ -20,3 +20,6 @@ add_executable(aibo-camera app/aibo_camera.cpp)
 target_link_libraries(aibo-camera PRIVATE camera_model)
 aibo_target_warnings(aibo-camera)
 # --- end scene and renderer
+# The multiresolution filter (layers H, M, L) and the colour detection engine
+# (layer C).
+target_sources(camera_model PRIVATE src/multires.cpp src/cdt.cpp)

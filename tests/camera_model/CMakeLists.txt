@@ -18,3 +18,7 @@ add_test(NAME AiboCamera.BadScenarioNamesFileAndLine
 set_tests_properties(AiboCamera.BadScenarioNamesFileAndLine PROPERTIES
                      PASS_REGULAR_EXPRESSION "bad.scenario:3: team must be red or blue")
 # --- end scene and renderer
+# The multiresolution filter and the colour detection engine.
+aibo_add_test(NAME multires_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/multires_test.cpp
+              LIBS aibo::camera)
+aibo_add_test(NAME cdt_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cdt_test.cpp LIBS aibo::camera)
