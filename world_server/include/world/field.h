@@ -1,0 +1,142 @@
+// field.h: the field and the physics constants of the world, a read-only
+// description apart from the world's state (FieldSpec), the walls and goal
+// posts built from it (FieldGeometry), and a loader for `key = value` files.
+//
+// Frame: millimetres on the carpet, origin at the centre spot, x along the
+// long axis, y across it, as in the paper. Red defends the goal at -x and
+// scores at +x, blue the other way round (Team in state.h). Angles in
+// radians, counter-clockwise from +x.
+//
+// The default is the RoboCup 4-legged league's field of 2003/2004 as the
+// paper models it: a 4200 x 2700 mm playing area inside the white lines,
+// goals 600 mm wide, a ball of 84 mm diameter. The league's field of those
+// years was closed by white walls; here they stand `wall_margin` (200 mm)
+// outside every line, so there is a strip of carpet between line and wall
+// where the ball counts as out and robots can still walk. A margin of less
+// than the ball's diameter closes the field for the ball (it bounces off the
+// walls and is never wholly over a line), the other reading of the walled
+// fields of those years. Each goal is a box behind its goal line,
+// `goal_width` wide and `goal_depth` deep, with a round post at each end of
+// the mouth; the end walls leave a gap for it.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace world {
+
+// The field and the world's physics; every length in mm, every time in s.
+struct FieldSpec {
+    // The playing area inside the lines (the lines belong to the field).
+    double field_length = 4200.0;  // along x
+    double field_width = 2700.0;   // along y
+    // How far outside the lines the walls stand.
+    double wall_margin = 200.0;
+    // The goal mouth between the posts' centres, and how deep the goal box is.
+    double goal_width = 600.0;
+    double goal_depth = 300.0;
+    double goal_post_radius = 20.0;
+
+    double ball_radius = 42.0;
+    // Rolling friction as a constant deceleration (mm/s^2). With 500 a ball
+    // kicked at 2 m/s rolls 4 m, about a field's length, as a strong kick of
+    // the ERS-210 did on the league's carpet.
+    double ball_deceleration = 500.0;
+    // The share of the normal speed a ball keeps when it bounces off a wall,
+    // a post or a robot: 0.5, set empirically in the paper.
+    double restitution = 0.5;
+
+    // A kick: a paw or the head that meets the ball while moving towards it
+    // sends it along the contact normal at `gain` times the contact speed
+    // along that normal, gain drawn uniformly from [kick_gain_min,
+    // kick_gain_max] (1: the ball leaves at the paw's speed, a push; 2: an
+    // elastic hit by a much heavier paw), so the kick's distance is random as
+    // in the paper; its direction is turned by an angle drawn uniformly from
+    // [-kick_angle_spread, kick_angle_spread] (rad).
+    double kick_gain_min = 1.0;
+    double kick_gain_max = 2.0;
+    double kick_angle_spread = 0.1;
+
+    // A ball out of the field goes back this far inside the line it crossed
+    // (see Step in step.h).
+    double throw_in_inset = 200.0;
+
+    // The world's tick: the ERS-210's 8 ms motion frame.
+    double tick_s = 0.008;
+
+    double HalfLength() const { return field_length / 2.0; }
+    double HalfWidth() const { return field_width / 2.0; }
+};
+
+// The 2003/2004 field with the defaults above.
+inline FieldSpec DefaultField2004() { return FieldSpec{}; }
+
+// A wall as a line segment; walls have no thickness.
+struct Segment {
+    double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
+// A goal post, seen from above.
+struct Circle {
+    double x = 0.0, y = 0.0, radius = 0.0;
+};
+
+// What the ball and the robots bounce off, built from a FieldSpec.
+struct FieldGeometry {
+    std::vector<Segment> walls;  // the outer walls and each goal's sides and back
+    std::vector<Circle> posts;   // four goal posts
+};
+
+FieldGeometry BuildGeometry(const FieldSpec& spec);
+
+// One entry of the parameter registry: the name used in files, its unit, a
+// one-line description and where it lives in a FieldSpec. The registry drives
+// the loader and DumpFieldSpec, so a file and the struct cannot drift apart.
+struct FieldParameter {
+    const char* name;
+    const char* unit;
+    const char* description;
+    double FieldSpec::*member;
+};
+
+// Every parameter of a FieldSpec, in file order.
+const std::vector<FieldParameter>& FieldParameters();
+
+// One error in a field file, at a 1-based line (0 when it concerns the whole file).
+struct Diagnostic {
+    std::string file;
+    int line = 0;
+    std::string message;
+
+    // "FILE:LINE: error: MESSAGE", the form compilers use.
+    std::string ToString() const;
+};
+
+// A loaded spec and every error found; with errors, spec holds the defaults
+// overlaid with the lines that were good.
+struct FieldLoad {
+    FieldSpec spec;
+    std::vector<Diagnostic> errors;
+
+    bool ok() const { return errors.empty(); }
+};
+
+// Parses a field file: `name = value` per line with names from
+// FieldParameters(), `#` starts a comment, blank lines and CRLF are fine. Names
+// left out keep the 2004 defaults. An unknown name (with a "did you mean"), a
+// value that is not a number, a name given twice or a spec that makes no sense
+// (goal wider than the field, a negative radius, ...) is an error naming the
+// line. Pure: `file` is only the name to report.
+FieldLoad ParseFieldSpec(std::string_view text, const std::string& file);
+
+// Reads and parses a field file; a file that cannot be read is one error.
+FieldLoad LoadFieldSpec(const std::filesystem::path& path);
+
+// The spec in the file format, every parameter with its unit and description
+// as a comment; ParseFieldSpec(DumpFieldSpec(s)) gives s back exactly.
+std::string DumpFieldSpec(const FieldSpec& spec);
+
+}  // namespace world

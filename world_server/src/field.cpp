@@ -1,0 +1,215 @@
+// The field's geometry, its parameter registry and the field file.
+#include "world/field.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "aperios/config.h"
+
+namespace world {
+
+FieldGeometry BuildGeometry(const FieldSpec& spec) {
+    FieldGeometry g;
+    const double hl = spec.HalfLength();
+    const double hw = spec.HalfWidth();
+    const double wx = hl + spec.wall_margin;
+    const double wy = hw + spec.wall_margin;
+    const double gy = spec.goal_width / 2.0;
+    const double gx = hl + spec.goal_depth;
+    g.walls.push_back({-wx, wy, wx, wy});
+    g.walls.push_back({-wx, -wy, wx, -wy});
+    for (const double side : {-1.0, 1.0}) {
+        // A goal deeper than the strip pokes through the end wall, which then
+        // leaves a gap for it; a shallower one stands in front of a whole wall.
+        if (spec.goal_depth > spec.wall_margin) {
+            g.walls.push_back({side * wx, gy, side * wx, wy});
+            g.walls.push_back({side * wx, -wy, side * wx, -gy});
+        } else {
+            g.walls.push_back({side * wx, -wy, side * wx, wy});
+        }
+        g.walls.push_back({side * hl, gy, side * gx, gy});
+        g.walls.push_back({side * hl, -gy, side * gx, -gy});
+        g.walls.push_back({side * gx, -gy, side * gx, gy});
+        g.posts.push_back({side * hl, gy, spec.goal_post_radius});
+        g.posts.push_back({side * hl, -gy, spec.goal_post_radius});
+    }
+    return g;
+}
+
+const std::vector<FieldParameter>& FieldParameters() {
+    static const std::vector<FieldParameter> params = {
+        {"field_length", "mm", "length of the playing area inside the lines (along x)",
+         &FieldSpec::field_length},
+        {"field_width", "mm", "width of the playing area inside the lines (along y)",
+         &FieldSpec::field_width},
+        {"wall_margin", "mm", "distance from every line out to the wall", &FieldSpec::wall_margin},
+        {"goal_width", "mm", "goal mouth between the posts' centres", &FieldSpec::goal_width},
+        {"goal_depth", "mm", "depth of the goal box behind the goal line", &FieldSpec::goal_depth},
+        {"goal_post_radius", "mm", "radius of a goal post", &FieldSpec::goal_post_radius},
+        {"ball_radius", "mm", "radius of the ball", &FieldSpec::ball_radius},
+        {"ball_deceleration", "mm/s^2", "rolling friction as a constant deceleration",
+         &FieldSpec::ball_deceleration},
+        {"restitution", "1", "share of the normal speed kept in a bounce off a wall, post or robot",
+         &FieldSpec::restitution},
+        {"kick_gain_min", "1", "least ball speed per contact speed in a kick",
+         &FieldSpec::kick_gain_min},
+        {"kick_gain_max", "1", "greatest ball speed per contact speed in a kick",
+         &FieldSpec::kick_gain_max},
+        {"kick_angle_spread", "rad", "greatest random turn of a kick's direction",
+         &FieldSpec::kick_angle_spread},
+        {"throw_in_inset", "mm", "how far inside the line a ball out of the field is put back",
+         &FieldSpec::throw_in_inset},
+        {"tick_s", "s", "length of one world tick", &FieldSpec::tick_s},
+    };
+    return params;
+}
+
+std::string Diagnostic::ToString() const {
+    std::ostringstream out;
+    out << file;
+    if (line > 0) out << ':' << line;
+    out << ": error: " << message;
+    return out.str();
+}
+
+namespace {
+
+constexpr double PI = 3.14159265358979323846;
+
+std::string_view Trim(std::string_view s) {
+    const char* space = " \t\r";
+    const auto begin = s.find_first_not_of(space);
+    if (begin == std::string_view::npos) return {};
+    const auto end = s.find_last_not_of(space);
+    return s.substr(begin, end - begin + 1);
+}
+
+// The checks that compare parameters; each names the parameter it blames.
+void Validate(const FieldSpec& s, const std::map<std::string, int>& lines, const std::string& file,
+              std::vector<Diagnostic>& errors) {
+    auto check = [&](bool ok, const char* name, const std::string& message) {
+        if (ok) return;
+        const auto it = lines.find(name);
+        errors.push_back(
+            {file, it == lines.end() ? 0 : it->second, std::string(name) + ": " + message});
+    };
+    check(s.field_length > 0.0, "field_length", "must be positive");
+    check(s.field_width > 0.0, "field_width", "must be positive");
+    check(s.ball_radius > 0.0, "ball_radius", "must be positive");
+    check(s.goal_post_radius >= 0.0, "goal_post_radius", "must not be negative");
+    check(s.wall_margin >= 0.0, "wall_margin", "must not be negative");
+    check(s.goal_width > 0.0 && s.goal_width < s.field_width, "goal_width",
+          "must be positive and less than field_width");
+    check(s.goal_width / 2.0 - s.goal_post_radius > s.ball_radius, "goal_width",
+          "leaves no room for the ball between the posts");
+    check(s.goal_depth > 2.0 * s.ball_radius, "goal_depth",
+          "must exceed the ball's diameter, so that a ball can be wholly in the goal");
+    check(s.ball_deceleration >= 0.0, "ball_deceleration", "must not be negative");
+    check(s.restitution >= 0.0 && s.restitution <= 1.0, "restitution", "must be within [0, 1]");
+    check(s.kick_gain_min >= 0.0, "kick_gain_min", "must not be negative");
+    check(s.kick_gain_max >= s.kick_gain_min, "kick_gain_max",
+          "must not be less than kick_gain_min");
+    check(s.kick_angle_spread >= 0.0 && s.kick_angle_spread <= PI, "kick_angle_spread",
+          "must be within [0, pi]");
+    check(s.throw_in_inset >= s.ball_radius && s.throw_in_inset < s.HalfWidth() &&
+              s.throw_in_inset < s.HalfLength(),
+          "throw_in_inset", "must be at least ball_radius and less than half the field's width");
+    check(s.tick_s > 0.0, "tick_s", "must be positive");
+}
+
+}  // namespace
+
+FieldLoad ParseFieldSpec(std::string_view text, const std::string& file) {
+    FieldLoad load;
+    std::vector<std::string> names;
+    for (const FieldParameter& p : FieldParameters()) names.emplace_back(p.name);
+    std::map<std::string, int> lines;  // where each parameter was set
+
+    int line_no = 0;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        const auto end = text.find('\n', pos);
+        std::string_view line =
+            text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+        pos = end == std::string_view::npos ? text.size() + 1 : end + 1;
+        ++line_no;
+        if (const auto hash = line.find('#'); hash != std::string_view::npos) {
+            line = line.substr(0, hash);
+        }
+        line = Trim(line);
+        if (line.empty()) continue;
+        const auto eq = line.find('=');
+        if (eq == std::string_view::npos) {
+            load.errors.push_back({file, line_no, "expected `name = value`"});
+            continue;
+        }
+        const std::string name(Trim(line.substr(0, eq)));
+        const std::string_view value = Trim(line.substr(eq + 1));
+        const FieldParameter* param = nullptr;
+        for (const FieldParameter& p : FieldParameters()) {
+            if (name == p.name) param = &p;
+        }
+        if (!param) {
+            std::string message = "unknown parameter `" + name + "`";
+            if (const std::string closest = aperios::ClosestName(name, names); !closest.empty()) {
+                message += " (did you mean `" + closest + "`?)";
+            }
+            load.errors.push_back({file, line_no, message});
+            continue;
+        }
+        if (const auto it = lines.find(name); it != lines.end()) {
+            load.errors.push_back(
+                {file, line_no,
+                 "`" + name + "` is already set on line " + std::to_string(it->second)});
+            continue;
+        }
+        double number = 0.0;
+        const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() ||
+            !std::isfinite(number)) {
+            load.errors.push_back({file, line_no,
+                                   "`" + name + "`: `" + std::string(value) +
+                                       "` is not a number (" + param->unit + ")"});
+            continue;
+        }
+        load.spec.*(param->member) = number;
+        lines[name] = line_no;
+    }
+    Validate(load.spec, lines, file, load.errors);
+    return load;
+}
+
+FieldLoad LoadFieldSpec(const std::filesystem::path& path) {
+    const std::optional<std::string> text = aperios::ReadTextFile(path);
+    if (!text) {
+        FieldLoad load;
+        load.errors.push_back({path.string(), 0, "cannot read the field file"});
+        return load;
+    }
+    return ParseFieldSpec(*text, path.string());
+}
+
+std::string DumpFieldSpec(const FieldSpec& spec) {
+    std::string out =
+        "# The world's field and physics: `name = value`, one per line; a name left out\n"
+        "# keeps its default (the RoboCup 4-legged league's field of 2003/2004).\n";
+    for (const FieldParameter& p : FieldParameters()) {
+        char number[64];
+        const auto result = std::to_chars(number, number + sizeof(number), spec.*(p.member));
+        out += "\n# ";
+        out += p.description;
+        out += " (";
+        out += p.unit;
+        out += ")\n";
+        out += p.name;
+        out += " = ";
+        out.append(number, result.ptr);
+        out += "\n";
+    }
+    return out;
+}
+
+}  // namespace world
