@@ -18,3 +18,8 @@ target_compile_definitions(roundtrip_bench PRIVATE AIBO_BENCH_DIR="${CMAKE_CURRE
 set_target_properties(roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(roundtrip_bench roundtrip_ms)
 aibo_target_warnings(roundtrip_bench)
+
+add_executable(world_bench world_bench.cpp)
+target_link_libraries(world_bench PRIVATE aibo::world benchmark::benchmark)
+set_target_properties(world_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(world_bench)

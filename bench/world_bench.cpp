@@ -1,0 +1,67 @@
+// Ticks per second of the world's Step (world/step.h) with 1, 4, 8 and 32
+// robots, each walking a circle with two paws and the head as contact
+// points, the ball rolling among them. One iteration is one 8 ms tick.
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "world/field.h"
+#include "world/rng.h"
+#include "world/state.h"
+#include "world/step.h"
+
+namespace {
+
+world::RobotInput CircleWalk(int index) {
+    world::RobotInput in;
+    in.dx = 2.0;
+    in.dtheta = index % 2 == 0 ? 0.01 : -0.01;
+    for (const double side : {-1.0, 1.0}) {
+        world::ContactPoint paw;
+        paw.x = 150.0;
+        paw.y = side * 50.0;
+        paw.vx = 200.0;
+        in.contacts.push_back(paw);
+    }
+    world::ContactPoint head;
+    head.x = 170.0;
+    head.radius = 30.0;
+    in.contacts.push_back(head);
+    return in;
+}
+
+void StepTicks(benchmark::State& bench) {
+    const int robots = static_cast<int>(bench.range(0));
+    const world::FieldSpec spec = world::DefaultField2004();
+    const world::FieldGeometry geometry = world::BuildGeometry(spec);
+    world::WorldState state;
+    // A grid of 8 columns over the field, 500 mm apart, rows 600 mm apart.
+    for (int i = 0; i < robots; ++i) {
+        world::Robot r;
+        r.id = i + 1;
+        r.name = "robot" + std::to_string(i + 1);
+        r.team = i % 2 == 0 ? world::Team::Red : world::Team::Blue;
+        r.x = -1750.0 + 500.0 * (i % 8);
+        r.y = -900.0 + 600.0 * (i / 8);
+        r.heading = 0.7 * i;
+        state.robots.push_back(r);
+    }
+    state.ball = {100.0, 50.0, 1500.0, 900.0};
+    std::vector<world::RobotInput> inputs;
+    for (int i = 0; i < robots; ++i) inputs.push_back(CircleWalk(i));
+    world::Rng rng(1);
+    for (auto _ : bench) {
+        world::Step(spec, geometry, state, inputs, rng);
+        benchmark::DoNotOptimize(state.ball.x);
+    }
+    bench.SetItemsProcessed(bench.iterations());
+    bench.counters["ticks/s"] =
+        benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(StepTicks)->Arg(1)->Arg(4)->Arg(8)->Arg(32)->MinTime(1.0);
+
+}  // namespace
+
+BENCHMARK_MAIN();
