@@ -191,6 +191,22 @@ TEST(WorldStepTest, WalkingRobotPushesBallAhead) {
     EXPECT_GE(state.robots[0].ball_touches, 1u);
 }
 
+TEST(WorldStepTest, RobotSqueezingBallAgainstWallDoesNotPushItThrough) {
+    // Walls at the lines, so the ball is never out and must stay inside them.
+    FieldSpec spec = DefaultField2004();
+    spec.wall_margin = 0.0;
+    WorldState state;
+    state.robots.push_back(MakeRobot(1, 300.0, 700.0, PI / 2.0));  // facing the +y wall
+    state.ball = {300.0, 700.0 + ERS210_BODY_LENGTH / 2.0 + spec.ball_radius + 1.0, 0.0, 0.0};
+    Rng rng(1);
+    for (int t = 0; t < 400; ++t) {
+        const StepEvents events = Step(spec, state, {Walk(3.0)}, rng);
+        ASSERT_EQ(events.out, BallOut::None) << "tick " << t;
+        ASSERT_LE(state.ball.y, spec.HalfWidth() - spec.ball_radius + 1e-9) << "tick " << t;
+    }
+    EXPECT_TRUE(state.robots[0].blocked);
+}
+
 TEST(WorldStepTest, RollingBallDeceleratesAndStops) {
     const FieldSpec spec = DefaultField2004();
     WorldState state;

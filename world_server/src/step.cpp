@@ -186,32 +186,10 @@ void RollBall(const FieldSpec& spec, const FieldGeometry& geometry, WorldState& 
     Vec p{ball.x, ball.y};
     Vec v{ball.vx, ball.vy};
     for (int step = 0; step < substeps; ++step) {
+        const Vec before = p;
         p = p + dt * v;
-        for (const Segment& wall : geometry.walls) {
-            const Vec q = detail::ClosestOnSegment(wall, p);
-            const Vec d = p - q;
-            const double dist = Length(d);
-            if (dist >= r) continue;
-            Vec n;
-            if (dist > 0.0) {
-                n = (1.0 / dist) * d;
-            } else {
-                const Vec along{wall.x1 - wall.x0, wall.y1 - wall.y0};
-                n = (1.0 / Length(along)) * Vec{-along.y, along.x};
-            }
-            p = q + r * n;
-            Bounce(v, n, {0.0, 0.0}, spec.restitution);
-        }
-        for (const Circle& post : geometry.posts) {
-            const Vec c{post.x, post.y};
-            const Vec d = p - c;
-            const double dist = Length(d);
-            const double reach = r + post.radius;
-            if (dist >= reach || dist == 0.0) continue;
-            const Vec n = (1.0 / dist) * d;
-            p = c + reach * n;
-            Bounce(v, n, {0.0, 0.0}, spec.restitution);
-        }
+        // Robots first, walls last: a robot that squeezes the ball against a
+        // wall must not push it through.
         for (std::size_t i = 0; i < bodies.size(); ++i) {
             if (state.robots[i].off_field) continue;
             const Rect& body = bodies[i];
@@ -241,6 +219,41 @@ void RollBall(const FieldSpec& spec, const FieldGeometry& geometry, WorldState& 
             p = q_field + r * n;
             Bounce(v, n, PointVelocity(motions[i], body.centre, q_field), spec.restitution);
             motions[i].touched = true;
+        }
+        for (const Segment& wall : geometry.walls) {
+            const Vec q = detail::ClosestOnSegment(wall, p);
+            const Vec d = p - q;
+            const double dist = Length(d);
+            const Vec a{wall.x0, wall.y0};
+            const Vec along = Vec{wall.x1, wall.y1} - a;
+            const double len = Length(along);
+            if (len == 0.0) continue;
+            Vec n{-along.y / len, along.x / len};
+            // Along the wall, keep the ball on the side it came from, even if a
+            // robot has just pushed its centre over the line.
+            if (Dot(before - a, n) < 0.0) n = -1.0 * n;
+            const double t = Dot(p - a, along) / (len * len);
+            if (t > 0.0 && t < 1.0) {
+                const double side = Dot(p - a, n);
+                if (side >= r) continue;
+                p = p + (r - side) * n;
+            } else {
+                // At a wall's end: round, as the end of a post would be.
+                if (dist >= r || dist == 0.0) continue;
+                n = (1.0 / dist) * d;
+                p = q + r * n;
+            }
+            Bounce(v, n, {0.0, 0.0}, spec.restitution);
+        }
+        for (const Circle& post : geometry.posts) {
+            const Vec c{post.x, post.y};
+            const Vec d = p - c;
+            const double dist = Length(d);
+            const double reach = r + post.radius;
+            if (dist >= reach || dist == 0.0) continue;
+            const Vec n = (1.0 / dist) * d;
+            p = c + reach * n;
+            Bounce(v, n, {0.0, 0.0}, spec.restitution);
         }
     }
     ball.x = p.x;

@@ -22,7 +22,9 @@
 //    It moves in sub-steps short enough not to pass through a wall, bouncing
 //    off walls and posts (the normal speed times -restitution) and off robot
 //    rectangles (the same, relative to the robot's own motion at the point of
-//    contact, so a walking robot pushes the ball ahead).
+//    contact, so a walking robot pushes the ball ahead). Walls have the last
+//    word: a ball that a robot squeezes against a wall stays on its side of
+//    the wall and overlaps the robot instead (robots never stop for the ball).
 // 4. Goal: the ball fully over a goal line between the posts: the attacking
 //    team scores and the ball goes back to the centre spot at rest (the
 //    league's kick-off replacement; robots stay where they are, for the
