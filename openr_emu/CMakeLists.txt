@@ -35,9 +35,10 @@ target_include_directories(ObjectComm PUBLIC include)
 target_link_libraries(ObjectComm PUBLIC aibo::openr aibo::aperios)
 aibo_target_warnings(ObjectComm)
 
-# The virtual ERS-210's system objects (OVirtualRobotComm), linked into the
-# runner: they use libObjectComm as any object does.
-add_library(openr_body STATIC src/body/virtual_robot.cpp)
+# The virtual ERS-210's system objects (OVirtualRobotComm, OVirtualRobotAudioComm),
+# linked into the runner: they use libObjectComm as any object does.
+add_library(openr_body STATIC src/body/virtual_robot.cpp src/sound/audio_robot.cpp
+  src/sound/wav.cpp)
 add_library(aibo::body ALIAS openr_body)
 target_include_directories(openr_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(openr_body PUBLIC aibo::openr aibo::objectcomm aibo::aperios)

@@ -43,5 +43,10 @@ openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/craw
 openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
                        OBJECTS Crawl)
 
+openr_add_object(TARGET Beep STUB_CFG Beep/Beep/stub.cfg OCF Beep/Beep/beep.ocf
+                 SOURCES Beep/Beep/Beep.cc INCLUDE_DIRS Beep/Beep BIN_NAME BEEP.BIN)
+openr_add_memory_stick(TARGET Beep_ms DIR Beep/MS CONF_DIR Beep/MS/OPEN-R/MW/CONF
+                       OBJECTS Beep)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms)
+                                            PowerWatch_ms Crawl_ms Beep_ms)

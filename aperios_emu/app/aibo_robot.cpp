@@ -1,4 +1,5 @@
 // aibo-robot: boots one robot's memory-stick tree and runs it.
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include "aperios/runner.h"
 #include "body/power.h"
 #include "body/virtual_robot.h"
+#include "sound/audio_robot.h"
 
 namespace {
 
@@ -28,6 +30,9 @@ void Usage(FILE* out) {
         "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
         "  --trace FILE         write one line per dispatched message to FILE\n"
         "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+        "  --speaker-wav FILE   write what the speaker plays to FILE (WAV, its own format)\n"
+        "  --mic-wav FILE       the mic hears FILE (WAV, 16000 Hz 16-bit, mono or stereo),\n"
+        "                       then silence (default: silence)\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
@@ -50,6 +55,8 @@ int main(int argc, char** argv) {
     std::string joints_file;
     std::string body_file;
     double pause_at = -1;
+    std::string speaker_wav;
+    std::string mic_wav;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -101,6 +108,10 @@ int main(int argc, char** argv) {
             } else {
                 options.trace_file = what;
             }
+        } else if (arg == "--speaker-wav") {
+            speaker_wav = value("--speaker-wav");
+        } else if (arg == "--mic-wav") {
+            mic_wav = value("--mic-wav");
         } else if (arg == "--trace-hash") {
             print_hash = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -122,6 +133,15 @@ int main(int argc, char** argv) {
     aperios::InstallCrashHandlers("aibo-robot");
 
     std::unique_ptr<openr::body::VirtualRobot> robot;
+    std::unique_ptr<openr::sound::VirtualAudio> audio;
+    std::vector<std::uint8_t> mic_samples;
+    if (!mic_wav.empty()) {
+        std::string error;
+        if (!openr::sound::VirtualAudio::ReadMicWav(mic_wav, &mic_samples, &error)) {
+            std::fprintf(stderr, "aibo-robot: --mic-wav: %s\n", error.c_str());
+            return aperios::EXIT_BAD_INPUT;
+        }
+    }
     // The CSV traces: none, or a file that opens, with its header line.
     auto open_csv = [](const std::string& path, const char* header) {
         std::unique_ptr<std::ofstream> out;
@@ -138,8 +158,8 @@ int main(int argc, char** argv) {
         open_csv(outputs_file, openr::body::EFFECTOR_CSV_HEADER);
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
-    options.install_system_objects = [&robot, &outputs, &joints, &body,
-                                      pause_at](aperios::Kernel& kernel) {
+    options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
+                                      &body, pause_at](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         if (joints) {
             std::ofstream* out = joints.get();
@@ -157,7 +177,14 @@ int main(int argc, char** argv) {
         }
         OID oid = robot->Install();
         if (pause_at >= 0) robot->SchedulePause(static_cast<aperios::Micros>(pause_at * 1e6));
-        return std::vector<OID>{oid};
+        audio = std::make_unique<openr::sound::VirtualAudio>(kernel);
+        std::string error;
+        if (!speaker_wav.empty() && !audio->SetSpeakerWav(speaker_wav, &error)) {
+            std::fprintf(stderr, "aibo-robot: %s\n", error.c_str());
+            std::exit(1);
+        }
+        audio->SetMicSamples(std::move(mic_samples));
+        return std::vector<OID>{oid, audio->Install()};
     };
     aperios::Runner runner(options);
     if (int status = runner.Boot(); status != 0) return status;
@@ -174,6 +201,7 @@ int main(int argc, char** argv) {
     if (outputs) outputs->flush();
     if (joints) joints->flush();
     if (body) body->flush();
+    if (audio) audio->Finish();
     // Objects' global destructors never run on the robot; skip them here too.
     _exit(status);
 }

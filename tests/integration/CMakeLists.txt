@@ -15,3 +15,13 @@ aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
 add_dependencies(faults_test aibo-robot sample_robots Crasher_ms HandStub_ms)
+
+# Sound: Beep's tone in the speaker's WAV file, the mic heard by MicListen.
+openr_add_object(TARGET MicListen STUB_CFG robots/MicListen/stub.cfg
+                 OCF robots/MicListen/micListen.ocf SOURCES robots/MicListen/MicListen.cc INCLUDE_DIRS robots/MicListen
+                 BIN_NAME MICLSTN.BIN)
+openr_add_memory_stick(TARGET MicListen_ms DIR MicListen/MS
+                       CONF_DIR robots/MicListen/MS/OPEN-R/MW/CONF OBJECTS MicListen)
+aibo_add_test(NAME sound_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sound_boot_test.cpp
+              LIBS aibo::body)
+add_dependencies(sound_boot_test aibo-robot sample_robots MicListen_ms)

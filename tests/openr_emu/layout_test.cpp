@@ -801,7 +801,8 @@ TEST(OpenrApiTest, VectorsNeedAnActiveKernel) {
     EXPECT_EQ(OPENR::DeleteCommandVectorData(1), oFAIL);
 
     OSoundVectorData* sound = NULL;
-    EXPECT_EQ(OPENR::NewSoundVectorData(1, 256, &mem, &sound), oNOT_SUPPORTED);
+    EXPECT_EQ(OPENR::NewSoundVectorData(1, 256, &mem, &sound), oNO_MEMORY);
+    EXPECT_EQ(mem, 0u);
     EXPECT_EQ(OPENR::DeleteSoundVectorData(1), oINVALID_ARG);
 
     OCdtVectorData* cdt = NULL;

@@ -49,10 +49,13 @@ OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
 // Frees a vector NewCommandVectorData made; anything else gives oFAIL.
 OStatus DeleteCommandVectorData(MemoryRegionID memID);
 
-// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+// A sound vector of numSounds elements, each with a buffer of dataSize
+// bytes (info[i].maxDataSize); numData 0, the format fields zero for the
+// program to fill. numSounds 0 gives oINVALID_ARG; more than 1024 elements
+// or buffers over 1 MiB oNO_MEMORY (*memID = 0, *baseAddr = NULL).
 OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,
                            OSoundVectorData** baseAddr);
-// Not emulated yet: oINVALID_ARG (no memID can name a sound vector).
+// Frees a vector NewSoundVectorData made; anything else gives oINVALID_ARG.
 OStatus DeleteSoundVectorData(MemoryRegionID memID);
 
 // ---- Joint gains (oprimitiveID_UNDEF: every opened joint) ------------------

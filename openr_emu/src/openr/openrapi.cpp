@@ -20,6 +20,7 @@
 #include <MCOOP.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -732,6 +733,47 @@ void InitCommandVector(OCommandVectorData* vec, MemoryRegionID mem_id, size_t nu
     }
 }
 
+// Sound vectors are kept apart from command vectors: each Delete call frees
+// only what its own New call made.
+CommandVectorRegions& SoundVectors() {
+    static CommandVectorRegions regions;
+    return regions;
+}
+
+// The same cap for sound vectors: the ERS-210 plays one speaker, and Sony's
+// samples use one element of 256 or 1024 bytes.
+const size_t MAX_SOUND_VECTOR_DATA = 1024;
+const size_t MAX_SOUND_DATA_SIZE = 1 << 20;
+
+// Fills the header and the info records of a fresh sound vector: header,
+// OSoundInfo info[num_sounds], then num_sounds buffers of data_size bytes
+// (Level2 §4.3.1). The format fields stay zero (osoundformatUNDEF) for the
+// program to fill, as Sony's SoundPlay does for every buffer it sends.
+void InitSoundVector(OSoundVectorData* vec, MemoryRegionID mem_id, size_t num_sounds,
+                     size_t data_size, size_t total_size) {
+    std::memset(vec, 0, total_size);
+    ODataVectorInfo& header = vec->vectorInfo;
+    header.memRegionID = mem_id;
+    // Level2 §4.1: the shared memory's physical address for sound vectors;
+    // the host has none, so the address's low 32 bits stand in for it.
+    header.physAddr = (longword)(std::uintptr_t)vec;
+    header.totalSize = (longword)total_size;
+    header.type = odataSOUND_VECTOR;
+    header.infoOffset = (longword)offsetof(OSoundVectorData, info);
+    header.infoSize = (longword)sizeof(OSoundInfo);
+    header.maxNumData = (longword)num_sounds;
+    header.numData = 0;  // Level2 p.69: "vectorInfo.numData is initialized to 0"
+    header.syncKey = ovrsynckeyUNDEF;
+    const size_t data_offset = offsetof(OSoundVectorData, info) + num_sounds * sizeof(OSoundInfo);
+    for (size_t n = 0; n < num_sounds; ++n) {
+        OSoundInfo* info = vec->GetInfo((int)n);
+        info->type = odataSOUND;
+        info->primitiveID = oprimitiveID_UNDEF;
+        info->dataOffset = (longword)(data_offset + n * data_size);
+        info->maxDataSize = (longword)data_size;
+    }
+}
+
 }  // namespace
 }  // namespace openr
 
@@ -793,15 +835,33 @@ OStatus DeleteCommandVectorData(MemoryRegionID memID) {
 
 OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,
                            OSoundVectorData** baseAddr) {
-    const char* call = "OPENR::NewSoundVectorData";
-    if (memID == NULL || baseAddr == NULL) return Unsupported(call, oINVALID_ARG);
+    if (memID == NULL || baseAddr == NULL) return oINVALID_ARG;
     *memID = 0;
     *baseAddr = NULL;
-    return Unsupported(call, oNOT_SUPPORTED);
+    if (numSounds == 0) return oINVALID_ARG;
+    if (numSounds > openr::MAX_SOUND_VECTOR_DATA || dataSize > openr::MAX_SOUND_DATA_SIZE)
+        return oNO_MEMORY;
+    const size_t total_size =
+        offsetof(OSoundVectorData, info) + numSounds * (sizeof(OSoundInfo) + dataSize);
+    MemoryRegionID mem_id = 0;
+    void* base = NULL;
+    if (NewSharedMemoryRegion(total_size, MEMPROTINFO_RW, &mem_id, &base) != sSUCCESS ||
+        base == NULL) {
+        return oNO_MEMORY;
+    }
+    OSoundVectorData* vec = static_cast<OSoundVectorData*>(base);
+    openr::InitSoundVector(vec, mem_id, numSounds, dataSize, total_size);
+    openr::SoundVectors().Add(mem_id, base);
+    *memID = mem_id;
+    *baseAddr = vec;
+    return oSUCCESS;
 }
 
 OStatus DeleteSoundVectorData(MemoryRegionID memID) {
-    return Unsupported("OPENR::DeleteSoundVectorData", oINVALID_ARG);
+    void* base = NULL;
+    if (AttachMemoryRegion(memID, MEMPROTINFO_RW, &base) != sSUCCESS) base = NULL;
+    if (!openr::SoundVectors().Remove(memID, base) || base == NULL) return oINVALID_ARG;
+    return DeleteSharedMemoryRegion(memID) == sSUCCESS ? oSUCCESS : oFAIL;
 }
 
 OStatus EnableJointGain(OPrimitiveID primitiveID) {
