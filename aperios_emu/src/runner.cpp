@@ -206,6 +206,11 @@ int Runner::Boot() {
         std::snprintf(msg.subName, sizeof(msg.subName), "%s", c.subject_name.c_str());
         m_kernel.Call(c.observer.oid, c.observer.selector, &msg, sizeof(msg), nullptr, 0);
     }
+    // What the connections sent (a system observer's first ready) arrives
+    // before DoStart, as on the robot: Sony's SoundPlay ignores a ready that
+    // comes before its DoStart and would find no free buffer in one after it.
+    const std::size_t CONNECT_MESSAGES = 1000;
+    m_kernel.Drain(CONNECT_MESSAGES);
     return 0;
 }
 

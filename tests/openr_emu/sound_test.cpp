@@ -1,5 +1,6 @@
 // Tests sound: the WAV reader and writer (round trip, the header's bytes,
-// files they must refuse), the layout OPENR::NewSoundVectorData gives, and
+// files they must refuse), the layout OPENR::NewSoundVectorData gives, the
+// speaker's and mic's OPENR::ControlPrimitive requests, and
 // OVirtualRobotAudioComm: the speaker plays vectors back to back in their
 // own length of virtual time, asks for the next one when one has played,
 // writes what it played to a WAV file and skips what it cannot play; the mic
@@ -180,6 +181,41 @@ TEST_F(SoundVectorTest, BadSizesAreRefused) {
     EXPECT_EQ(vec, static_cast<OSoundVectorData*>(NULL));
 }
 
+TEST(SoundControlTest, SpeakerAndMicRequestsAreTakenOnOpenedPrimitives) {
+    OPrimitiveID speaker = 0, mic = 0;
+    ASSERT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1/c2/c3/s1-Speaker:S1", &speaker), oSUCCESS);
+    ASSERT_EQ(OPENR::OpenPrimitive("PRM:/r1/c1/c2/c3/m1-Mic:M1", &mic), oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_MUTE_ON, 0, 0, 0, 0), oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_MUTE_OFF, 0, 0, 0, 0), oSUCCESS);
+    OPrimitiveControl_SpeakerVolume loud(ospkvol10dB), too_loud(0xf700);
+    EXPECT_EQ(
+        OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_SET_VOLUME, &loud, sizeof(loud), 0, 0),
+        oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_SET_VOLUME, &too_loud,
+                                      sizeof(too_loud), 0, 0),
+              oINVALID_ARG);
+    OPrimitiveControl_SpeakerSoundType type(ospksndMONO16K16B), reserved(ospksndSTEREO16K16B);
+    EXPECT_EQ(
+        OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_SET_SOUND_TYPE, &type, sizeof(type), 0, 0),
+        oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_SET_SOUND_TYPE, &reserved,
+                                      sizeof(reserved), 0, 0),
+              oINVALID_ARG);
+    OPrimitiveControl_SpeakerSoundType got(ospksndMONO8K8B);
+    EXPECT_EQ(
+        OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_GET_SOUND_TYPE, 0, 0, &got, sizeof(got)),
+        oSUCCESS);
+    EXPECT_EQ(got.type, ospksndMONO16K16B);
+    EXPECT_EQ(OPENR::ControlPrimitive(mic, oprmreqMIC_OMNI, 0, 0, 0, 0), oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(mic, oprmreqSPEAKER_MUTE_ON, 0, 0, 0, 0), oINVALID_ARG);
+    EXPECT_EQ(OPENR::ClosePrimitive(mic), oSUCCESS);
+    EXPECT_EQ(OPENR::ControlPrimitive(mic, oprmreqMIC_OMNI, 0, 0, 0, 0), oINVALID_PRIMITIVE_ID);
+    // Put back what other tests in this process may expect.
+    OPrimitiveControl_SpeakerSoundType back(ospksndMONO8K8B);
+    OPENR::ControlPrimitive(speaker, oprmreqSPEAKER_SET_SOUND_TYPE, &back, sizeof(back), 0, 0);
+    EXPECT_EQ(OPENR::ClosePrimitive(speaker), oSUCCESS);
+}
+
 // ---------------------------------------------------------------------------
 // OVirtualRobotAudioComm
 // ---------------------------------------------------------------------------
@@ -331,6 +367,14 @@ TEST_F(AudioTest, SpeakerPlaysBackToBackAndAsksWhenOneHasPlayed) {
     EXPECT_LT(ready_at[1] - played[0].at, 32100);
     EXPECT_GE(ready_at[2] - played[0].at, 64000);
     EXPECT_LT(ready_at[2] - played[0].at, 64100);
+}
+
+// On the robot the speaker runs before any program starts: its first ready
+// goes out when a subject connects, not when the audio object starts.
+TEST_F(AudioTest, SpeakerIsReadyOnceASubjectConnects) {
+    ConnectSpeaker();
+    kernel.Drain();
+    EXPECT_EQ(ready_at.size(), 1u);
 }
 
 TEST_F(AudioTest, SixteenBitSoundLastsItsOwnLength) {

@@ -33,7 +33,13 @@ namespace OPENR {
 OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID);
 // Undoes one open; an unknown or unopened ID gives oINVALID_PRIMITIVE_ID.
 OStatus ClosePrimitive(OPrimitiveID primitiveID);
-// Not emulated yet: oINVALID_PRIMITIVE_ID.
+// The speaker's requests (mute, volume 0x8000..0xf600, sound type
+// ospksndMONO8K8B or ospksndMONO16K16B, get sound type) and the mic's
+// (UNI/OMNI, ALC on/off) on an opened primitive: oSUCCESS, the settings
+// kept but no sound changed (the speaker plays each vector in the format
+// its OSoundInfo names); a bad parameter or another request oINVALID_ARG,
+// an unopened one oINVALID_PRIMITIVE_ID. Other primitives: not emulated
+// yet, oINVALID_PRIMITIVE_ID.
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
                          size_t paramSize, void* result, size_t resultSize);
 

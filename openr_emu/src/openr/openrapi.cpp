@@ -733,6 +733,82 @@ void InitCommandVector(OCommandVectorData* vec, MemoryRegionID mem_id, size_t nu
     }
 }
 
+// The speaker's and the mic's settings (Model Information §3.2, §4.1.5). They
+// are kept and read back, but change no sound: the speaker plays each
+// vector in the format its OSoundInfo names, and the mic has no direction
+// or level control to model.
+struct SoundSettings {
+    std::mutex mutex;
+    OSpeakerSoundType sound_type = ospksndMONO8K8B;  // the default
+    longword volume = ospkvol10dB;
+    bool muted = false;
+};
+
+SoundSettings& Sound() {
+    static SoundSettings settings;
+    return settings;
+}
+
+// ControlPrimitive for the speaker and the mic; false when primitive_id is
+// neither (the caller goes on), else true with *status set.
+bool ControlSound(OPrimitiveID primitive_id, OPrimitiveRequest request, void* param,
+                  size_t param_size, void* result, size_t result_size, OStatus* status) {
+    const body::PrimitiveTable table = body::Ers210Primitives();
+    const int index = body::IndexOfPrimitiveID(table, primitive_id);
+    if (index < 0) return false;
+    const OPrimitiveType type = table[index].type;
+    if (type != oprimitiveSPEAKER && type != oprimitiveMIC) return false;
+    if (!Primitives().IsOpen(primitive_id)) {
+        *status = oINVALID_PRIMITIVE_ID;
+        return true;
+    }
+    SoundSettings& sound = Sound();
+    std::lock_guard<std::mutex> lock(sound.mutex);
+    *status = oSUCCESS;
+    if (type == oprimitiveMIC) {
+        if (request != oprmreqMIC_UNI && request != oprmreqMIC_OMNI &&
+            request != oprmreqMIC_ALC_ON && request != oprmreqMIC_ALC_OFF) {
+            *status = oINVALID_ARG;
+        }
+        return true;
+    }
+    if (request == oprmreqSPEAKER_MUTE_ON || request == oprmreqSPEAKER_MUTE_OFF) {
+        sound.muted = request == oprmreqSPEAKER_MUTE_ON;
+    } else if (request == oprmreqSPEAKER_SET_VOLUME) {
+        const OPrimitiveControl_SpeakerVolume* v =
+            static_cast<const OPrimitiveControl_SpeakerVolume*>(param);
+        // 0x8000 (silent) .. 0xf600 (-10 dB, the loudest), Model Information §3.2.
+        if (v == NULL || param_size < sizeof(*v) || v->volume < ospkvolinfdB ||
+            v->volume > ospkvol10dB) {
+            *status = oINVALID_ARG;
+        } else {
+            sound.volume = v->volume;
+        }
+    } else if (request == oprmreqSPEAKER_SET_SOUND_TYPE) {
+        const OPrimitiveControl_SpeakerSoundType* t =
+            static_cast<const OPrimitiveControl_SpeakerSoundType*>(param);
+        // The ERS-210's two types; the others are reserved.
+        if (t == NULL || param_size < sizeof(*t) ||
+            (t->type != ospksndMONO8K8B && t->type != ospksndMONO16K16B)) {
+            *status = oINVALID_ARG;
+        } else {
+            sound.sound_type = t->type;
+        }
+    } else if (request == oprmreqSPEAKER_GET_SOUND_TYPE) {
+        OPrimitiveControl_SpeakerSoundType* t = static_cast<OPrimitiveControl_SpeakerSoundType*>(
+            result != NULL ? result : param);
+        const size_t size = result != NULL ? result_size : param_size;
+        if (t == NULL || size < sizeof(*t)) {
+            *status = oINVALID_ARG;
+        } else {
+            t->type = sound.sound_type;
+        }
+    } else {
+        *status = oINVALID_ARG;  // the MIDI requests: the ERS-210 plays PCM only
+    }
+    return true;
+}
+
 // Sound vectors are kept apart from command vectors: each Delete call frees
 // only what its own New call made.
 CommandVectorRegions& SoundVectors() {
@@ -798,6 +874,9 @@ OStatus ClosePrimitive(OPrimitiveID primitiveID) {
 
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
                          size_t paramSize, void* result, size_t resultSize) {
+    OStatus status = oSUCCESS;
+    if (openr::ControlSound(primitiveID, request, param, paramSize, result, resultSize, &status))
+        return status;
     return Unsupported("OPENR::ControlPrimitive", oINVALID_PRIMITIVE_ID);
 }
 

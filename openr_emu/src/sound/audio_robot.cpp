@@ -132,8 +132,16 @@ void VirtualAudio::OnStop(void*) {
     ReplySuccess();
 }
 
+// The speaker is ready as soon as a subject connects: on the robot it runs
+// before any program starts, so its first ready reaches a program before its
+// DoStart (Sony's SoundPlay relies on this: it ignores a ready before its
+// DoStart, and one after it would find both its buffers still out).
 void VirtualAudio::OnConnect(void* msg) {
     g_audio->m_speaker->ConnectHandler(*static_cast<OConnectMessage*>(msg));
+    for (SubjectConstIterator it = g_audio->m_speaker->begin(); it != g_audio->m_speaker->end();
+         ++it) {
+        g_audio->Ask(g_audio->ChannelFor(*it));
+    }
 }
 
 void VirtualAudio::OnNotify(void* msg) {
@@ -155,9 +163,6 @@ void VirtualAudio::OnMicReady(void* msg) {
 void VirtualAudio::OnMicFrame(void*) { g_audio->Hear(); }
 
 void VirtualAudio::Start() {
-    for (SubjectConstIterator it = m_speaker->begin(); it != m_speaker->end(); ++it) {
-        Ask(ChannelFor(*it));
-    }
     m_mic_event = m_kernel.SetTimeEvent(MIC_PERIOD_US, MIC_PERIOD_US, m_oid, MIC_FRAME, nullptr, 0);
 }
 

@@ -4,7 +4,8 @@
 // OVirtualRobotAudioComm.Speaker.OSoundVectorData.O plays sound vectors in
 // the order they arrive, each in its own length of virtual time: dataSize /
 // (samplingRate * bitsPerSample / 8 * channels) seconds, one after the other
-// without gaps. The speaker asserts ready to a subject once at start and then
+// without gaps. The speaker asserts ready to a subject once when it connects
+// (so that it arrives before the program's DoStart, as on the robot) and then
 // each time one of its vectors has finished playing (Level2 §3.2: "After the
 // output of the received data is finished, a READY EVENT is sent"), so a
 // subject that primes two regions, as Sony's SoundPlay does, keeps one
