@@ -150,5 +150,14 @@ TEST_F(SoundBootTest, AMicFileOfTheWrongFormatStopsTheBoot) {
     EXPECT_NE(missing.err.find("none.wav: cannot open"), std::string::npos) << missing.err;
 }
 
+TEST_F(SoundBootTest, ASpeakerFileThatCannotBeWrittenStopsTheRun) {
+    RunResult r =
+        RunRobot(BuiltTree("Beep"), "--duration 0.1 --speaker-wav /nonexistent/dir/x.wav", scratch);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("/nonexistent/dir/x.wav: cannot write the speaker's WAV file"),
+              std::string::npos)
+        << r.err;
+}
+
 }  // namespace
 }  // namespace aibo_test

@@ -39,6 +39,19 @@ bool SpeakerPlays(const WavFormat& f) {
            ((f.rate == 8000 && f.bits == 8) || (f.rate == 16000 && f.bits == 16));
 }
 
+std::string FormatName(OSoundFormat format) {
+    switch (format) {
+        case osoundformatPCM:
+            return "PCM";
+        case osoundformatUSB_MIDI:
+            return "USB MIDI";
+        case osoundformatSMF:
+            return "SMF";
+        default:
+            return "format " + std::to_string(format);
+    }
+}
+
 OPrimitiveID IdOf(const char* locator) {
     body::PrimitiveTable table = body::Ers210Primitives();
     int index = body::FindPrimitive(table, locator);
@@ -186,9 +199,11 @@ void VirtualAudio::Ask(std::size_t channel) {
     m_speaker->AssertReady(c.subject);
 }
 
+// One line per distinct complaint, naming the object that sent the sound.
 void VirtualAudio::Complain(const std::string& what) {
-    if (m_complained.insert(what).second) {
-        osyslog(osyslogWARNING, "OVirtualRobotAudioComm: %s", what.c_str());
+    const std::string line = m_from.empty() ? what : what + " from " + m_from;
+    if (m_complained.insert(line).second) {
+        osyslog(osyslogWARNING, "OVirtualRobotAudioComm: %s", line.c_str());
     }
 }
 
@@ -223,7 +238,7 @@ aperios::Micros VirtualAudio::Check(OSoundVectorData* vector, std::size_t size,
         }
         const WavFormat f{info->channel, info->samplingRate, info->bitsPerSample};
         if (info->format != osoundformatPCM || !SpeakerPlays(f)) {
-            Complain("ignored a sound element of format " + std::to_string(info->format) + ", " +
+            Complain("ignored a sound element of " + FormatName(info->format) + " " +
                      FormatText(f) +
                      " (the ERS-210 speaker plays PCM mono 8000 Hz 8-bit or 16000 Hz 16-bit)");
             continue;
@@ -243,6 +258,8 @@ aperios::Micros VirtualAudio::Check(OSoundVectorData* vector, std::size_t size,
 
 void VirtualAudio::Receive(const ONotifyEvent& event) {
     std::size_t channel = ChannelFor(event.SenderID());
+    const aperios::ObjectInfo* sender = m_kernel.Object(event.SenderID().oid);
+    m_from = sender ? sender->name : "?";
     m_channels[channel].asked = false;
     bool kept = false;
     for (int i = 0; i < event.NumOfData(); ++i) {
@@ -256,6 +273,7 @@ void VirtualAudio::Receive(const ONotifyEvent& event) {
         m_queue.push_back(Sound{channel, region, std::move(elements), duration});
         kept = true;
     }
+    m_from.clear();
     // Nothing to play (every vector was refused): ask again, so the run goes on.
     if (!kept) Ask(channel);
     if (!m_playing) PlayNext();

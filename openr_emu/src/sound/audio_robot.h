@@ -127,6 +127,7 @@ private:
     OPrimitiveID m_speaker_id;
     OPrimitiveID m_mic_id;
     std::set<std::string> m_complained;
+    std::string m_from;  // the object whose notify is being checked
 
     std::unique_ptr<OObserver> m_speaker;
     std::vector<Channel> m_channels;
