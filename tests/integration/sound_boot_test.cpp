@@ -49,6 +49,10 @@ TEST_F(SoundBootTest, BeepsToneIsInTheSpeakersWavFile) {
                            "--duration 2 --speaker-wav '" + wav_path.string() + "'", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("Beep: 32 vectors of tone sent"), std::string::npos) << r.out;
+    // The speaker's first ready comes before DoStart, as Sony's SoundPlay needs.
+    const std::size_t ready = r.out.find("Beep: the speaker is ready before DoStart");
+    ASSERT_NE(ready, std::string::npos) << r.out;
+    EXPECT_LT(ready, r.out.find("Beep: started"));
     WavData wav;
     std::string error;
     ASSERT_TRUE(openr::sound::ReadWav(wav_path.string(), &wav, &error)) << error;

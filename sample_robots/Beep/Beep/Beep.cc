@@ -6,7 +6,7 @@
 
 static const char* const SPEAKER_LOCATOR = "PRM:/r1/c1/c2/c3/s1-Speaker:S1";
 
-Beep::Beep() : speaker_(oprimitiveID_UNDEF), filled_(0), sample_(0)
+Beep::Beep() : speaker_(oprimitiveID_UNDEF), started_(false), filled_(0), sample_(0)
 {
     for (int i = 0; i < BEEP_REGIONS; i++) region_[i] = 0;
 }
@@ -52,6 +52,7 @@ OStatus Beep::DoStart(const OSystemEvent& event)
     subject[sbjSpeaker]->NotifyObservers();
     ENABLE_ALL_SUBJECT;
     ASSERT_READY_TO_ALL_OBSERVER;
+    started_ = true;
     OSYSPRINT(("Beep: started\n"));
     return oSUCCESS;
 }
@@ -97,6 +98,10 @@ RCRegion* Beep::FindFreeRegion()
 void Beep::Ready(const OReadyEvent& event)
 {
     if (!event.IsAssert()) return;
+    if (!started_) {
+        OSYSPRINT(("Beep: the speaker is ready before DoStart\n"));
+        return;
+    }
     RCRegion* region = FindFreeRegion();
     if (region == 0 || !Fill(region)) return;
     subject[sbjSpeaker]->SetData(region);

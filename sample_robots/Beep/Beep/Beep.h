@@ -1,6 +1,8 @@
 // Beep: a 500 Hz tone of 1.024 s through the speaker, made in code: 32
 // sound vectors of 32 ms, 8000 Hz 8-bit mono (the ERS-210's default sound
 // type), two regions primed and each refilled when the speaker hands it back.
+// As Sony's SoundPlay, it counts on the speaker's first ready coming before
+// DoStart, and says so.
 #ifndef Beep_h_DEFINED
 #define Beep_h_DEFINED
 
@@ -39,6 +41,7 @@ private:
 
     OPrimitiveID speaker_;
     RCRegion* region_[BEEP_REGIONS];
+    bool started_;
     int filled_;     // vectors of the tone made so far
     long sample_;    // the next sample's index, for a phase without seams
 };
