@@ -175,7 +175,10 @@ void VirtualAudio::OnMicReady(void* msg) {
 
 void VirtualAudio::OnMicFrame(void*) { g_audio->Hear(); }
 
+// Connections are made before Start: with no one at the mic, no frames, so
+// runs without sound keep their message traces as they were.
 void VirtualAudio::Start() {
+    if (m_mic->NumberOfObservers() == 0) return;
     m_mic_event = m_kernel.SetTimeEvent(MIC_PERIOD_US, MIC_PERIOD_US, m_oid, MIC_FRAME, nullptr, 0);
 }
 

@@ -25,8 +25,8 @@
 // sound element of 512 stereo samples, 16000 Hz 16-bit (2048 bytes): silence,
 // or the samples of a WAV file given with SetMicWav (16000 Hz 16-bit PCM;
 // mono is heard on both channels). After the file's end the mic hears
-// silence. The mic hears from the start whether or not anyone listens, as a
-// real microphone does.
+// silence. The mic hears from the start, 32 ms after the objects' DoStart;
+// a tree that connects no observer to it gets no mic frames at all.
 #pragma once
 
 #include <OPENR/ODataFormats.h>
