@@ -63,6 +63,12 @@ openr_add_object(TARGET SensorPrint STUB_CFG SensorPrint/SensorPrint/stub.cfg
 openr_add_memory_stick(TARGET SensorPrint_ms DIR SensorPrint/MS
                        CONF_DIR SensorPrint/MS/OPEN-R/MW/CONF OBJECTS SensorPrint)
 
+openr_add_object(TARGET Beep STUB_CFG Beep/Beep/stub.cfg OCF Beep/Beep/beep.ocf
+                 SOURCES Beep/Beep/Beep.cc INCLUDE_DIRS Beep/Beep BIN_NAME BEEP.BIN)
+openr_add_memory_stick(TARGET Beep_ms DIR Beep/MS CONF_DIR Beep/MS/OPEN-R/MW/CONF
+                       OBJECTS Beep)
+
+# Every sample's memory stick, built by default.
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
                                             PowerWatch_ms Crawl_ms BallTrack_ms MasterSlave_ms
-                                            SensorPrint_ms)
+                                            SensorPrint_ms Beep_ms)

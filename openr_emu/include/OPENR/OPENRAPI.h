@@ -33,7 +33,13 @@ namespace OPENR {
 OStatus OpenPrimitive(const char* locator, OPrimitiveID* primitiveID);
 // Undoes one open; an unknown or unopened ID gives oINVALID_PRIMITIVE_ID.
 OStatus ClosePrimitive(OPrimitiveID primitiveID);
-// Not emulated yet: oINVALID_PRIMITIVE_ID.
+// The speaker's requests (mute, volume 0x8000..0xf600, sound type
+// ospksndMONO8K8B or ospksndMONO16K16B, get sound type) and the mic's
+// (UNI/OMNI, ALC on/off) on an opened primitive: oSUCCESS, the settings
+// kept but no sound changed (the speaker plays each vector in the format
+// its OSoundInfo names); a bad parameter or another request oINVALID_ARG,
+// an unopened one oINVALID_PRIMITIVE_ID. Other primitives: not emulated
+// yet, oINVALID_PRIMITIVE_ID.
 OStatus ControlPrimitive(OPrimitiveID primitiveID, OPrimitiveRequest request, void* param,
                          size_t paramSize, void* result, size_t resultSize);
 
@@ -49,10 +55,13 @@ OStatus NewCommandVectorData(size_t numCommands, MemoryRegionID* memID,
 // Frees a vector NewCommandVectorData made; anything else gives oFAIL.
 OStatus DeleteCommandVectorData(MemoryRegionID memID);
 
-// Not emulated yet: oNOT_SUPPORTED, *memID = 0, *baseAddr = 0.
+// A sound vector of numSounds elements, each with a buffer of dataSize
+// bytes (info[i].maxDataSize); numData 0, the format fields zero for the
+// program to fill. numSounds 0 gives oINVALID_ARG; more than 1024 elements
+// or buffers over 1 MiB oNO_MEMORY (*memID = 0, *baseAddr = NULL).
 OStatus NewSoundVectorData(size_t numSounds, size_t dataSize, MemoryRegionID* memID,
                            OSoundVectorData** baseAddr);
-// Not emulated yet: oINVALID_ARG (no memID can name a sound vector).
+// Frees a vector NewSoundVectorData made; anything else gives oINVALID_ARG.
 OStatus DeleteSoundVectorData(MemoryRegionID memID);
 
 // ---- Joint gains (oprimitiveID_UNDEF: every opened joint) ------------------
