@@ -24,6 +24,17 @@ bool ReadFile(const std::filesystem::path& path, std::vector<unsigned char>* byt
     return true;
 }
 
+const char* const STUB_PREFIXES[][2] = {
+    {"_controlstub", "Control"}, {"_readystub", "Ready"}, {"_connectstub", "Connect"},
+    {"_notifystub", "Notify"},   {"_hookstub", "Hook"},
+};
+
+}  // namespace
+
+bool IsGzip(const std::vector<unsigned char>& bytes) {
+    return bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b;
+}
+
 bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* out,
             std::string* error) {
     z_stream z;
@@ -53,13 +64,6 @@ bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* ou
     return true;
 }
 
-const char* const STUB_PREFIXES[][2] = {
-    {"_controlstub", "Control"}, {"_readystub", "Ready"}, {"_connectstub", "Connect"},
-    {"_notifystub", "Notify"},   {"_hookstub", "Hook"},
-};
-
-}  // namespace
-
 std::string EntryName(Selector selector, const char* symbol) {
     static const char* const HOOKS[] = {"Init", "Start", "Stop", "Destroy"};
     if (selector < 4) return HOOKS[selector];
@@ -85,7 +89,7 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
         result.error = "cannot read " + host_file.string();
         return result;
     }
-    if (bytes.size() >= 2 && bytes[0] == 0x1f && bytes[1] == 0x8b) {
+    if (IsGzip(bytes)) {
         std::vector<unsigned char> inflated;
         if (!Gunzip(bytes, &inflated, &result.error)) return result;
         bytes.swap(inflated);

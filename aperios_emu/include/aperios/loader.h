@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "aperios/kernel.h"
 
@@ -23,6 +24,13 @@ struct LoadResult {
 // kernel and its entries; the object's global constructors run here.
 LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
                       const std::string& robot_path);
+
+// Whether bytes start like gzip data (1f 8b), as the robot's gzipped files
+// (objects, and design data such as Sony's ERS200GZ.WAV) do.
+bool IsGzip(const std::vector<unsigned char>& bytes);
+// Inflates gzip data; false with the reason in *error if it is corrupt.
+bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* out,
+            std::string* error);
 
 // The readable name of an entry: Init, Start, Stop, Destroy, or the stub's
 // symbol (e.g. _notifystub0 is "Notify[0]").

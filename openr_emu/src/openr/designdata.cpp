@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aperios/kernel.h"
+#include "aperios/loader.h"
 #include "aperios/ms_path.h"
 
 namespace {
@@ -60,6 +61,18 @@ OStatus OPENR::FindDesignData(const char* keyword, ODesignDataID* dataID, byte**
         if (!in) return oNOT_FOUND;
         found.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
         if (found.bytes.empty()) return oDESIGNDATA_SIZE_ZERO;
+        // The robot hands gzipped design data over inflated (Sony's
+        // SoundPlay plays its ERS200GZ.WAV so).
+        if (aperios::IsGzip(found.bytes)) {
+            std::vector<byte> inflated;
+            std::string error;
+            if (!aperios::Gunzip(found.bytes, &inflated, &error)) {
+                osyslog(osyslogERROR, "FindDesignData: %s (%s): %s", keyword, robot_path->c_str(),
+                        error.c_str());
+                return oFAIL;
+            }
+            found.bytes = std::move(inflated);
+        }
     }
     ODesignDataID id = g_next_id++;
     DesignData& stored = Loaded()[id];
