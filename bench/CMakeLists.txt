@@ -18,3 +18,35 @@ target_compile_definitions(roundtrip_bench PRIVATE AIBO_BENCH_DIR="${CMAKE_CURRE
 set_target_properties(roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(roundtrip_bench roundtrip_ms)
 aibo_target_warnings(roundtrip_bench)
+
+# --- CMOS camera model: stages, whole frames, the OpenCV chain beside them ---
+add_executable(camera_bench camera_bench.cpp)
+target_link_libraries(camera_bench PRIVATE aibo::camera benchmark::benchmark)
+# OpenCV ships no CMake config on every distribution (Debian's -dev packages
+# have none): fall back to the headers and libraries themselves.
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+if(NOT OpenCV_FOUND)
+  find_path(AIBO_OPENCV_INCLUDE opencv2/core.hpp PATH_SUFFIXES opencv4)
+  find_library(AIBO_OPENCV_CORE opencv_core)
+  find_library(AIBO_OPENCV_IMGPROC opencv_imgproc)
+  if(AIBO_OPENCV_INCLUDE AND AIBO_OPENCV_CORE AND AIBO_OPENCV_IMGPROC)
+    set(OpenCV_FOUND TRUE)
+    set(OpenCV_INCLUDE_DIRS ${AIBO_OPENCV_INCLUDE})
+    set(OpenCV_LIBS ${AIBO_OPENCV_IMGPROC} ${AIBO_OPENCV_CORE})
+  endif()
+endif()
+if(OpenCV_FOUND)
+  target_include_directories(camera_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(camera_bench PRIVATE ${OpenCV_LIBS})
+  target_compile_definitions(camera_bench PRIVATE AIBO_BENCH_OPENCV)
+else()
+  message(STATUS "OpenCV core/imgproc not found: camera_bench without the OpenCV chain")
+endif()
+set_target_properties(camera_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(camera_bench)
+
+add_executable(cmos_tradeoff cmos_tradeoff.cpp)
+target_link_libraries(cmos_tradeoff PRIVATE aibo::camera)
+set_target_properties(cmos_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(cmos_tradeoff)
+# --- end CMOS camera model ---

@@ -1,0 +1,89 @@
+// Speed against accuracy of the camera presets and of the line exposure's
+// band count: for each point, the median milliseconds per frame (synthetic
+// scene rendered per band, then the model) and the mean absolute error of Y
+// against the full model rendered one band per row, with the same noise
+// seed. Writes CSV to the path given (default: stdout). Run under
+// `taskset -c 0`; tools/cmos_tradeoff.sh draws the chart.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "camera/cmos.h"
+#include "camera_scene.h"
+
+namespace {
+
+using namespace camera;
+
+struct Result {
+    double ms;
+    double error;
+};
+
+Result Measure(const CmosModel& model, int bands, double rate, const YCrCbImage* reference,
+               YCrCbImage& out) {
+    camera_bench::SyntheticScene scene(SENSOR_WIDTH, SENSOR_HEIGHT, model.FocalPx());
+    scene.rate_deg_per_ms = rate;
+    FrameMotion motion;
+    motion.frame_start_ms = -20.0;
+    motion.pan_deg_per_ms = rate;
+    motion.frame_index = 3;
+    CmosBuffers buffers;
+    RgbImage exposed(SENSOR_WIDTH, SENSOR_HEIGHT);
+    std::vector<double> times;
+    for (int run = 0; run < 31; ++run) {
+        auto t0 = std::chrono::steady_clock::now();
+        if (bands > 0) {
+            model.ExposeLinesInBands(scene, motion, bands, exposed);
+        } else {
+            model.ExposeLines(scene, motion, exposed);
+        }
+        model.Process(exposed, CameraSettings{}, motion, out, buffers);
+        auto t1 = std::chrono::steady_clock::now();
+        times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    std::sort(times.begin(), times.end());
+    double error = 0.0;
+    if (reference) {
+        for (std::size_t i = 0; i < out.y.data.size(); ++i) {
+            error += std::abs(out.y.data[i] - reference->y.data[i]);
+        }
+        error /= static_cast<double>(out.y.data.size());
+    }
+    return {times[times.size() / 2], error};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    FILE* csv = argc > 1 ? std::fopen(argv[1], "w") : stdout;
+    if (!csv) {
+        std::fprintf(stderr, "cmos_tradeoff: cannot write %s\n", argv[1]);
+        return 1;
+    }
+    std::fprintf(csv, "pan_deg_per_ms,preset,bands,ms_per_frame,mean_abs_y_error\n");
+    for (double rate : {0.0, 0.1, 0.3}) {
+        CmosModel full(Preset("full"));
+        YCrCbImage reference, out;
+        Measure(full, SENSOR_HEIGHT, rate, nullptr, reference);
+        for (const char* preset : {"ideal", "paper", "full"}) {
+            CmosModel model(Preset(preset));
+            FrameMotion motion;
+            motion.pan_deg_per_ms = rate;
+            int auto_bands = static_cast<int>(model.PlanBands(motion).bands.size());
+            Result r = Measure(model, 0, rate, &reference, out);
+            std::fprintf(csv, "%.2f,%s,%d,%.4f,%.4f\n", rate, preset, auto_bands, r.ms, r.error);
+        }
+        if (rate == 0.0) continue;
+        for (int bands : {1, 2, 4, 8, 16, 32, 72, 144, 288}) {
+            Result r = Measure(full, bands, rate, &reference, out);
+            std::fprintf(csv, "%.2f,full_bands,%d,%.4f,%.4f\n", rate, bands, r.ms, r.error);
+        }
+    }
+    if (csv != stdout) std::fclose(csv);
+    return 0;
+}

@@ -1,0 +1,45 @@
+# The ERS-210's camera as the simulator models it by default: the "full"
+# preset with every value written out. Units in each key's name; see
+# camera_model/README.md for what each stage does.
+preset = full
+
+# Optics (Umeda et al., Table 1). Pixel pitch follows: 2 f tan(fov/2) / pixels.
+focal_mm = 2.18
+fov_h_deg = 57.6
+fov_v_deg = 47.8
+frame_period_ms = 40
+
+# Lens distortion: u~ = 2u / (1 + sqrt(1 - 4k(u^2+v^2))), u, v in mm.
+distortion = on
+distortion_k = -0.0126
+distortion_bilinear = on
+
+# Vignetting: gain 1 + k2 r^2 + k4 r^4 (r = 1 at the corner), per-pixel sd vignetting_sd r^2.
+vignetting = on
+vignetting_k2 = -0.22
+vignetting_k4 = 0
+vignetting_sd = 0.02
+
+# Blur: sigma 1 at layer H (176 x 144) = sigma 2 at the sensor's 352 x 288.
+blur = on
+blur_sigma_px = 2.0
+blur_radius_px = 4
+
+# Element noise (levels of Y at 0 dB) and fixed-pattern noise.
+noise = on
+noise_sigma_mean = 1.3
+noise_sigma_spread = 0.15
+fixed_pattern = on
+fixed_pattern_sd = 0.8
+
+# Line exposure: row bands rendered so no row is off by more than band_error_px.
+line_exposure = on
+band_error_px = 1.0
+max_bands = 288
+
+motion_blur = on
+exposure = on
+reference_shutter_s = 0.005
+scene_kelvin = 4300
+
+seed = 1
