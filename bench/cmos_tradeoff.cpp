@@ -1,11 +1,12 @@
 // Speed against accuracy of the camera presets and of the line exposure's
-// band count: for each point, the median milliseconds per frame (synthetic
-// scene rendered per band, then the model) and the mean absolute error of Y
-// against the full model rendered one band per row, with the same noise
-// seed. Writes CSV to the path given (default: stdout). Run under
-// `taskset -c 0`; tools/cmos_tradeoff.sh draws the chart.
+// band count. For each point: the fastest of 61 frames, in milliseconds of
+// this thread's CPU (the synthetic scene rendered band by band, then the
+// model), and the mean absolute error of Y against the full model rendered
+// one band per row with the same noise seed. Writes CSV to the path given
+// (default: stdout). Run under `taskset -c 0`; tools/cmos_tradeoff.sh draws
+// the chart.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,13 @@
 namespace {
 
 using namespace camera;
+
+// This thread's CPU time: on a shared machine wall time counts the others.
+double ThreadMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 struct Result {
     double ms;
@@ -35,16 +43,15 @@ Result Measure(const CmosModel& model, int bands, double rate, const YCrCbImage*
     CmosBuffers buffers;
     RgbImage exposed(SENSOR_WIDTH, SENSOR_HEIGHT);
     std::vector<double> times;
-    for (int run = 0; run < 31; ++run) {
-        auto t0 = std::chrono::steady_clock::now();
+    for (int run = 0; run < 61; ++run) {
+        double t0 = ThreadMs();
         if (bands > 0) {
             model.ExposeLinesInBands(scene, motion, bands, exposed);
         } else {
             model.ExposeLines(scene, motion, exposed);
         }
         model.Process(exposed, CameraSettings{}, motion, out, buffers);
-        auto t1 = std::chrono::steady_clock::now();
-        times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        times.push_back(ThreadMs() - t0);
     }
     std::sort(times.begin(), times.end());
     double error = 0.0;
@@ -54,7 +61,8 @@ Result Measure(const CmosModel& model, int bands, double rate, const YCrCbImage*
         }
         error /= static_cast<double>(out.y.data.size());
     }
-    return {times[times.size() / 2], error};
+    // The fastest run: on a shared machine the others' load only adds.
+    return {times.front(), error};
 }
 
 }  // namespace

@@ -93,11 +93,16 @@ void BoxLine(std::uint8_t* base, int count, int step, int length, std::vector<in
     for (int i = 0; i < after; ++i) *p++ = base[(count - 1) * step];
     int sum = 0;
     for (int i = 0; i < length; ++i) sum += pad[static_cast<std::size_t>(i)];
-    const int half = length / 2;
+    // Division by the length as a Q16 reciprocal: sum <= 255 * length keeps
+    // sum * inverse within 32 bits.
+    const std::uint32_t inverse =
+        (65536u + static_cast<std::uint32_t>(length) / 2) / static_cast<std::uint32_t>(length);
     for (int i = 0; i < count; ++i) {
-        base[i * step] = static_cast<std::uint8_t>((sum + half) / length);
-        if (i + 1 < count)
+        std::uint32_t v = (static_cast<std::uint32_t>(sum) * inverse + 32768u) >> 16;
+        base[i * step] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
+        if (i + 1 < count) {
             sum += pad[static_cast<std::size_t>(i + length)] - pad[static_cast<std::size_t>(i)];
+        }
     }
 }
 
@@ -455,6 +460,14 @@ void CmosModel::RemapWithGains(const RgbImage& in, const double gains[3], bool v
     bool unit = GainsQ8(gains, g);
     const std::uint16_t* w = vignette ? m_weights_vignette.data() : m_weights_plain.data();
     const std::size_t stride = static_cast<std::size_t>(m_width) * 3;
+#ifdef AIBO_CMOS_SSE41
+    static const bool sse41 = __builtin_cpu_supports("sse4.1");
+    if (sse41) {
+        kernels::RemapSse41(in.rgb.data(), in.rgb.size(), stride, m_src_offset.data(), w, n, g,
+                            unit, out.rgb.data());
+        return;
+    }
+#endif
     if (unit) {
         kernels::Remap<true>(in.rgb.data(), stride, m_src_offset.data(), w, n, g, out.rgb.data());
     } else {
@@ -505,7 +518,7 @@ void CmosModel::Blur(RgbImage& image, CmosBuffers& buffers) const {
         const std::uint8_t* s = image.Row(y);
         std::uint8_t* d = tmp.Row(y);
         if (rad == 4) {
-            kernels::BlurTaps<4>(s, 3, wt, lo, hi, d);
+            kernels::BlurTaps<4, 3>(s, wt, lo, hi, d);
         } else {
             for (int i = lo; i < hi; ++i) border(s, d, i);
         }
