@@ -63,14 +63,16 @@ TEST(CmosDistortion, DistortPointFollowsTheFormulaInMillimetres) {
     EXPECT_GT(cy, 2.0);
 }
 
-// Blobs drawn at ideal positions land where the formula puts them: the
-// remap and its fixed-point bilinear sampling together, within 0.1 px.
-TEST(CmosDistortion, ImagePointsLandWithinATenthOfAPixel) {
+// Draws Gaussian blobs at ideal positions, distorts the image and returns
+// the largest distance of a blob's centroid from where the formula puts it.
+double WorstBlobError(bool bilinear) {
     CmosProfile p = Bare();
     p.distortion = true;
+    p.distortion_bilinear = bilinear;
     CmosModel model(p);
     const double points[][2] = {{30.3, 25.7},   {320.6, 40.2},  {60.1, 260.9},
                                 {300.4, 250.5}, {176.0, 144.0}, {100.8, 150.3}};
+    double worst = 0.0;
     for (const auto& pt : points) {
         RgbImage ideal(SENSOR_WIDTH, SENSOR_HEIGHT);
         for (int y = 0; y < SENSOR_HEIGHT; ++y) {
@@ -95,9 +97,19 @@ TEST(CmosDistortion, ImagePointsLandWithinATenthOfAPixel) {
                 sy += wgt * (y + 0.5);
             }
         }
-        EXPECT_NEAR(sx / sw, ex, 0.1) << "point " << pt[0] << "," << pt[1];
-        EXPECT_NEAR(sy / sw, ey, 0.1) << "point " << pt[0] << "," << pt[1];
+        worst = std::max(worst, std::hypot(sx / sw - ex, sy / sw - ey));
     }
+    return worst;
+}
+
+// The remap and its fixed-point bilinear sampling together put image points
+// where the formula says within 0.1 px; nearest-pixel sampling within half a
+// pixel (and no better than bilinear).
+TEST(CmosDistortion, ImagePointsLandWithinATenthOfAPixel) {
+    double bilinear = WorstBlobError(true), nearest = WorstBlobError(false);
+    EXPECT_LT(bilinear, 0.1);
+    EXPECT_LT(nearest, 0.75);
+    EXPECT_GT(nearest, bilinear);
 }
 
 TEST(CmosDistortion, KOutOfRangeIsRejected) {
