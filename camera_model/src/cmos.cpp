@@ -385,8 +385,33 @@ void CmosModel::MotionBlur(const FrameMotion& motion, const CameraSettings& sett
     int nx = static_cast<int>(std::lround(lx)), ny = static_cast<int>(std::lround(ly));
     std::vector<int> line;
     if (nx > 1) {
+        // Rows: prefix sums over the interleaved row with its edge pixels
+        // repeated; each output byte is one difference of two sums.
+        const int w = image.width, before = (nx - 1) / 2, after = nx - 1 - before;
+        const int padded = (w + nx - 1) * 3;
+        line.resize(static_cast<std::size_t>(padded + 3));
+        const std::uint32_t inverse =
+            (65536u + static_cast<std::uint32_t>(nx) / 2) / static_cast<std::uint32_t>(nx);
         for (int y = 0; y < image.height; ++y) {
-            for (int c = 0; c < 3; ++c) BoxLine(image.Row(y) + c, image.width, 3, nx, line);
+            std::uint8_t* row = image.Row(y);
+            int* sum = line.data();
+            sum[0] = sum[1] = sum[2] = 0;
+            int j = 0;
+            for (int k = 0; k < before; ++k, j += 3) {
+                for (int c = 0; c < 3; ++c) sum[j + 3 + c] = sum[j + c] + row[c];
+            }
+            for (int x = 0; x < w; ++x, j += 3) {
+                for (int c = 0; c < 3; ++c) sum[j + 3 + c] = sum[j + c] + row[x * 3 + c];
+            }
+            for (int k = 0; k < after; ++k, j += 3) {
+                for (int c = 0; c < 3; ++c) sum[j + 3 + c] = sum[j + c] + row[(w - 1) * 3 + c];
+            }
+            const int span = nx * 3;
+            for (int i = 0; i < w * 3; ++i) {
+                std::uint32_t v =
+                    (static_cast<std::uint32_t>(sum[i + span] - sum[i]) * inverse + 32768u) >> 16;
+                row[i] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
+            }
         }
     }
     if (ny > 1) {
@@ -505,25 +530,29 @@ void CmosModel::Blur(RgbImage& image, CmosBuffers& buffers) const {
     RgbImage& tmp = buffers.a;
     if (tmp.width != w || tmp.height != h) tmp = RgbImage(w, h);
     const std::uint16_t* wt = m_blur_weights.data();
-    // Rows: the interior vectorised, the borders with clamped indices.
-    const int lo = std::min(rad, w) * 3, hi = std::max(lo, (w - rad) * 3);
-    auto border = [&](const std::uint8_t* s, std::uint8_t* d, int i) {
-        int x = i / 3, c = i % 3, sum = 128;
-        for (int k = -rad; k <= rad; ++k) {
-            sum += wt[k + rad] * s[std::clamp(x + k, 0, w - 1) * 3 + c];
-        }
-        d[i] = static_cast<std::uint8_t>(sum >> 8);
-    };
+    // Rows: each copied into a buffer with its edge pixels repeated `rad`
+    // times on either side, so the whole row takes the vectorised taps.
+    std::vector<std::uint8_t>& pad = buffers.pad;
+    const int margin = rad * 3;
+    pad.resize(static_cast<std::size_t>(row_len + 2 * margin));
     for (int y = 0; y < h; ++y) {
         const std::uint8_t* s = image.Row(y);
+        std::uint8_t* p = pad.data();
+        for (int k = 0; k < rad; ++k) {
+            std::memcpy(p + k * 3, s, 3);
+            std::memcpy(p + margin + row_len + k * 3, s + row_len - 3, 3);
+        }
+        std::memcpy(p + margin, s, static_cast<std::size_t>(row_len));
         std::uint8_t* d = tmp.Row(y);
         if (rad == 4) {
-            kernels::BlurTaps<4, 3>(s, wt, lo, hi, d);
-        } else {
-            for (int i = lo; i < hi; ++i) border(s, d, i);
+            kernels::BlurTaps<4, 3>(p + margin, wt, 0, row_len, d);
+            continue;
         }
-        for (int i = 0; i < lo; ++i) border(s, d, i);
-        for (int i = hi; i < row_len; ++i) border(s, d, i);
+        for (int i = 0; i < row_len; ++i) {
+            int sum = 128;
+            for (int k = -rad; k <= rad; ++k) sum += wt[k + rad] * p[margin + i + k * 3];
+            d[i] = static_cast<std::uint8_t>(sum >> 8);
+        }
     }
     // Columns: whole rows at a time, edge rows repeated.
     std::vector<const std::uint8_t*> rows(static_cast<std::size_t>(2 * rad + 1));

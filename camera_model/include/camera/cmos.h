@@ -164,7 +164,7 @@ using RowRenderer = std::function<void(double, int, int, RgbImage&)>;
 // Scratch images for Process(); reused across frames to avoid allocation.
 struct CmosBuffers {
     RgbImage exposed, a, b;
-    std::vector<std::uint16_t> row16;
+    std::vector<std::uint8_t> pad;
 };
 
 class CmosModel {
