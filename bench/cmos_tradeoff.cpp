@@ -74,6 +74,13 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::fprintf(csv, "pan_deg_per_ms,preset,bands,ms_per_frame,mean_abs_y_error\n");
+    {
+        // A warm-up: the first frames of a run come out slower (caches,
+        // clock), and would bias the first rows.
+        CmosModel full(Preset("full"));
+        YCrCbImage out;
+        for (int i = 0; i < 5; ++i) Measure(full, SENSOR_HEIGHT, 0.3, nullptr, out);
+    }
     for (double rate : {0.0, 0.1, 0.3}) {
         CmosModel full(Preset("full"));
         YCrCbImage reference, out;

@@ -16,7 +16,7 @@ namespace {
 
 constexpr double PI = 3.14159265358979323846;
 
-// The "full" profile with every stage off, so a test turns on what it tests.
+// The ideal preset: every stage off, so that a test turns on what it tests.
 CmosProfile Bare() {
     CmosProfile p = Preset("ideal");
     p.name = "bare";
