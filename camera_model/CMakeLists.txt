@@ -23,3 +23,11 @@ aibo_target_warnings(aibo-camera)
 # The multiresolution filter (layers H, M, L) and the colour detection engine
 # (layer C).
 target_sources(camera_model PRIVATE src/multires.cpp src/cdt.cpp)
+# --- CMOS model: profiles, line exposure, distortion, vignetting, blur, noise ---
+set(CAMERA_CMOS_SOURCES src/cmos.cpp src/cmos_profile.cpp)
+target_sources(camera_model PRIVATE ${CAMERA_CMOS_SOURCES})
+# The per-pixel loops are written to vectorise; -O3 lets GCC do it.
+set_source_files_properties(${CAMERA_CMOS_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3")
+target_compile_definitions(camera_model PUBLIC
+  AIBO_CAMERA_DATA_DIR="${CMAKE_SOURCE_DIR}/data/camera")
+# --- end CMOS model ---

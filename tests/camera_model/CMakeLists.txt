@@ -22,3 +22,5 @@ set_tests_properties(AiboCamera.BadScenarioNamesFileAndLine PROPERTIES
 aibo_add_test(NAME multires_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/multires_test.cpp
               LIBS aibo::camera)
 aibo_add_test(NAME cdt_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cdt_test.cpp LIBS aibo::camera)
+aibo_add_test(NAME cmos_test SOURCES cmos_test.cpp LIBS aibo::camera)
+aibo_add_test(NAME cmos_profile_test SOURCES cmos_profile_test.cpp LIBS aibo::camera)
