@@ -55,3 +55,11 @@ add_subdirectory(src/ant)
 
 # The SDK root: headers, tool wrappers, mkbin, stubgen2.
 add_subdirectory(sdk)
+
+# The camera pipeline behind OVirtualRobotComm.FbkImageSensor on the embedded
+# field (render, CMOS model, filters), linked into the runner.
+add_library(openr_camera STATIC src/camera/camera_source.cpp)
+add_library(aibo::openr_camera ALIAS openr_camera)
+target_include_directories(openr_camera PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(openr_camera PUBLIC aibo::body aibo::camera)
+aibo_target_warnings(openr_camera)

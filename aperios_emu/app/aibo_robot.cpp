@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "aperios/runner.h"
 #include "body/power.h"
 #include "body/virtual_robot.h"
+#include "camera/camera_source.h"
 #include "sound/audio_robot.h"
 
 namespace {
@@ -33,11 +35,20 @@ void Usage(FILE* out) {
         "  --speaker-wav FILE   write what the speaker plays to FILE (WAV, its own format)\n"
         "  --mic-wav FILE       the mic hears FILE (WAV, 16000 Hz 16-bit, mono or stereo),\n"
         "                       then silence (default: silence)\n"
+        "camera (OVirtualRobotComm.FbkImageSensor, on the embedded field):\n"
+        "  --scene FILE         the field (default %s/scenes/field_2004.scene)\n"
+        "  --scenario FILE      the ball and robots; the first robot is this one (default:\n"
+        "                       no ball, this robot at the centre facing the +x goal)\n"
+        "  --ball-at T,X,Y      at T seconds the ball is at X,Y mm (repeatable)\n"
+        "  --camera-profile P   ideal, paper, full (default) or a profile file\n"
+        "  --dump-frames DIR    every 25th image as DIR/frame_N.png: render, CMOS image,\n"
+        "                       colour classes; layers H, M, L\n"
+        "  --dump-every N       dump every Nth image instead\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
-        static_cast<long long>(aperios::KernelOptions().message_cost), aperios::EXIT_BAD_INPUT,
-        aperios::EXIT_OBJECT_CRASHED);
+        static_cast<long long>(aperios::KernelOptions().message_cost), AIBO_DATA_DIR,
+        aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
 }
 
 bool ParseDouble(const char* text, double* value) {
@@ -57,6 +68,10 @@ int main(int argc, char** argv) {
     double pause_at = -1;
     std::string speaker_wav;
     std::string mic_wav;
+    openr::image::CameraSourceOptions camera;
+    camera.scene_path = std::string(AIBO_DATA_DIR) + "/scenes/field_2004.scene";
+    std::string scenario_file;
+    std::vector<openr::image::BallMove> ball_moves;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -112,6 +127,29 @@ int main(int argc, char** argv) {
             speaker_wav = value("--speaker-wav");
         } else if (arg == "--mic-wav") {
             mic_wav = value("--mic-wav");
+        } else if (arg == "--scene") {
+            camera.scene_path = value("--scene");
+        } else if (arg == "--scenario") {
+            scenario_file = value("--scenario");
+        } else if (arg == "--ball-at") {
+            const char* text = value("--ball-at");
+            openr::image::BallMove move;
+            if (!openr::image::ParseBallMove(text, &move)) {
+                std::fprintf(stderr, "aibo-robot: --ball-at: not T,X,Y (s, mm, mm): %s\n", text);
+                return 1;
+            }
+            ball_moves.push_back(move);
+        } else if (arg == "--camera-profile") {
+            camera.profile = value("--camera-profile");
+        } else if (arg == "--dump-frames") {
+            camera.dump_dir = value("--dump-frames");
+        } else if (arg == "--dump-every") {
+            const char* text = value("--dump-every");
+            if (!ParseDouble(text, &number) || number < 1) {
+                std::fprintf(stderr, "aibo-robot: --dump-every: not a positive count: %s\n", text);
+                return 1;
+            }
+            camera.dump_every = static_cast<int>(number);
         } else if (arg == "--trace-hash") {
             print_hash = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -142,6 +180,31 @@ int main(int argc, char** argv) {
             return aperios::EXIT_BAD_INPUT;
         }
     }
+    // The embedded field and the camera: bad files are bad input, found
+    // before anything starts.
+    std::unique_ptr<openr::image::EmbeddedField> field;
+    std::unique_ptr<openr::image::CameraImageSource> camera_source;
+    try {
+        camera::WorldState scenario;
+        if (!scenario_file.empty()) scenario = camera::LoadScenario(scenario_file);
+        field = std::make_unique<openr::image::EmbeddedField>(std::move(scenario), ball_moves);
+        openr::image::EmbeddedField* f = field.get();
+        camera_source = std::make_unique<openr::image::CameraImageSource>(
+            camera, [f] { return f->CameraNow(); },
+            [f](aperios::Micros at, camera::WorldState& out) { f->StateAt(at, out); });
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "aibo-robot: %s\n", e.what());
+        return aperios::EXIT_BAD_INPUT;
+    }
+    if (!camera.dump_dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(camera.dump_dir, ec);
+        if (ec) {
+            std::fprintf(stderr, "aibo-robot: --dump-frames: cannot make %s: %s\n",
+                         camera.dump_dir.c_str(), ec.message().c_str());
+            return 1;
+        }
+    }
     // The CSV traces: none, or a file that opens, with its header line.
     auto open_csv = [](const std::string& path, const char* header) {
         std::unique_ptr<std::ofstream> out;
@@ -159,8 +222,9 @@ int main(int argc, char** argv) {
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, pause_at](aperios::Kernel& kernel) {
+                                      &body, &camera_source, pause_at](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
+        robot->SetImageSource(std::move(camera_source));
         if (joints) {
             std::ofstream* out = joints.get();
             robot->SetJointSink([out](const std::string& line) { *out << line; });

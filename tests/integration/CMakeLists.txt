@@ -27,3 +27,7 @@ openr_add_memory_stick(TARGET MicListen_ms DIR MicListen/MS
 aibo_add_test(NAME sound_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sound_boot_test.cpp
               LIBS aibo::body)
 add_dependencies(sound_boot_test aibo-robot sample_robots MicListen_ms)
+
+# The camera on the embedded field: BallTrack finds and follows the ball.
+aibo_add_test(NAME camera_field_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/camera_field_test.cpp)
+add_dependencies(camera_field_test aibo-robot sample_robots)

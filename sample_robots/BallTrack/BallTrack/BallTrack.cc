@@ -158,8 +158,13 @@ void BallTrack::Notify(const ONotifyEvent& event)
         double fy = (cdt.Height() / 2.0) / tan(radians(BALLTRACK_FOV_V_DEG / 2.0));
         double right = degrees(atan((sx / count - cx) / fx));
         double down = degrees(atan((sy / count - cy) / fy));
-        target_[PAN] = commanded_[PAN] - BALLTRACK_GAIN * right;
-        target_[TILT] = commanded_[TILT] - BALLTRACK_GAIN * down;
+        // From where the head was when the image was taken, not from where
+        // it has been told to go: the commands run ahead of the joints.
+        OJointValue pan, tilt;
+        OPENR::GetJointValue(joint_[PAN], &pan);
+        OPENR::GetJointValue(joint_[TILT], &tilt);
+        target_[PAN] = degrees(pan.value / 1000000.0) - BALLTRACK_GAIN * right;
+        target_[TILT] = degrees(tilt.value / 1000000.0) - BALLTRACK_GAIN * down;
         if (!seen_) OSYSPRINT(("BallTrack: ball found (%d pixels)\n", count));
         seen_ = true;
         lastSeen_ = images_;

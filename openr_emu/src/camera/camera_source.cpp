@@ -1,0 +1,291 @@
+// The embedded field's camera: render, CMOS model, filters, one image vector.
+#include "camera/camera_source.h"
+
+#include <camera/cdt.h>
+#include <camera/colour.h>
+#include <camera/multires.h>
+#include <camera/png.h>
+#include <camera/robot.h>
+
+#include <OPENR/OFbkImage.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "body/body_state.h"
+#include "body/ers210_primitives.h"
+#include "body/joints.h"
+#include "camera/camera_settings.h"
+#include "camera/cdt_state.h"
+#include "camera/fbk_image_vector.h"
+
+namespace openr {
+namespace image {
+
+namespace {
+
+constexpr double DEG = 180.0 / 3.14159265358979323846;
+
+::camera::CmosProfile ProfileFor(const std::string& profile) {
+    if (profile == "ideal" || profile == "paper" || profile == "full") {
+        return ::camera::Preset(profile);
+    }
+    return ::camera::LoadProfile(profile);
+}
+
+// The robot's choice of settings (OPrimitiveControl_CameraParam values) as
+// the CMOS model names them.
+::camera::CameraSettings ModelSettings(const CameraParams& p) {
+    ::camera::CameraSettings s;
+    s.white_balance = p.white_balance == ocamparamWB_INDOOR_MODE ? ::camera::WhiteBalance::INDOOR
+                      : p.white_balance == ocamparamWB_OUTDOOR_MODE
+                          ? ::camera::WhiteBalance::OUTDOOR
+                          : ::camera::WhiteBalance::FLUORESCENT;
+    s.gain = p.gain == ocamparamGAIN_LOW    ? ::camera::Gain::LOW
+             : p.gain == ocamparamGAIN_HIGH ? ::camera::Gain::HIGH
+                                            : ::camera::Gain::MID;
+    s.shutter = p.shutter == ocamparamSHUTTER_SLOW  ? ::camera::Shutter::SLOW
+                : p.shutter == ocamparamSHUTTER_MID ? ::camera::Shutter::MID
+                                                    : ::camera::Shutter::FAST;
+    return s;
+}
+
+// The optical axis (the camera's z, the matrix's third column) as yaw and
+// pitch in degrees.
+void AxisAngles(const ::camera::CameraPose& pose, double* yaw, double* pitch) {
+    const double* m = pose.rotation;
+    *yaw = std::atan2(m[5], m[2]) * DEG;
+    *pitch = std::asin(std::fmax(-1.0, std::fmin(1.0, m[8]))) * DEG;
+}
+
+// The pose a fraction s of the way from a to b: positions and matrices
+// blended, the matrix made a rotation again (z kept, x made normal to it).
+::camera::CameraPose Blend(const ::camera::CameraPose& a, const ::camera::CameraPose& b, double s) {
+    ::camera::CameraPose p;
+    for (int i = 0; i < 3; ++i) p.position[i] = a.position[i] + s * (b.position[i] - a.position[i]);
+    double m[9];
+    for (int i = 0; i < 9; ++i) m[i] = a.rotation[i] + s * (b.rotation[i] - a.rotation[i]);
+    double z[3] = {m[2], m[5], m[8]}, x[3] = {m[0], m[3], m[6]};
+    double nz = std::sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2]);
+    for (double& v : z) v /= nz;
+    double d = x[0] * z[0] + x[1] * z[1] + x[2] * z[2];
+    for (int i = 0; i < 3; ++i) x[i] -= d * z[i];
+    double nx = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    for (double& v : x) v /= nx;
+    double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+    for (int r = 0; r < 3; ++r) {
+        p.rotation[3 * r + 0] = x[r];
+        p.rotation[3 * r + 1] = y[r];
+        p.rotation[3 * r + 2] = z[r];
+    }
+    return p;
+}
+
+// Layer pixels to RGB, each scaled up to a tile of tile_w x tile_h.
+void PutYCrCb(const OFbkImage& y, const OFbkImage& cr, const OFbkImage& cb, int x0, int y0,
+              int scale, ::camera::RgbImage& out) {
+    for (int v = 0; v < y.Height(); ++v) {
+        for (int u = 0; u < y.Width(); ++u) {
+            double Y = y.Pixel(u, v), R = Y + 1.4025 * (cr.Pixel(u, v) - 128.0);
+            double B = Y + 1.7730 * (cb.Pixel(u, v) - 128.0);
+            double G = (Y - 0.299 * R - 0.114 * B) / 0.587;
+            for (int dy = 0; dy < scale; ++dy) {
+                std::uint8_t* row = out.Row(y0 + v * scale + dy);
+                for (int dx = 0; dx < scale; ++dx) {
+                    std::uint8_t* px = row + 3 * (x0 + u * scale + dx);
+                    px[0] = ::camera::ClampToByte(R);
+                    px[1] = ::camera::ClampToByte(G);
+                    px[2] = ::camera::ClampToByte(B);
+                }
+            }
+        }
+    }
+}
+
+// A joint's measured angle, radians; 0 for a locator the table lacks.
+double Measured(const char* locator) {
+    static const body::PrimitiveTable table = body::Ers210Primitives();
+    int index = body::FindPrimitive(table, locator);
+    if (index < 0) return 0.0;
+    OJointValue v;
+    if (body::ProcessJoints().Value(body::PrimitiveIDOfIndex(static_cast<std::size_t>(index)),
+                                    &v) != oSUCCESS) {
+        return 0.0;
+    }
+    return v.value / 1e6;
+}
+
+::camera::JointAngles MeasuredJoints() {
+    static const char* const LEGS[4] = {"r2", "r3", "r4", "r5"};  // lf, lh, rf, rh
+    ::camera::JointAngles j;
+    j.tilt = Measured("PRM:/r1/c1-Joint2:j1");
+    j.pan = Measured("PRM:/r1/c1/c2-Joint2:j2");
+    j.roll = Measured("PRM:/r1/c1/c2/c3-Joint2:j3");
+    for (int leg = 0; leg < 4; ++leg) {
+        std::string base = std::string("PRM:/") + LEGS[leg] + "/c1";
+        j.legs[leg][0] = Measured((base + "-Joint2:j1").c_str());
+        j.legs[leg][1] = Measured((base + "/c2-Joint2:j2").c_str());
+        j.legs[leg][2] = Measured((base + "/c2/c3-Joint2:j3").c_str());
+    }
+    return j;
+}
+
+}  // namespace
+
+bool ParseBallMove(const std::string& text, BallMove* move) {
+    double t, x, y;
+    char tail;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &t, &x, &y, &tail) != 3 || t < 0) return false;
+    move->at = static_cast<aperios::Micros>(t * 1e6);
+    move->x_mm = x;
+    move->y_mm = y;
+    return true;
+}
+
+EmbeddedField::EmbeddedField(::camera::WorldState scenario, std::vector<BallMove> moves)
+    : m_scenario(std::move(scenario)), m_moves(std::move(moves)) {
+    if (m_scenario.robots.empty()) m_scenario.robots.push_back(::camera::RobotState());
+}
+
+::camera::RobotState EmbeddedField::Self() const {
+    ::camera::RobotState self = m_scenario.robots[0];
+    body::BodyPose pose = body::ProcessBody().Pose();
+    double c = std::cos(self.heading), s = std::sin(self.heading);
+    self.x += c * pose.x_mm - s * pose.y_mm;
+    self.y += s * pose.x_mm + c * pose.y_mm;
+    self.heading += pose.heading_rad;
+    self.joints = MeasuredJoints();
+    return self;
+}
+
+::camera::CameraPose EmbeddedField::CameraNow() const { return ::camera::RobotCameraPose(Self()); }
+
+void EmbeddedField::StateAt(aperios::Micros at, ::camera::WorldState& out) const {
+    out = m_scenario;
+    out.robots[0] = Self();
+    for (const BallMove& m : m_moves) {
+        if (m.at > at) continue;
+        out.has_ball = true;
+        out.ball.position[0] = m.x_mm;
+        out.ball.position[1] = m.y_mm;
+    }
+}
+
+CameraImageSource::CameraImageSource(const CameraSourceOptions& options, PoseNow pose,
+                                     WorldAt world)
+    : m_options(options), m_pose_now(std::move(pose)), m_world_at(std::move(world)),
+      m_scene(::camera::LoadScene(options.scene_path)),
+      m_model(new ::camera::CmosModel(ProfileFor(options.profile))),
+      m_exposed(::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT),
+      m_sensor(::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT) {}
+
+CameraImageSource::~CameraImageSource() = default;
+
+std::size_t CameraImageSource::VectorSize() const { return FbkImageVectorBytes(); }
+
+void CameraImageSource::Capture(aperios::Micros now, longword frame, OFbkImageVectorData* vector) {
+    if (!m_renderer) m_renderer = std::make_unique<::camera::Renderer>(m_scene);
+    const ::camera::CameraPose pose = m_pose_now();
+    const ::camera::CameraPose last = m_last_at < 0 ? pose : m_last_pose;
+    const double period_ms = m_model->Profile().frame_period_ms;
+    ::camera::FrameMotion motion;
+    motion.frame_index = m_images;
+    if (m_last_at >= 0 && now > m_last_at) {
+        double yaw0, pitch0, yaw1, pitch1;
+        AxisAngles(last, &yaw0, &pitch0);
+        AxisAngles(pose, &yaw1, &pitch1);
+        double dyaw = std::remainder(yaw1 - yaw0, 360.0);
+        double dt_ms = static_cast<double>(now - m_last_at) / 1000.0;
+        motion.pan_deg_per_ms = dyaw / dt_ms;
+        motion.tilt_deg_per_ms = (pitch1 - pitch0) / dt_ms;
+    }
+    const aperios::Micros frame_start = now - static_cast<aperios::Micros>(period_ms * 1000.0);
+    ::camera::RowRenderer render = [&](double t_ms, int row_begin, int row_end,
+                                       ::camera::RgbImage& out) {
+        double s = period_ms > 0.0 ? t_ms / period_ms : 1.0;
+        s = s < 0.0 ? 0.0 : s > 1.0 ? 1.0 : s;
+        m_world_at(frame_start + static_cast<aperios::Micros>(t_ms * 1000.0), m_world);
+        m_renderer->RenderRows(Blend(last, pose, s), m_world, row_begin, row_end, out, 0);
+    };
+    m_model->Frame(render, ModelSettings(ProcessCameraSettings().Get()), motion, m_sensor,
+                   m_buffers);
+    FbkFrame info;
+    info.primitive_id = FbkImageSensorID();
+    info.frame_number = frame;
+    info.field_counter = ++m_field_counter;
+    WriteFbkImageVector(m_sensor, *ProcessCdt().Engine(), info, 0, vector);
+    m_last_pose = pose;
+    m_last_at = now;
+    if (!m_options.dump_dir.empty() && m_options.dump_every > 0 &&
+        m_images % static_cast<std::uint64_t>(m_options.dump_every) == 0) {
+        Dump(frame, vector);
+    }
+    ++m_images;
+}
+
+// Fig. 5 of the paper, and the layers: the plain render, the CMOS image (the
+// 352 x 288 Y rebuilt from layer H's bands, with H's colour), the colour
+// classes of layer C; layers H, M and L.
+void CameraImageSource::Dump(longword frame, const OFbkImageVectorData* vector) {
+    const int W = ::camera::SENSOR_WIDTH, H = ::camera::SENSOR_HEIGHT;
+    ::camera::RgbImage panel(3 * W, 2 * H);
+    ::camera::CameraPose pose = m_last_pose;
+    ::camera::RgbImage plain(W, H);
+    m_renderer->Render(pose, m_world, plain, 0);
+    for (int y = 0; y < H; ++y) {
+        std::copy(plain.Row(y), plain.Row(y) + 3 * W, panel.Row(y));
+    }
+    // The CMOS image at sensor resolution, straight from the model's output.
+    for (int y = 0; y < H; ++y) {
+        std::uint8_t* row = panel.Row(y) + 3 * W;
+        for (int x = 0; x < W; ++x) {
+            double Y = m_sensor.y.At(x, y), R = Y + 1.4025 * (m_sensor.cr.At(x, y) - 128.0);
+            double B = Y + 1.7730 * (m_sensor.cb.At(x, y) - 128.0);
+            double G = (Y - 0.299 * R - 0.114 * B) / 0.587;
+            row[3 * x] = ::camera::ClampToByte(R);
+            row[3 * x + 1] = ::camera::ClampToByte(G);
+            row[3 * x + 2] = ::camera::ClampToByte(B);
+        }
+    }
+    auto* v = const_cast<OFbkImageVectorData*>(vector);
+    // Colour classes: each channel's pixels in the colour Tekkotsu shows the
+    // class in (channel order: the program's own), the rest black.
+    static const std::uint8_t CLASS_RGB[8][3] = {{235, 99, 163},  {235, 127, 52}, {188, 166, 13},
+                                                 {120, 158, 208}, {108, 191, 73}, {255, 255, 255},
+                                                 {200, 40, 40},   {40, 40, 200}};
+    OFbkImage cdt(v->GetInfo(ofbkimageLAYER_C), v->GetData(ofbkimageLAYER_C), ofbkimageBAND_CDT);
+    const int cs = W / cdt.Width();
+    for (int y = 0; y < cdt.Height() - 1; ++y) {
+        for (int x = 0; x < cdt.Width(); ++x) {
+            byte bits = cdt.Pixel(x, y);
+            const std::uint8_t* c = nullptr;
+            for (int k = 0; k < 8 && c == nullptr; ++k) {
+                if (bits & (1 << k)) c = CLASS_RGB[k];
+            }
+            for (int dy = 0; dy < cs; ++dy) {
+                std::uint8_t* row = panel.Row(y * cs + dy) + 3 * (2 * W + x * cs);
+                for (int dx = 0; dx < cs; ++dx) {
+                    row[3 * dx] = c ? c[0] : 0;
+                    row[3 * dx + 1] = c ? c[1] : 0;
+                    row[3 * dx + 2] = c ? c[2] : 0;
+                }
+            }
+        }
+    }
+    const OFbkImageLayer layers[3] = {ofbkimageLAYER_H, ofbkimageLAYER_M, ofbkimageLAYER_L};
+    for (int i = 0; i < 3; ++i) {
+        OFbkImageInfo* info = v->GetInfo(layers[i]);
+        byte* data = v->GetData(layers[i]);
+        OFbkImage y(info, data, ofbkimageBAND_Y), cr(info, data, ofbkimageBAND_Cr),
+            cb(info, data, ofbkimageBAND_Cb);
+        PutYCrCb(y, cr, cb, i * W, H, W / y.Width(), panel);
+    }
+    char path[512];
+    std::snprintf(path, sizeof(path), "%s/frame_%06u.png", m_options.dump_dir.c_str(),
+                  static_cast<unsigned>(frame));
+    ::camera::WritePng(path, panel);
+}
+
+}  // namespace image
+}  // namespace openr

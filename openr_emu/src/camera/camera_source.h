@@ -1,0 +1,106 @@
+// The camera pipeline behind OVirtualRobotComm.FbkImageSensor on the
+// embedded field: the scene rendered from the camera pose with OSMesa, the
+// CMOS model (line exposure, distortion, vignetting, blur, noise, the
+// settings ControlPrimitive chose), the multiresolution filter and the colour
+// detection engine, written as an OFbkImageVectorData.
+//
+// It renders once per image, in as many row bands as the head's motion since
+// the last image needs (the CMOS model plans them): each band sees the
+// camera where it was when those rows were exposed, on a straight path from
+// the last image's pose to this one's.
+#pragma once
+
+#include <camera/cmos.h>
+#include <camera/image.h>
+#include <camera/renderer.h>
+#include <camera/scene.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "body/image_sensor.h"
+
+namespace openr {
+namespace image {
+
+struct CameraSourceOptions {
+    std::string scene_path;        // the field (data/scenes/field_2004.scene)
+    std::string profile = "full";  // a preset name or a profile file
+    // Where to write what the robot sees (render, CMOS image, layers,
+    // colour classes side by side), every dump_every-th image; empty: never.
+    std::string dump_dir;
+    int dump_every = 25;
+};
+
+// A scripted change of the ball's place at a virtual time, as a scenario
+// moves it for a robot to follow.
+struct BallMove {
+    aperios::Micros at;
+    double x_mm, y_mm;
+};
+
+// The embedded field, for a robot running with no world server: the
+// scenario's ball and robots, the ball moved at scripted times, and this
+// robot (the scenario's first, or one added at the centre) placed where its
+// legs have carried it from its start pose.
+class EmbeddedField {
+public:
+    explicit EmbeddedField(::camera::WorldState scenario, std::vector<BallMove> moves = {});
+    // The world at virtual time `at`, this robot posed by its measured joints.
+    void StateAt(aperios::Micros at, ::camera::WorldState& out) const;
+    // This robot now: its start pose moved by the body's displacement, its
+    // joints as measured.
+    ::camera::RobotState Self() const;
+    // The camera pose of Self().
+    ::camera::CameraPose CameraNow() const;
+
+private:
+    ::camera::WorldState m_scenario;
+    std::vector<BallMove> m_moves;
+};
+
+// Reads "T,X,Y" (seconds, mm, mm) for --ball-at; false if malformed.
+bool ParseBallMove(const std::string& text, BallMove* move);
+
+class CameraImageSource : public body::ImageSource {
+public:
+    // The camera pose in the field frame now; and the state of the field
+    // (ball, robots) at a virtual time.
+    using PoseNow = std::function<::camera::CameraPose()>;
+    using WorldAt = std::function<void(aperios::Micros, ::camera::WorldState&)>;
+
+    // Loads the scene and the profile; throws std::runtime_error (the
+    // scene's or the profile's file:line message) if either is bad.
+    CameraImageSource(const CameraSourceOptions& options, PoseNow pose, WorldAt world);
+    ~CameraImageSource() override;
+
+    std::size_t VectorSize() const override;
+    void Capture(aperios::Micros now, longword frame, OFbkImageVectorData* vector) override;
+
+    const ::camera::FieldScene& Scene() const { return m_scene; }
+
+private:
+    void Dump(longword frame, const OFbkImageVectorData* vector);
+
+    CameraSourceOptions m_options;
+    PoseNow m_pose_now;
+    WorldAt m_world_at;
+    ::camera::FieldScene m_scene;
+    // Made at the first image: a run whose programs never look pays nothing.
+    std::unique_ptr<::camera::Renderer> m_renderer;
+    std::unique_ptr<::camera::CmosModel> m_model;
+    ::camera::CmosBuffers m_buffers;
+    ::camera::RgbImage m_exposed;
+    ::camera::YCrCbImage m_sensor;
+    ::camera::WorldState m_world;
+    ::camera::CameraPose m_last_pose;
+    aperios::Micros m_last_at = -1;
+    word m_field_counter = 0;
+    std::uint64_t m_images = 0;
+};
+
+}  // namespace image
+}  // namespace openr
