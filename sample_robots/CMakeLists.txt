@@ -39,9 +39,14 @@ openr_add_memory_stick(TARGET PowerWatch_ms DIR PowerWatch/MS
                        CONF_DIR PowerWatch/MS/OPEN-R/MW/CONF OBJECTS PowerWatch)
 
 openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/crawl.ocf
-                 SOURCES Crawl/Crawl/Crawl.cc INCLUDE_DIRS Crawl/Crawl BIN_NAME CRAWL.BIN)
+                 SOURCES Crawl/Crawl/Crawl.cc INCLUDE_DIRS Crawl/Crawl include BIN_NAME CRAWL.BIN)
 openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
                        OBJECTS Crawl)
 
+openr_add_object(TARGET Turn STUB_CFG Turn/Turn/stub.cfg OCF Turn/Turn/turn.ocf
+                 SOURCES Turn/Turn/Turn.cc INCLUDE_DIRS Turn/Turn include BIN_NAME TURN.BIN)
+openr_add_memory_stick(TARGET Turn_ms DIR Turn/MS CONF_DIR Turn/MS/OPEN-R/MW/CONF
+                       OBJECTS Turn)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms)
+                                            PowerWatch_ms Crawl_ms Turn_ms)

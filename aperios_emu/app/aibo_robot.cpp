@@ -10,6 +10,7 @@
 
 #include "aperios/crash.h"
 #include "aperios/runner.h"
+#include "body/body_state.h"
 #include "body/power.h"
 #include "body/virtual_robot.h"
 
@@ -28,6 +29,7 @@ void Usage(FILE* out) {
         "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
         "  --trace FILE         write one line per dispatched message to FILE\n"
         "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+        "  --lifted             hold the body in the air: no paw touches the ground\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     std::string joints_file;
     std::string body_file;
     double pause_at = -1;
+    bool lifted = false;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -77,6 +80,8 @@ int main(int argc, char** argv) {
                 return 1;
             }
             pause_at = number;
+        } else if (arg == "--lifted") {
+            lifted = true;
         } else if (arg == "--realtime") {
             options.realtime = true;
         } else if (arg == "--design") {
@@ -138,9 +143,10 @@ int main(int argc, char** argv) {
         open_csv(outputs_file, openr::body::EFFECTOR_CSV_HEADER);
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
-    options.install_system_objects = [&robot, &outputs, &joints, &body,
-                                      pause_at](aperios::Kernel& kernel) {
+    options.install_system_objects = [&robot, &outputs, &joints, &body, pause_at,
+                                      lifted](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
+        if (lifted) openr::body::ProcessBody().SetLifted(true);
         if (joints) {
             std::ofstream* out = joints.get();
             robot->SetJointSink([out](const std::string& line) { *out << line; });

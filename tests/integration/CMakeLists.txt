@@ -15,3 +15,10 @@ aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
 add_dependencies(faults_test aibo-robot sample_robots Crasher_ms HandStub_ms)
+aibo_add_test(NAME locomotion_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/locomotion_test.cpp
+              LIBS aibo::openr)
+target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu/src
+                           ${CMAKE_SOURCE_DIR}/sample_robots/include
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Crawl/Crawl
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn)
+add_dependencies(locomotion_test aibo-robot sample_robots)

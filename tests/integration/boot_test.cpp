@@ -176,37 +176,6 @@ TEST_F(BootTest, ThePauseSwitchShutsTheRobotDown) {
     EXPECT_NE(r.err.find("the robot shut down (OPENR::Shutdown)"), std::string::npos) << r.err;
 }
 
-// Crawl walks by its legs alone: the effector plays its joint vectors, the
-// servos move the legs, and the feet in contact carry the body forward,
-// cycle after cycle, without a fall. (How far per cycle, against what the
-// stride geometry predicts, is not settled yet: see the issue's note.)
-TEST_F(BootTest, CrawlWalksForwardOnItsLegs) {
-    auto csv = scratch / "body.csv";
-    RunResult r =
-        RunRobot(BuiltTree("Crawl"), "--duration 13 --trace body='" + csv.string() + "'", scratch);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    std::regex row(R"((\d+)\.(\d{6}),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),([\d.]+),.*,(\d{4}),(\d))");
-    std::vector<double> x_at_cycle;  // x every 1.536 s (one cycle: 192 frames)
-    int rows = 0, falls = 0;
-    double max_abs_y = 0;
-    for (const std::string& line : Lines(Slurp(csv))) {
-        std::smatch m;
-        if (!std::regex_match(line, m, row)) continue;
-        if (rows % 192 == 8) x_at_cycle.push_back(std::stod(m[3]));
-        max_abs_y = std::max(max_abs_y, std::abs(std::stod(m[4])));
-        falls += m[8] == "1" ? 1 : 0;
-        ++rows;
-    }
-    ASSERT_GE(x_at_cycle.size(), 7u) << rows;
-    for (size_t i = 1; i < x_at_cycle.size(); ++i) {
-        double gain = x_at_cycle[i] - x_at_cycle[i - 1];
-        EXPECT_GT(gain, 30.0) << "cycle " << i;  // forward, steadily
-        EXPECT_LT(gain, 80.0) << "cycle " << i;
-    }
-    EXPECT_LT(max_abs_y, 40.0);
-    EXPECT_EQ(falls, 0);
-}
-
 TEST_F(BootTest, TheSameTreeGivesTheSameTraceHash) {
     auto hash = [&](const std::string& robot) {
         RunResult r = RunRobot(BuiltTree(robot), "--duration 1 --trace-hash", scratch);

@@ -1,6 +1,7 @@
 // Tests the body's stance from the legs' measured angles: straight legs
 // stand 148 mm high on four paws; the sleeping pose lowers the body; the paw
-// switches and the accelerometers read the stance.
+// switches and the accelerometers read the stance; a body held up
+// (SetLifted) touches nothing and moves nothing whatever its legs do.
 #include <OPENR/OPENRAPI.h>
 #include <OPENR/OUnits.h>
 
@@ -69,6 +70,25 @@ TEST(BodyState, BentForeKneesPitchTheBodyNoseDownAndTheAccelerometerSeesIt) {
     EXPECT_LT(Read("PRM:/a1-Sensor:a1"), -GRAVITY_UM_S2 / 20);
     EXPECT_LT(Read("PRM:/a3-Sensor:a3"), GRAVITY_UM_S2);
     Pose(0, 0, 0, 0);
+}
+
+TEST(BodyState, LegsWavingWithTheBodyHeldUpMoveNothing) {
+    Pose(0, 0, 0, 0);
+    const BodyPose start = ProcessBody().Pose();
+    ProcessBody().SetLifted(true);
+    // Legs that would walk the body on the ground: push back, swing, push.
+    for (double j1 : {0.0, -20.0, -40.0, 20.0, 0.0, -20.0}) Pose(j1, 0, -j1, 0);
+    const BodyPose held = ProcessBody().Pose();
+    EXPECT_EQ(held.x_mm, start.x_mm);
+    EXPECT_EQ(held.y_mm, start.y_mm);
+    EXPECT_EQ(held.heading_rad, start.heading_rad);
+    for (int leg = 0; leg < 4; ++leg) EXPECT_FALSE(held.stance.contact[leg]) << leg;
+    EXPECT_EQ(Read("PRM:/r2/c1/c2/c3/c4-Sensor:s4"), 0);
+    EXPECT_GT(held.stance.height_mm, start.stance.height_mm + 50);
+    // Put down again, the same legs walk it.
+    ProcessBody().SetLifted(false);
+    for (double j1 : {0.0, -20.0}) Pose(j1, 0, -j1, 0);
+    EXPECT_GT(ProcessBody().Pose().x_mm, start.x_mm + 10);
 }
 
 }  // namespace

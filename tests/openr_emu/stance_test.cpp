@@ -1,7 +1,8 @@
 // Tests how the legs carry the body (body/stance): the rest pose on flat
 // ground for standing, one leg lifted and Sony's sleeping pose, the falling
-// case, the body motion implied by planted paws, seeded slip noise, and
-// scripted crawl gaits that walk straight and turn.
+// case, the paws' load shares, the body motion implied by planted paws
+// (a lightly loaded paw slides, a symmetric spread cancels), seeded slip
+// noise, and scripted crawl gaits that walk straight and turn.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -216,6 +217,116 @@ TEST(ContactDisplacementTest, WavingLegsInTheAirDoNotMoveTheBody) {
     EXPECT_EQ(step.dtheta_rad, 0.0);
 }
 
+TEST(LoadTest, SharesSumToOneAndBalanceTheCentreOfMass) {
+    // Four paws, three paws (one lifted): the shares sum to 1, a paw out of
+    // contact bears none, and the centre of pressure is the centre of mass.
+    Pose lifted;
+    lifted.joints[LF][2] = 70 * DEG;
+    for (const Pose& pose : {Pose{}, lifted}) {
+        const Paws paws = PawsOf(pose);
+        const Stance stance = StanceOnFlatGround(Ers210(), paws.at);
+        double total = 0.0;
+        Vec3 moment;  // the loaded paws' sum: it points along the ground's normal
+        for (int i = 0; i < 4; ++i) {
+            if (!stance.contact[i]) {
+                EXPECT_EQ(stance.load[i], 0.0) << i;
+            }
+            EXPECT_GE(stance.load[i], 0.0) << i;
+            total += stance.load[i];
+            moment.x += stance.load[i] * paws.at[i].x;
+            moment.y += stance.load[i] * paws.at[i].y;
+            moment.z += stance.load[i] * paws.at[i].z;
+        }
+        EXPECT_NEAR(total, 1.0, 1e-9);
+        // The centre of pressure lies on the normal through the centre of
+        // mass: the loaded sum has no part across the normal.
+        const Vec3& n = stance.up;
+        EXPECT_NEAR(moment.y * n.z - moment.z * n.y, 0.0, 1e-6);
+        EXPECT_NEAR(moment.z * n.x - moment.x * n.z, 0.0, 1e-6);
+    }
+    // Three paws: the lone paw on its side bears half (the centre of mass
+    // lies midway between the sides).
+    const Stance three = StanceOf(lifted);
+    EXPECT_EQ(three.load[LF], 0.0);
+    EXPECT_NEAR(three.load[LH], 0.5, 1e-6);
+}
+
+TEST(LoadTest, APawJustTouchingBearsLittle) {
+    // Within the contact tolerance but 0.9 mm above the others, a paw bears
+    // not much more than half of what it bears flush with them.
+    Paws paws = PawsOf(Pose{});
+    const double flush = StanceOnFlatGround(Ers210(), paws.at).load[LF];
+    paws.at[LF].z += 0.9;
+    const Stance stance = StanceOnFlatGround(Ers210(), paws.at);
+    ASSERT_TRUE(stance.contact[LF]);
+    EXPECT_GT(stance.load[LF], 0.0);
+    EXPECT_LT(stance.load[LF], 0.6 * flush);
+}
+
+TEST(ContactDisplacementTest, ABrushingPawSlidesUnderTheLoadedOnes) {
+    // A paw being lifted still touches (0.9 mm up) while its knee moves it
+    // 10 mm forward; the three loaded paws hold the body.
+    Paws before = PawsOf(Pose{});
+    before.at[LF].z += 0.9;
+    Paws after = before;
+    after.at[LF].x += 10.0;
+    const Stance sb = StanceOnFlatGround(Ers210(), before.at);
+    const Stance sa = StanceOnFlatGround(Ers210(), after.at);
+    const Step2D step = ContactDisplacement(before.at, after.at, sb, sa);
+    // Counting it as an equal partner drags the body back by a quarter of
+    // the paw's motion; weighed by its load, by well under that.
+    const Step2D equal = ContactDisplacement(before.at, after.at, ALL, ALL);
+    EXPECT_NEAR(equal.dx_mm, -2.5, 0.01);
+    EXPECT_LT(step.dx_mm, 0.0);
+    EXPECT_LT(std::fabs(step.dx_mm), 0.6 * std::fabs(equal.dx_mm));
+}
+
+TEST(ContactDisplacementTest, FourPawsSpreadingSymmetricallyLeaveTheBodyPut) {
+    // Sony's "broadbase" move: all four paws slide apart. Spread about the
+    // centre of mass (here the body origin), the load-weighted paws'
+    // centroid is the centre of pressure, which the weight keeps over the
+    // centre of mass: no net motion, no turn.
+    Paws before = PawsOf(Pose{});
+    for (Vec3& p : before.at) p.z = -135.0;  // level, so the spread is about it
+    Paws after = before;
+    for (Vec3& p : after.at) {
+        p.x *= 1.2;
+        p.y *= 1.2;
+    }
+    const Stance sb = StanceOnFlatGround(Ers210(), before.at);
+    const Stance sa = StanceOnFlatGround(Ers210(), after.at);
+    const Step2D step = ContactDisplacement(before.at, after.at, sb, sa);
+    EXPECT_LT(std::fabs(step.dx_mm), 0.1);
+    EXPECT_LT(std::fabs(step.dy_mm), 0.1);
+    EXPECT_LT(std::fabs(step.dtheta_rad), 1e-6);
+    // The equal-weight fit moves the body by the spread of the paws' plain
+    // centroid, which lies ahead of the centre of mass (fore paws 69 mm
+    // forward, hind 60.5 mm back).
+    const Step2D equal = ContactDisplacement(before.at, after.at, ALL, ALL);
+    EXPECT_GT(std::fabs(equal.dx_mm), 0.5);
+}
+
+TEST(ContactDisplacementTest, TiltingOverPlantedPawsMovesTheBodyOverThem) {
+    // The paws hold still in the body frame, but the ground under them
+    // tilts (the body pitches nose-down by 5 deg about its origin): the
+    // paws' places along the ground change, and the body moves over them.
+    Paws paws = PawsOf(Pose{});
+    for (Vec3& p : paws.at) p.z = -135.0;
+    Stance level = StanceOnFlatGround(Ers210(), paws.at);
+    Stance pitched = level;
+    const double p = -5 * DEG;
+    pitched.up = Vec3{std::sin(p), 0.0, std::cos(p)};
+    const Step2D step = ContactDisplacement(paws.at, paws.at, level, pitched);
+    // Each paw's along-ground coordinate is x cos p - z sin p after the
+    // tilt; the body moves by minus the loaded mean of that change.
+    double expected = 0.0;
+    for (int i = 0; i < 4; ++i)
+        expected -= level.load[i] *
+                    (paws.at[i].x * std::cos(p) - paws.at[i].z * std::sin(p) - paws.at[i].x);
+    EXPECT_NEAR(step.dx_mm, expected, 1e-6);
+    EXPECT_GT(std::fabs(step.dx_mm), 5.0);  // ~ 148 mm x sin 5 deg
+}
+
 TEST(SlipNoiseTest, SeededAndProportionalToTheStep) {
     const Step2D step{10.0, 2.0, 0.05};
     std::mt19937 a(42);
@@ -292,8 +403,7 @@ Walked Walk(const Gait& gait, int cycles) {
         const Stance stance = StanceOnFlatGround(Ers210(), paws.at);
         walked.falls += stance.falls ? 1 : 0;
         if (lifted >= 0 && stance.contact[lifted]) ++walked.lifted_in_contact;
-        const Step2D step =
-            ContactDisplacement(last_paws.at, paws.at, last.contact, stance.contact);
+        const Step2D step = ContactDisplacement(last_paws.at, paws.at, last, stance);
         walked.x += std::cos(walked.theta) * step.dx_mm - std::sin(walked.theta) * step.dy_mm;
         walked.y += std::sin(walked.theta) * step.dx_mm + std::cos(walked.theta) * step.dy_mm;
         walked.theta += step.dtheta_rad;

@@ -66,8 +66,9 @@ void Body::Update() {
     Paws(paws);
     Stance stance = StanceOnFlatGround(Ers210(), paws);
     std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_lifted) HoldUp(stance);
     if (m_started) {
-        Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance.contact, stance.contact);
+        Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance, stance);
         double c = std::cos(m_pose.heading_rad), s = std::sin(m_pose.heading_rad);
         m_pose.x_mm += c * step.dx_mm - s * step.dy_mm;
         m_pose.y_mm += s * step.dx_mm + c * step.dy_mm;
@@ -76,6 +77,26 @@ void Body::Update() {
     m_started = true;
     for (int leg = 0; leg < 4; ++leg) m_pose.paws[leg] = paws[leg];
     m_pose.stance = stance;
+}
+
+void Body::SetLifted(bool lifted) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_lifted = lifted;
+    if (m_lifted) HoldUp(m_pose.stance);
+}
+
+void Body::HoldUp(Stance& stance) {
+    // Held level by the trunk, the lowest paw LIFTED_CLEARANCE_MM clear of
+    // the floor: nothing touches, nothing bears weight, nothing tilts.
+    stance.height_mm += LIFTED_CLEARANCE_MM;
+    stance.pitch_rad = 0.0;
+    stance.roll_rad = 0.0;
+    stance.up = Vec3{0.0, 0.0, 1.0};
+    stance.falls = false;
+    for (int leg = 0; leg < 4; ++leg) {
+        stance.contact[leg] = false;
+        stance.load[leg] = 0.0;
+    }
 }
 
 BodyPose Body::Pose() const {

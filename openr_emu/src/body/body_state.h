@@ -21,6 +21,9 @@ struct BodyPose {
     Vec3 paws[4];  // paw ball centres, body frame, Leg order
 };
 
+// How far the lowest paw hangs above the floor when the body is lifted.
+constexpr double LIFTED_CLEARANCE_MM = 100.0;
+
 class Body {
 public:
     Body();
@@ -28,11 +31,18 @@ public:
     // pose by the contact feet's motion since the last update.
     void Update();
     BodyPose Pose() const;
+    // Holds the body in the air (a hand under its trunk, or a stand): no paw
+    // touches the ground, so waving legs move nothing, the paw switches
+    // read 0 and the accelerometers see the body level. Off by default.
+    void SetLifted(bool lifted);
 
 private:
+    void HoldUp(Stance& stance);
+
     mutable std::mutex m_mutex;
     BodyPose m_pose;
     bool m_started = false;
+    bool m_lifted = false;
 };
 
 Body& ProcessBody();

@@ -139,7 +139,103 @@ const Candidate* Choose(const std::vector<Candidate>& candidates, bool& falls) {
     return best;
 }
 
-Stance ToStance(const Ers210Geometry& geometry, const Candidate& c, bool falls) {
+// Axes in the plane normal to up: e1 the body's x axis projected onto it
+// (the heading along the ground), e2 across it to the left. A normal
+// along the body's x axis (the body stood on its tail) falls back on y.
+void GroundAxes(const Vec3& up, Vec3& e1, Vec3& e2) {
+    Vec3 x{1.0, 0.0, 0.0};
+    e1 = Sub(x, Scale(up, Dot(x, up)));
+    if (Norm(e1) < 1e-9) {
+        x = Vec3{0.0, 1.0, 0.0};
+        e1 = Sub(x, Scale(up, Dot(x, up)));
+    }
+    e1 = Scale(e1, 1.0 / Norm(e1));
+    e2 = Cross(up, e1);
+}
+
+// Solves a 3x3 system by Gaussian elimination with partial pivoting; false
+// when it is singular (paws collinear).
+bool Solve3(double a[3][3], double b[3], double x[3]) {
+    double m[3][4];
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) m[i][j] = a[i][j];
+        m[i][3] = b[i];
+    }
+    for (int c = 0; c < 3; ++c) {
+        int pivot = c;
+        for (int r = c + 1; r < 3; ++r)
+            if (std::fabs(m[r][c]) > std::fabs(m[pivot][c])) pivot = r;
+        if (std::fabs(m[pivot][c]) < 1e-9) return false;
+        for (int j = 0; j < 4; ++j) std::swap(m[c][j], m[pivot][j]);
+        for (int r = 0; r < 3; ++r) {
+            if (r == c) continue;
+            const double f = m[r][c] / m[c][c];
+            for (int j = 0; j < 4; ++j) m[r][j] -= f * m[c][j];
+        }
+    }
+    for (int i = 0; i < 3; ++i) x[i] = m[i][3] / m[i][i];
+    return true;
+}
+
+// The paws as springs: paw i is compressed by s + a u_i + b v_i - gap_i
+// (the body sinks by s and tilts by a, b; (u, v) in-plane, measured from
+// the centre of mass) and pushes back in proportion. The weight and the
+// two moments about the centre of mass fix s, a and b over the paws that
+// push; a paw that would have to pull leaves the set, and the set is
+// solved again. Four paws need at most two rounds.
+void Loads(const Vec3 paws[4], const Vec3& com, const Candidate& c, double load[4]) {
+    Vec3 e1;
+    Vec3 e2;
+    GroundAxes(c.up, e1, e2);
+    double gap[4];
+    double u[4];
+    double v[4];
+    bool active[4];
+    for (int i = 0; i < 4; ++i) {
+        gap[i] = Dot(c.up, paws[i]) - c.offset;
+        u[i] = Dot(e1, Sub(paws[i], com));
+        v[i] = Dot(e2, Sub(paws[i], com));
+        active[i] = c.contact[i];
+        load[i] = 0.0;
+    }
+    for (int round = 0; round < 4; ++round) {
+        double a[3][3] = {};
+        double b[3] = {4.0 * PAW_COMPLIANCE_MM, 0.0, 0.0};
+        for (int i = 0; i < 4; ++i) {
+            if (!active[i]) continue;
+            const double row[3] = {1.0, u[i], v[i]};
+            for (int r = 0; r < 3; ++r) {
+                for (int k = 0; k < 3; ++k) a[r][k] += row[r] * row[k];
+                b[r] += gap[i] * row[r];
+            }
+        }
+        double x[3];
+        if (!Solve3(a, b, x)) break;
+        int pulling = -1;
+        double most = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            const double compression = x[0] + x[1] * u[i] + x[2] * v[i] - gap[i];
+            if (active[i] && compression < most) {
+                most = compression;
+                pulling = i;
+            }
+        }
+        if (pulling >= 0) {
+            active[pulling] = false;
+            continue;
+        }
+        for (int i = 0; i < 4; ++i)
+            if (active[i])
+                load[i] = (x[0] + x[1] * u[i] + x[2] * v[i] - gap[i]) / (4.0 * PAW_COMPLIANCE_MM);
+        return;
+    }
+    int count = 0;
+    for (int i = 0; i < 4; ++i) count += c.contact[i] ? 1 : 0;
+    for (int i = 0; i < 4; ++i) load[i] = c.contact[i] ? 1.0 / count : 0.0;
+}
+
+Stance ToStance(const Ers210Geometry& geometry, const Vec3 paws[4], const Vec3& com,
+                const Candidate& c, bool falls) {
     Stance stance;
     stance.up = c.up;
     stance.height_mm = geometry.paw_radius - c.offset;
@@ -149,7 +245,53 @@ Stance ToStance(const Ers210Geometry& geometry, const Candidate& c, bool falls) 
     stance.roll_rad = std::atan2(c.up.y, c.up.z);
     for (int i = 0; i < 4; ++i) stance.contact[i] = c.contact[i];
     stance.falls = falls;
+    Loads(paws, com, c, stance.load);
     return stance;
+}
+
+// The body motion that best explains weighted paws' apparent motion: the
+// weighted least-squares rigid fit (2D Procrustes) of "before" onto
+// "after", inverted. No weight gives no motion.
+Step2D WeightedRigidFit(const Vec2 before[4], const Vec2 after[4], const double weight[4]) {
+    double total = 0.0;
+    Vec2 mean_before;
+    Vec2 mean_after;
+    for (int i = 0; i < 4; ++i) {
+        if (weight[i] <= 0.0) continue;
+        total += weight[i];
+        mean_before.x += weight[i] * before[i].x;
+        mean_before.y += weight[i] * before[i].y;
+        mean_after.x += weight[i] * after[i].x;
+        mean_after.y += weight[i] * after[i].y;
+    }
+    if (total <= 0.0) return {};
+    mean_before = {mean_before.x / total, mean_before.y / total};
+    mean_after = {mean_after.x / total, mean_after.y / total};
+    // The rotation that best maps the centred "before" points onto the
+    // centred "after" ones: atan2 of the summed cross and dot products.
+    double cross = 0.0;
+    double dot = 0.0;
+    for (int i = 0; i < 4; ++i) {
+        if (weight[i] <= 0.0) continue;
+        const Vec2 b{before[i].x - mean_before.x, before[i].y - mean_before.y};
+        const Vec2 a{after[i].x - mean_after.x, after[i].y - mean_after.y};
+        cross += weight[i] * (b.x * a.y - b.y * a.x);
+        dot += weight[i] * (b.x * a.x + b.y * a.y);
+    }
+    // One paw, or paws that did not move apart from a common shift, fix no
+    // rotation: atan2(0, 0) is 0, a translation only.
+    const double phi = std::atan2(cross, dot);
+    const double c = std::cos(phi);
+    const double s = std::sin(phi);
+    // The paws move as after = R(phi) before + t in the body frame. The body
+    // moves by the inverse: R(-phi) and -R(-phi) t.
+    const double tx = mean_after.x - (c * mean_before.x - s * mean_before.y);
+    const double ty = mean_after.y - (s * mean_before.x + c * mean_before.y);
+    Step2D step;
+    step.dx_mm = -(c * tx + s * ty);
+    step.dy_mm = -(-s * tx + c * ty);
+    step.dtheta_rad = -phi;
+    return step;
 }
 
 }  // namespace
@@ -208,54 +350,44 @@ Stance StanceOnFlatGround(const Ers210Geometry& geometry, const Vec3 paws[4],
     if (candidates.empty()) {
         Candidate c;
         Evaluate(paws, centre_of_mass, Vec3{0.0, 0.0, 1.0}, c);
-        return ToStance(geometry, c, true);
+        return ToStance(geometry, paws, centre_of_mass, c, true);
     }
     bool falls = false;
     const Candidate* chosen = Choose(candidates, falls);
-    return ToStance(geometry, *chosen, falls);
+    return ToStance(geometry, paws, centre_of_mass, *chosen, falls);
 }
 
 Step2D ContactDisplacement(const Vec3 before[4], const Vec3 after[4], const bool contact_before[4],
                            const bool contact_after[4]) {
-    int count = 0;
-    Vec2 mean_before;
-    Vec2 mean_after;
+    Vec2 b[4];
+    Vec2 a[4];
+    double weight[4];
     for (int i = 0; i < 4; ++i) {
-        if (!contact_before[i] || !contact_after[i]) continue;
-        ++count;
-        mean_before.x += before[i].x;
-        mean_before.y += before[i].y;
-        mean_after.x += after[i].x;
-        mean_after.y += after[i].y;
+        b[i] = {before[i].x, before[i].y};
+        a[i] = {after[i].x, after[i].y};
+        weight[i] = contact_before[i] && contact_after[i] ? 1.0 : 0.0;
     }
-    if (count == 0) return {};
-    mean_before = {mean_before.x / count, mean_before.y / count};
-    mean_after = {mean_after.x / count, mean_after.y / count};
-    // The rotation that best maps the centred "before" points onto the
-    // centred "after" ones: atan2 of the summed cross and dot products.
-    double cross = 0.0;
-    double dot = 0.0;
+    return WeightedRigidFit(b, a, weight);
+}
+
+Step2D ContactDisplacement(const Vec3 before[4], const Vec3 after[4], const Stance& stance_before,
+                           const Stance& stance_after) {
+    Vec3 b1;
+    Vec3 b2;
+    Vec3 a1;
+    Vec3 a2;
+    GroundAxes(stance_before.up, b1, b2);
+    GroundAxes(stance_after.up, a1, a2);
+    Vec2 b[4];
+    Vec2 a[4];
+    double weight[4];
     for (int i = 0; i < 4; ++i) {
-        if (!contact_before[i] || !contact_after[i]) continue;
-        const Vec2 b{before[i].x - mean_before.x, before[i].y - mean_before.y};
-        const Vec2 a{after[i].x - mean_after.x, after[i].y - mean_after.y};
-        cross += b.x * a.y - b.y * a.x;
-        dot += b.x * a.x + b.y * a.y;
+        b[i] = {Dot(b1, before[i]), Dot(b2, before[i])};
+        a[i] = {Dot(a1, after[i]), Dot(a2, after[i])};
+        const bool both = stance_before.contact[i] && stance_after.contact[i];
+        weight[i] = both ? std::min(stance_before.load[i], stance_after.load[i]) : 0.0;
     }
-    // One paw, or paws that did not move apart from a common shift, fix no
-    // rotation: atan2(0, 0) is 0, a translation only.
-    const double phi = std::atan2(cross, dot);
-    const double c = std::cos(phi);
-    const double s = std::sin(phi);
-    // The paws move as after = R(phi) before + t in the body frame. The body
-    // moves by the inverse: R(-phi) and -R(-phi) t.
-    const double tx = mean_after.x - (c * mean_before.x - s * mean_before.y);
-    const double ty = mean_after.y - (s * mean_before.x + c * mean_before.y);
-    Step2D step;
-    step.dx_mm = -(c * tx + s * ty);
-    step.dy_mm = -(-s * tx + c * ty);
-    step.dtheta_rad = -phi;
-    return step;
+    return WeightedRigidFit(b, a, weight);
 }
 
 Step2D AddSlipNoise(const Step2D& step, double slip_sigma, std::mt19937& rng) {

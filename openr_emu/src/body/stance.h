@@ -23,11 +23,27 @@ namespace body {
 // the model is rigid, and a real leg's compliance closes gaps of this size.
 constexpr double CONTACT_TOLERANCE_MM = 1.0;
 
+// How far a paw gives under load: the compression of each paw when four
+// share the body's weight evenly. Half the contact tolerance: a paw at the
+// tolerance's edge touches but is out of reach of the loaded paws' give,
+// and bears little or nothing.
+constexpr double PAW_COMPLIANCE_MM = 0.5 * CONTACT_TOLERANCE_MM;
+
 struct Stance {
     double height_mm = 0.0;  // body origin to the ground plane, along its normal
     double pitch_rad = 0.0;  // positive nose-up
     double roll_rad = 0.0;   // positive left side up
     bool contact[4] = {false, false, false, false};
+    // The share of the body's weight each paw bears (the shares of the paws
+    // in contact sum to 1; a paw out of contact bears 0). The rigid pose
+    // leaves four paws' shares undetermined, so the paws are taken as
+    // springs of compliance PAW_COMPLIANCE_MM: the body sinks and tilts
+    // until their forces balance its weight over the centre of mass. A paw
+    // in contact but above the plane of the others is compressed less and
+    // bears less; three paws bear what the centre of mass's place over
+    // their triangle gives, whatever the springs. Where the springs find
+    // no balance (the body falls), the paws in contact share equally.
+    double load[4] = {0.0, 0.0, 0.0, 0.0};
     // No set of paws holds the centre of mass over its support polygon: the
     // body would tip over. The pose is still the one on the lowest paws, the
     // supporting plane whose polygon comes nearest to the centre of mass.
@@ -54,15 +70,26 @@ struct Step2D {
     double dtheta_rad = 0.0;
 };
 
-// How the body moves between two frames of paw positions. Paws in contact in
-// both frames do not slip, so their apparent motion in the body frame is the
-// inverse of the body's motion: the least-squares rigid fit (2D Procrustes)
-// of their x-y positions, inverted. The z coordinate is dropped rather than
-// projected onto the ground plane; the error is of the order of (1 - cos)
-// of the body's tilt, well under a percent at the tilts a stance takes. One
-// such paw gives a translation only; none gives no motion.
+// How the body moves between two frames of paw positions, on level ground
+// with every paw that is in contact in both frames holding equally: the
+// least-squares rigid fit (2D Procrustes) of their x-y positions, inverted.
+// Paws in contact do not slip, so their apparent motion in the body frame
+// is the inverse of the body's motion. One such paw gives a translation
+// only; none gives no motion.
 Step2D ContactDisplacement(const Vec3 before[4], const Vec3 after[4], const bool contact_before[4],
                            const bool contact_after[4]);
+
+// How the body moves between two stances, the rule the body follows. Each
+// paw's place on the ground is its position projected onto that frame's
+// ground plane (along the body's heading and across it), so a body that
+// tilts over planted paws moves as it rotates about them. The fit weighs
+// each paw by the smaller of its two load shares: friction holds a paw in
+// proportion to the weight on it, so a paw that only brushes the ground
+// (a foot being lifted or put down) slides under the loaded ones instead
+// of dragging the body along; paws spreading symmetrically with equal
+// loads cancel, and the body stays put.
+Step2D ContactDisplacement(const Vec3 before[4], const Vec3 after[4], const Stance& stance_before,
+                           const Stance& stance_after);
 
 // The step with seeded slip noise: each translation component is perturbed
 // with standard deviation slip_sigma times the translation's length, the

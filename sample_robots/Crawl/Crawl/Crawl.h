@@ -1,10 +1,12 @@
-// Crawl: a slow four-beat walk of our own, legs in the order left hind, left
-// fore, right hind, right fore. In each beat one leg lifts (knee bent 70
-// degrees), swings forward by 4 x STEP in the air and is put down; then all
-// four push back by STEP. Each key pose is held for KEY_FRAMES frames, and
-// the joints move between key poses in straight lines, 16 frames a vector.
-// A cycle (four beats) moves the body forward by the stride its J1 sweep of
-// 4 x STEP gives.
+// Crawl: a slow four-beat walk of our own (FourBeatGait.h, numbers in
+// CrawlGait.h), legs in the order left hind, left fore, right hind, right
+// fore. In each beat one leg lifts (knee bent 70 degrees), swings forward by
+// 4 steps of 8 degrees of J1 in the air and is put down; then all four push
+// back by a step. The knees stay bent 20 degrees while the legs stand, so a
+// paw leaves and meets the ground without scuffing. Key poses are 64 ms
+// apart, the joints moving between them in straight lines, 16 frames a
+// vector. A cycle (four beats) moves the body forward by the stride its J1
+// sweep of 4 steps gives.
 #ifndef Crawl_h_DEFINED
 #define Crawl_h_DEFINED
 
@@ -13,16 +15,10 @@
 #include <OPENR/OObserver.h>
 #include <OPENR/ODataFormats.h>
 #include "def.h"
+#include "CrawlGait.h"
 
-const int CRAWL_LEGS = 4;
-const int CRAWL_JOINTS = 12;
+const int CRAWL_JOINTS = GAIT_JOINTS;
 const int CRAWL_VECTORS = 2;
-const int CRAWL_KEY_FRAMES = 8;        // 64 ms per key pose
-const int CRAWL_PUSH_KEYS = 2;         // the push takes two key poses
-const int CRAWL_KEYS_PER_BEAT = 4 + CRAWL_PUSH_KEYS;
-const int CRAWL_START_FRAMES = 64;     // ease into the first pose
-const double CRAWL_STEP_DEG = 8.0;
-const double CRAWL_LIFT_DEG = 70.0;
 
 class Crawl : public OObject {
 public:
@@ -40,8 +36,6 @@ public:
     void Ready(const OReadyEvent& event);
 
 private:
-    void KeyPose(int key, double* joints) const;
-    void Targets(int frame, double* joints) const;
     void SendNext();
 
     OPrimitiveID joint_[CRAWL_JOINTS];

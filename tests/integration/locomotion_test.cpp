@@ -1,0 +1,157 @@
+// Boots the gait samples with aibo-robot and checks where their legs carry
+// the body, through the whole stack (effector, servos, leg kinematics,
+// stance, body pose): Crawl walks as far as its stride geometry predicts,
+// Turn turns on the spot by the angle its geometry predicts, and legs that
+// wave with the body held up (--lifted) move nothing. The predictions come
+// from the gaits' own key poses (CrawlGait.h, TurnGait.h) through the leg
+// forward kinematics, not from typed-in figures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "CrawlGait.h"
+#include "TurnGait.h"
+#include "body/ers210_geometry.h"
+#include "robot_run.h"
+
+namespace aibo_test {
+namespace {
+
+using openr::body::Ers210;
+using openr::body::Leg;
+using openr::body::LegForward;
+using openr::body::Vec3;
+
+constexpr double PI = 3.14159265358979323846;
+
+Vec3 Paw(int leg, const double* joints) {
+    return LegForward(Ers210(), static_cast<Leg>(leg), joints[leg * 3], joints[leg * 3 + 1],
+                      joints[leg * 3 + 2]);
+}
+
+// A leg stands in a frame when its knee is at the gait's stance angle.
+bool Stands(const FourBeatGait& gait, int leg, const double* joints) {
+    return std::fabs(joints[leg * 3 + 2] - gait.stanceKneeDeg * PI / 180.0) < 1e-9;
+}
+
+// What one cycle's stance phases predict, frame by frame over the gait's
+// own targets: each leg's paw travel in the body frame while it stands
+// (backward, in mm, and clockwise about the body origin, in radians: the
+// body moves by the opposite), averaged over the four legs.
+struct Prediction {
+    double stride_mm = 0.0;
+    double turn_rad = 0.0;
+};
+
+Prediction Predict(const FourBeatGait& gait) {
+    Prediction p;
+    double before[GAIT_JOINTS];
+    double after[GAIT_JOINTS];
+    GaitTargets(gait, gait.startFrames, before);
+    for (int f = 1; f <= GaitCycleFrames(gait); ++f) {
+        GaitTargets(gait, gait.startFrames + f, after);
+        for (int leg = 0; leg < GAIT_LEGS; ++leg) {
+            if (!Stands(gait, leg, before) || !Stands(gait, leg, after)) continue;
+            const Vec3 a = Paw(leg, before);
+            const Vec3 b = Paw(leg, after);
+            p.stride_mm += (a.x - b.x) / GAIT_LEGS;
+            double swept = std::atan2(b.y, b.x) - std::atan2(a.y, a.x);
+            p.turn_rad -= std::remainder(swept, 2 * PI) / GAIT_LEGS;
+        }
+        std::copy(after, after + GAIT_JOINTS, before);
+    }
+    return p;
+}
+
+struct Sample {
+    double x = 0.0;
+    double y = 0.0;
+    double heading_deg = 0.0;
+    bool falls = false;
+};
+
+class LocomotionTest : public ::testing::Test {
+protected:
+    void SetUp() override { scratch = ScratchDir("locomotion"); }
+    void TearDown() override { std::filesystem::remove_all(scratch); }
+
+    // Runs a sample with the body traced; one row per 8 ms frame.
+    std::vector<Sample> Run(const std::string& robot, double seconds,
+                            const std::string& extra = "") {
+        auto csv = scratch / "body.csv";
+        RunResult r = RunRobot(BuiltTree(robot),
+                               "--duration " + std::to_string(seconds) + " --trace body='" +
+                                   csv.string() + "' " + extra,
+                               scratch);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::vector<Sample> rows;
+        std::istringstream in(Slurp(csv));
+        std::regex row(R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),.*,(\d{4}),(\d).*)");
+        for (std::string line; std::getline(in, line);) {
+            std::smatch m;
+            if (!std::regex_match(line, m, row)) continue;
+            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), m[5] == "1"});
+        }
+        return rows;
+    }
+
+    std::filesystem::path scratch;
+};
+
+constexpr int CYCLES = 6;
+
+TEST_F(LocomotionTest, CrawlWalksAsFarAsItsStridePredicts) {
+    const Prediction p = Predict(CRAWL_GAIT);
+    ASSERT_GT(p.stride_mm, 50.0);  // a J1 sweep of 32 deg on 135 mm legs
+    const int cycle = GaitCycleFrames(CRAWL_GAIT);
+    // Measured from the end of the first cycle, when the servos have
+    // caught up with the ease-in.
+    const int from = CRAWL_GAIT.startFrames + cycle;
+    const int to = from + CYCLES * cycle;
+    std::vector<Sample> rows = Run("Crawl", (to + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), to);
+    const double walked = rows[to].x - rows[from].x;
+    EXPECT_NEAR(walked, CYCLES * p.stride_mm, 0.1 * CYCLES * p.stride_mm);
+    EXPECT_LT(std::fabs(rows[to].y - rows[from].y), 0.1 * walked);
+    EXPECT_LT(std::fabs(rows[to].heading_deg - rows[from].heading_deg), 5.0);
+    for (size_t i = 0; i < rows.size(); ++i) ASSERT_FALSE(rows[i].falls) << "frame " << i;
+}
+
+TEST_F(LocomotionTest, TurnTurnsOnTheSpotByWhatItsGeometryPredicts) {
+    const Prediction p = Predict(TURN_GAIT);
+    ASSERT_GT(p.turn_rad, 0.1);  // counter-clockwise, some 15-20 deg a cycle
+    const int cycle = GaitCycleFrames(TURN_GAIT);
+    const int from = TURN_GAIT.startFrames + cycle;
+    const int to = from + CYCLES * cycle;
+    std::vector<Sample> rows = Run("Turn", (to + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), to);
+    const double turned = (rows[to].heading_deg - rows[from].heading_deg) * PI / 180.0;
+    // Within 15 %: the paws push along their circles only as straight lines
+    // of J1 and J2 allow, and they do not all sit on one circle.
+    EXPECT_NEAR(turned, CYCLES * p.turn_rad, 0.15 * CYCLES * p.turn_rad);
+    // On the spot: the body origin stays within a paw's stance travel of
+    // where it stood while it turns by more than a right angle.
+    double farthest = 0.0;
+    for (int i = from; i <= to; ++i)
+        farthest =
+            std::max(farthest, std::hypot(rows[i].x - rows[from].x, rows[i].y - rows[from].y));
+    EXPECT_LT(farthest, 60.0);
+    for (size_t i = 0; i < rows.size(); ++i) ASSERT_FALSE(rows[i].falls) << "frame " << i;
+}
+
+TEST_F(LocomotionTest, LegsWavingWithTheBodyHeldUpMoveNothing) {
+    // Crawl's legs go through their whole walk, but no paw is on the ground.
+    std::vector<Sample> rows = Run("Crawl", 5.0, "--lifted");
+    ASSERT_GT(rows.size(), 500u);
+    for (const Sample& s : rows) {
+        EXPECT_EQ(s.x, 0.0);
+        EXPECT_EQ(s.y, 0.0);
+        EXPECT_EQ(s.heading_deg, 0.0);
+    }
+}
+
+}  // namespace
+}  // namespace aibo_test
