@@ -19,6 +19,7 @@ add_library(OPENR SHARED
   src/body/ers210_geometry.cpp
   src/body/stance.cpp
   src/body/body_state.cpp
+  src/body/camera_pose.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

@@ -48,5 +48,10 @@ openr_add_object(TARGET Turn STUB_CFG Turn/Turn/stub.cfg OCF Turn/Turn/turn.ocf
 openr_add_memory_stick(TARGET Turn_ms DIR Turn/MS CONF_DIR Turn/MS/OPEN-R/MW/CONF
                        OBJECTS Turn)
 
+openr_add_object(TARGET Poses STUB_CFG Poses/Poses/stub.cfg OCF Poses/Poses/poses.ocf
+                 SOURCES Poses/Poses/Poses.cc INCLUDE_DIRS Poses/Poses BIN_NAME POSES.BIN)
+openr_add_memory_stick(TARGET Poses_ms DIR Poses/MS CONF_DIR Poses/MS/OPEN-R/MW/CONF
+                       OBJECTS Poses)
+
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms Turn_ms)
+                                            PowerWatch_ms Crawl_ms Turn_ms Poses_ms)

@@ -20,5 +20,6 @@ aibo_add_test(NAME locomotion_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/locomotio
 target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu/src
                            ${CMAKE_SOURCE_DIR}/sample_robots/include
                            ${CMAKE_SOURCE_DIR}/sample_robots/Crawl/Crawl
-                           ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn)
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Poses/Poses)
 add_dependencies(locomotion_test aibo-robot sample_robots)

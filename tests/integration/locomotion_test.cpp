@@ -1,8 +1,9 @@
 // Boots the gait samples with aibo-robot and checks where their legs carry
 // the body, through the whole stack (effector, servos, leg kinematics,
 // stance, body pose): Crawl walks as far as its stride geometry predicts,
-// Turn turns on the spot by the angle its geometry predicts, and legs that
-// wave with the body held up (--lifted) move nothing. The predictions come
+// Turn turns on the spot by the angle its geometry predicts, legs that
+// wave with the body held up (--lifted) move nothing, and Poses' lying down
+// lowers the camera (sitting lowers the rear). The predictions come
 // from the gaits' own key poses (CrawlGait.h, TurnGait.h) through the leg
 // forward kinematics, not from typed-in figures.
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "CrawlGait.h"
+#include "PosesScript.h"
 #include "TurnGait.h"
 #include "body/ers210_geometry.h"
 #include "robot_run.h"
@@ -70,7 +72,9 @@ struct Sample {
     double x = 0.0;
     double y = 0.0;
     double heading_deg = 0.0;
+    double pitch_deg = 0.0;
     bool falls = false;
+    double camera_z = 0.0;
 };
 
 class LocomotionTest : public ::testing::Test {
@@ -89,11 +93,14 @@ protected:
         EXPECT_EQ(r.exit_code, 0) << r.err;
         std::vector<Sample> rows;
         std::istringstream in(Slurp(csv));
-        std::regex row(R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),.*,(\d{4}),(\d).*)");
+        // time, x, y, heading, height, pitch, roll, contacts, falls, camera z
+        std::regex row(
+            R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),[\d.]+,(-?[\d.]+),-?[\d.]+,\d{4},(\d),([\d.]+))");
         for (std::string line; std::getline(in, line);) {
             std::smatch m;
             if (!std::regex_match(line, m, row)) continue;
-            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), m[5] == "1"});
+            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]),
+                            m[5] == "1", std::stod(m[6])});
         }
         return rows;
     }
@@ -151,6 +158,22 @@ TEST_F(LocomotionTest, LegsWavingWithTheBodyHeldUpMoveNothing) {
         EXPECT_EQ(s.y, 0.0);
         EXPECT_EQ(s.heading_deg, 0.0);
     }
+}
+
+TEST_F(LocomotionTest, LyingDownLowersTheCameraAndSittingTheRear) {
+    std::vector<Sample> rows = Run("Poses", (POSES_LYING_FRAME + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), POSES_LYING_FRAME);
+    const Sample& standing = rows[POSES_STANDING_FRAME];
+    const Sample& sitting = rows[POSES_SITTING_FRAME];
+    const Sample& lying = rows[POSES_LYING_FRAME];
+    // Standing: the camera at the body's 148 mm plus the head's 98.
+    EXPECT_NEAR(standing.camera_z, 148.0 + 98.0, 10.0);
+    EXPECT_NEAR(standing.pitch_deg, 0.0, 3.0);
+    // Sitting: the rear down, the nose up.
+    EXPECT_GT(sitting.pitch_deg, 5.0);
+    // Lying: the camera well down.
+    EXPECT_LT(lying.camera_z, standing.camera_z - 50.0);
+    for (const Sample& s : {standing, sitting, lying}) EXPECT_FALSE(s.falls);
 }
 
 }  // namespace

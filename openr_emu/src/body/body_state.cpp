@@ -1,6 +1,7 @@
 // The body's stance and pose.
 #include "body_state.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -107,6 +108,30 @@ BodyPose Body::Pose() const {
 Body& ProcessBody() {
     static Body body;
     return body;
+}
+
+BodyOnFloor OnFloor(const BodyPose& pose) {
+    BodyOnFloor floor;
+    floor.x_mm = pose.x_mm;
+    floor.y_mm = pose.y_mm;
+    floor.heading_rad = pose.heading_rad;
+    floor.height_mm = pose.stance.height_mm;
+    floor.pitch_rad = pose.stance.pitch_rad;
+    floor.roll_rad = pose.stance.roll_rad;
+    return floor;
+}
+
+CameraPose CameraOf(const BodyPose& pose) {
+    static const std::array<OPrimitiveID, 3> NECK = [] {
+        static const char* const LOCATORS[3] = {"PRM:/r1/c1-Joint2:j1", "PRM:/r1/c1/c2-Joint2:j2",
+                                                "PRM:/r1/c1/c2/c3-Joint2:j3"};
+        PrimitiveTable table = Ers210Primitives();
+        std::array<OPrimitiveID, 3> ids{};
+        for (int j = 0; j < 3; ++j) ids[j] = PrimitiveIDOfIndex(FindPrimitive(table, LOCATORS[j]));
+        return ids;
+    }();
+    return CameraPoseOnFloor(Ers210(), OnFloor(pose), MeasuredRadians(NECK[0]),
+                             MeasuredRadians(NECK[1]), MeasuredRadians(NECK[2]));
 }
 
 int LegOfLocator(const char* locator) {

@@ -7,6 +7,7 @@
 
 #include <mutex>
 
+#include "camera_pose.h"
 #include "ers210_geometry.h"
 #include "stance.h"
 
@@ -46,6 +47,13 @@ private:
 };
 
 Body& ProcessBody();
+
+// The body's pose as camera_pose.h takes it.
+BodyOnFloor OnFloor(const BodyPose& pose);
+
+// The camera's pose for a body pose and the neck joints' measured angles
+// (PRM:/r1/c1-Joint2:j1 tilt, .../c2-Joint2:j2 pan, .../c3-Joint2:j3 roll).
+CameraPose CameraOf(const BodyPose& pose);
 
 // The leg a paw switch locator belongs to, or -1 (r2 left fore, r3 left
 // hind, r4 right fore, r5 right hind).

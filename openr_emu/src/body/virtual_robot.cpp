@@ -37,7 +37,8 @@ const Selector PAUSE = 9;
 const char* const EFFECTOR_CSV_HEADER = "time_s,locator,kind,value\n";
 const char* const JOINTS_CSV_HEADER = "time_s,locator,command_urad,measured_urad\n";
 const char* const BODY_CSV_HEADER =
-    "time_s,x_mm,y_mm,heading_deg,height_mm,pitch_deg,roll_deg,contacts_lf_lh_rf_rh,falls\n";
+    "time_s,x_mm,y_mm,heading_deg,height_mm,pitch_deg,roll_deg,contacts_lf_lh_rf_rh,falls,"
+    "camera_z_mm\n";
 
 std::string EffectorCsvLine(const EffectorEvent& event) {
     static const char* const KINDS[] = {"joint", "ear", "led"};
@@ -268,12 +269,13 @@ void VirtualRobot::Tick() {
 void VirtualRobot::TraceBody() {
     BodyPose p = ProcessBody().Pose();
     const double DEG = 180.0 / 3.14159265358979;
+    const CameraPose camera = CameraOf(p);
     char line[256];
-    std::snprintf(line, sizeof(line), "%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d\n",
+    std::snprintf(line, sizeof(line), "%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d,%.2f\n",
                   aperios::SecondsText(m_kernel.Now()).c_str(), p.x_mm, p.y_mm, p.heading_rad * DEG,
                   p.stance.height_mm, p.stance.pitch_rad * DEG, p.stance.roll_rad * DEG,
                   p.stance.contact[0], p.stance.contact[1], p.stance.contact[2],
-                  p.stance.contact[3], p.stance.falls ? 1 : 0);
+                  p.stance.contact[3], p.stance.falls ? 1 : 0, camera.position[2]);
     m_body_sink(line);
 }
 

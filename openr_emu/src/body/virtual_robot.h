@@ -62,7 +62,8 @@ std::string EffectorCsvLine(const EffectorEvent& event);
 // The CSV of --trace joints=FILE: every 8 ms, each commanded joint's
 // command and measured angle.
 extern const char* const JOINTS_CSV_HEADER;
-// The CSV of --trace body=FILE: every 8 ms, the body's pose and stance.
+// The CSV of --trace body=FILE: every 8 ms, the body's pose and stance, and
+// the camera's height above the floor.
 extern const char* const BODY_CSV_HEADER;
 using JointSink = std::function<void(const std::string& csv_line)>;
 
