@@ -20,6 +20,7 @@ add_library(OPENR SHARED
   src/body/stance.cpp
   src/body/body_state.cpp
   src/body/camera_pose.cpp
+  src/body/psd.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

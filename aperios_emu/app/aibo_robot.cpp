@@ -1,4 +1,5 @@
 // aibo-robot: boots one robot's memory-stick tree and runs it.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include "aperios/runner.h"
 #include "body/body_state.h"
 #include "body/power.h"
+#include "body/psd.h"
 #include "body/virtual_robot.h"
 
 namespace {
@@ -30,6 +32,8 @@ void Usage(FILE* out) {
         "  --trace FILE         write one line per dispatched message to FILE\n"
         "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
         "  --lifted             hold the body in the air: no paw touches the ground\n"
+        "  --start X,Y,DEG      start on the field at X, Y mm facing DEG (default 0,0,0:\n"
+        "                       the centre, facing +x)\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
@@ -53,6 +57,7 @@ int main(int argc, char** argv) {
     std::string body_file;
     double pause_at = -1;
     bool lifted = false;
+    double start[3] = {0, 0, 0};
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -80,6 +85,30 @@ int main(int argc, char** argv) {
                 return 1;
             }
             pause_at = number;
+        } else if (arg == "--start") {
+            const char* text = value("--start");
+            char* end = nullptr;
+            const char* at = text;
+            for (int k = 0; k < 3; ++k) {
+                start[k] = std::strtod(at, &end);
+                bool separator_ok = k < 2 ? *end == ',' : *end == 0;
+                if (end == at || !separator_ok || !std::isfinite(start[k])) {
+                    std::fprintf(stderr,
+                                 "aibo-robot: --start: expected X,Y,DEG (mm, mm, degrees): %s\n",
+                                 text);
+                    return 1;
+                }
+                at = end + 1;
+            }
+            const openr::body::EmbeddedField field;
+            if (std::fabs(start[0]) >= field.half_length_mm ||
+                std::fabs(start[1]) >= field.half_width_mm) {
+                std::fprintf(stderr,
+                             "aibo-robot: --start: %s is outside the field's walls (|x| < %g, "
+                             "|y| < %g mm)\n",
+                             text, field.half_length_mm, field.half_width_mm);
+                return 1;
+            }
         } else if (arg == "--lifted") {
             lifted = true;
         } else if (arg == "--realtime") {
@@ -143,10 +172,12 @@ int main(int argc, char** argv) {
         open_csv(outputs_file, openr::body::EFFECTOR_CSV_HEADER);
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
-    options.install_system_objects = [&robot, &outputs, &joints, &body, pause_at,
-                                      lifted](aperios::Kernel& kernel) {
+    options.install_system_objects = [&robot, &outputs, &joints, &body, pause_at, lifted,
+                                      start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         if (lifted) openr::body::ProcessBody().SetLifted(true);
+        openr::body::ProcessBody().SetStart(start[0], start[1],
+                                            start[2] * 3.14159265358979 / 180.0);
         if (joints) {
             std::ofstream* out = joints.get();
             robot->SetJointSink([out](const std::string& line) { *out << line; });

@@ -160,6 +160,28 @@ TEST_F(LocomotionTest, LegsWavingWithTheBodyHeldUpMoveNothing) {
     }
 }
 
+TEST_F(LocomotionTest, TheBodyStartsWhereToldAndWalksFromThere) {
+    std::vector<Sample> rows = Run("Crawl", 4.0, "--start -500,200,90");
+    ASSERT_GT(rows.size(), 400u);
+    EXPECT_EQ(rows[0].x, -500.0);
+    EXPECT_EQ(rows[0].y, 200.0);
+    EXPECT_EQ(rows[0].heading_deg, 90.0);
+    // Facing +y, the walk goes up the field.
+    EXPECT_GT(rows.back().y, rows[0].y + 50.0);
+    EXPECT_LT(std::fabs(rows.back().x - rows[0].x), 30.0);
+}
+
+TEST_F(LocomotionTest, AStartOffTheFieldOrMisspeltIsRefused) {
+    RunResult r = RunRobot(BuiltTree("Crawl"), "--duration 1 --start 3000,0,0", scratch);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--start: 3000,0,0 is outside the field's walls"), std::string::npos)
+        << r.err;
+    r = RunRobot(BuiltTree("Crawl"), "--duration 1 --start 10,20", scratch);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--start: expected X,Y,DEG (mm, mm, degrees): 10,20"), std::string::npos)
+        << r.err;
+}
+
 TEST_F(LocomotionTest, LyingDownLowersTheCameraAndSittingTheRear) {
     std::vector<Sample> rows = Run("Poses", (POSES_LYING_FRAME + 16) * 0.008);
     ASSERT_GT(static_cast<int>(rows.size()), POSES_LYING_FRAME);

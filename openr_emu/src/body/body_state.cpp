@@ -86,6 +86,13 @@ void Body::SetLifted(bool lifted) {
     if (m_lifted) HoldUp(m_pose.stance);
 }
 
+void Body::SetStart(double x_mm, double y_mm, double heading_rad) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_pose.x_mm = x_mm;
+    m_pose.y_mm = y_mm;
+    m_pose.heading_rad = heading_rad;
+}
+
 void Body::HoldUp(Stance& stance) {
     // Held level by the trunk, the lowest paw LIFTED_CLEARANCE_MM clear of
     // the floor: nothing touches, nothing bears weight, nothing tilts.

@@ -15,7 +15,9 @@ namespace openr {
 namespace body {
 
 struct BodyPose {
-    double x_mm = 0.0;  // on the floor, from where the run began
+    // On the embedded field (psd.h): the run begins at the start pose
+    // (Body::SetStart; by default the centre, facing +x).
+    double x_mm = 0.0;
     double y_mm = 0.0;
     double heading_rad = 0.0;  // counter-clockwise seen from above
     Stance stance;
@@ -36,6 +38,8 @@ public:
     // touches the ground, so waving legs move nothing, the paw switches
     // read 0 and the accelerometers see the body level. Off by default.
     void SetLifted(bool lifted);
+    // Places the body on the field, before the run (heading in radians).
+    void SetStart(double x_mm, double y_mm, double heading_rad);
 
 private:
     void HoldUp(Stance& stance);

@@ -6,6 +6,7 @@
 
 #include "body_state.h"
 #include "joints.h"
+#include "psd.h"
 
 namespace openr {
 namespace body {
@@ -56,7 +57,7 @@ void ReadSensor(const PrimitiveSpec& spec, OPrimitiveID id, OSensorValue* value)
         int leg = LegOfLocator(spec.locator);
         value->value = leg >= 0 && ProcessBody().Pose().stance.contact[leg] ? 1 : 0;
     }
-    if (name[0] == 'p') value->value = PSD_FAR_UM;
+    if (name[0] == 'p') value->value = PsdReading(EmbeddedField{}, CameraOf(ProcessBody().Pose()));
     if (name[0] == 't') value->value = ROOM_TEMPERATURE;
 }
 

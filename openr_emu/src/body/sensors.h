@@ -5,8 +5,9 @@
 // accelerometers read the floor's push along the ground's normal as the
 // body's stance tilts it (a3 up, a1 forward, a2 right; +1 g on a3 standing
 // level), and a paw switch is closed while its paw is in contact
-// (body_state.h). The rest reads an empty floor: the PSD its far end
-// (nothing in range), 25 °C on the thermometer, every touch sensor open.
+// (body_state.h). The PSD reads the distance along the camera's axis to
+// the embedded field's floor or walls (psd.h). The rest reads 25 °C on the
+// thermometer and every touch sensor open.
 #pragma once
 
 #include <OPENR/ODataFormats.h>
@@ -18,7 +19,6 @@ namespace body {
 
 // Standard gravity in µm/s², the accelerometers' unit.
 const slongword GRAVITY_UM_S2 = 9806650;
-const slongword PSD_FAR_UM = 900000;
 const slongword ROOM_TEMPERATURE = 25000000;  // µ°C
 
 // The data type a sensor frame gives for this primitive.
