@@ -21,6 +21,7 @@ add_library(OPENR SHARED
   src/body/body_state.cpp
   src/body/camera_pose.cpp
   src/body/psd.cpp
+  src/body/touch.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <string>
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include "body/body_state.h"
 #include "body/power.h"
 #include "body/psd.h"
+#include "body/touch.h"
 #include "body/virtual_robot.h"
 
 namespace {
@@ -32,6 +34,8 @@ void Usage(FILE* out) {
         "  --trace FILE         write one line per dispatched message to FILE\n"
         "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
         "  --lifted             hold the body in the air: no paw touches the ground\n"
+        "  --press NAME@T+D     press a touch sensor (head, head-front, chin, back) at T s\n"
+        "                       for D s; repeatable\n"
         "  --start X,Y,DEG      start on the field at X, Y mm facing DEG (default 0,0,0:\n"
         "                       the centre, facing +x)\n"
         "  --help               this text\n\n"
@@ -85,6 +89,15 @@ int main(int argc, char** argv) {
                 return 1;
             }
             pause_at = number;
+        } else if (arg == "--press") {
+            const char* text = value("--press");
+            std::string error;
+            std::optional<openr::body::Press> press = openr::body::ParsePress(text, &error);
+            if (!press) {
+                std::fprintf(stderr, "aibo-robot: --press: %s\n", error.c_str());
+                return 1;
+            }
+            openr::body::ProcessTouch().Schedule(*press);
         } else if (arg == "--start") {
             const char* text = value("--start");
             char* end = nullptr;

@@ -11,6 +11,12 @@ openr_add_object(TARGET HandStub OCF robots/HandStub/handStub.ocf
 openr_add_memory_stick(TARGET HandStub_ms DIR HandStub/MS
                        CONF_DIR robots/HandStub/MS/OPEN-R/MW/CONF OBJECTS HandStub)
 
+openr_add_object(TARGET TouchProbe STUB_CFG robots/TouchProbe/stub.cfg
+                 OCF robots/TouchProbe/touchProbe.ocf SOURCES robots/TouchProbe/TouchProbe.cc
+                 INCLUDE_DIRS robots/TouchProbe BIN_NAME TCHPROBE.BIN)
+openr_add_memory_stick(TARGET TouchProbe_ms DIR TouchProbe/MS
+                       CONF_DIR robots/TouchProbe/MS/OPEN-R/MW/CONF OBJECTS TouchProbe)
+
 aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
@@ -23,3 +29,5 @@ target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu
                            ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn
                            ${CMAKE_SOURCE_DIR}/sample_robots/Poses/Poses)
 add_dependencies(locomotion_test aibo-robot sample_robots)
+aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_test.cpp)
+add_dependencies(touch_run_test aibo-robot TouchProbe_ms)

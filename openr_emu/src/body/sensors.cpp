@@ -7,6 +7,7 @@
 #include "body_state.h"
 #include "joints.h"
 #include "psd.h"
+#include "touch.h"
 
 namespace openr {
 namespace body {
@@ -59,6 +60,9 @@ void ReadSensor(const PrimitiveSpec& spec, OPrimitiveID id, OSensorValue* value)
     }
     if (name[0] == 'p') value->value = PsdReading(EmbeddedField{}, CameraOf(ProcessBody().Pose()));
     if (name[0] == 't') value->value = ROOM_TEMPERATURE;
+    if (std::optional<slongword> pressed = ProcessTouch().Reading(spec.locator)) {
+        value->value = *pressed;
+    }
 }
 
 }  // namespace body

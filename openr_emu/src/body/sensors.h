@@ -6,8 +6,9 @@
 // body's stance tilts it (a3 up, a1 forward, a2 right; +1 g on a3 standing
 // level), and a paw switch is closed while its paw is in contact
 // (body_state.h). The PSD reads the distance along the camera's axis to
-// the embedded field's floor or walls (psd.h). The rest reads 25 °C on the
-// thermometer and every touch sensor open.
+// the embedded field's floor or walls (psd.h). The head, chin and back
+// sensors read pressed while a scheduled press holds them (touch.h), open
+// otherwise; the thermometer reads 25 °C.
 #pragma once
 
 #include <OPENR/ODataFormats.h>

@@ -5,6 +5,7 @@
 #include "body/joints.h"
 #include "body/power.h"
 #include "body/sensors.h"
+#include "body/touch.h"
 
 #include <MCOOP.h>
 #include <OPENR/OPENRMessages.h>
@@ -262,6 +263,7 @@ void VirtualRobot::Tick() {
             Ask(channel);
         }
     }
+    ProcessTouch().SetTime(static_cast<double>(m_kernel.Now()) * 1e-6);
     SampleSensors();
     if (m_joint_sink) TraceJoints();
 }
