@@ -189,6 +189,9 @@ int main(int argc, char** argv) {
                                       start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         if (lifted) openr::body::ProcessBody().SetLifted(true);
+        robot->SetNoticeSink([](const std::string& text) {
+            std::fprintf(stderr, "aibo-robot: %s\n", text.c_str());
+        });
         openr::body::ProcessBody().SetStart(start[0], start[1],
                                             start[2] * 3.14159265358979 / 180.0);
         if (joints) {

@@ -17,6 +17,11 @@ openr_add_object(TARGET TouchProbe STUB_CFG robots/TouchProbe/stub.cfg
 openr_add_memory_stick(TARGET TouchProbe_ms DIR TouchProbe/MS
                        CONF_DIR robots/TouchProbe/MS/OPEN-R/MW/CONF OBJECTS TouchProbe)
 
+openr_add_object(TARGET Tumble STUB_CFG robots/Tumble/stub.cfg OCF robots/Tumble/tumble.ocf
+                 SOURCES robots/Tumble/Tumble.cc INCLUDE_DIRS robots/Tumble BIN_NAME TUMBLE.BIN)
+openr_add_memory_stick(TARGET Tumble_ms DIR Tumble/MS CONF_DIR robots/Tumble/MS/OPEN-R/MW/CONF
+                       OBJECTS Tumble)
+
 aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
@@ -28,6 +33,6 @@ target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu
                            ${CMAKE_SOURCE_DIR}/sample_robots/Crawl/Crawl
                            ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn
                            ${CMAKE_SOURCE_DIR}/sample_robots/Poses/Poses)
-add_dependencies(locomotion_test aibo-robot sample_robots)
+add_dependencies(locomotion_test aibo-robot sample_robots Tumble_ms)
 aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_test.cpp)
 add_dependencies(touch_run_test aibo-robot TouchProbe_ms)

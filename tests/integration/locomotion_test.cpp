@@ -3,7 +3,8 @@
 // stance, body pose): Crawl walks as far as its stride geometry predicts,
 // Turn turns on the spot by the angle its geometry predicts, legs that
 // wave with the body held up (--lifted) move nothing, and Poses' lying down
-// lowers the camera (sitting lowers the rear). The predictions come
+// lowers the camera (sitting lowers the rear), and a fall is told to the
+// user once, with its time. The predictions come
 // from the gaits' own key poses (CrawlGait.h, TurnGait.h) through the leg
 // forward kinematics, not from typed-in figures.
 #include <gtest/gtest.h>
@@ -180,6 +181,23 @@ TEST_F(LocomotionTest, AStartOffTheFieldOrMisspeltIsRefused) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("--start: expected X,Y,DEG (mm, mm, degrees): 10,20"), std::string::npos)
         << r.err;
+}
+
+TEST_F(LocomotionTest, EachFallIsToldOnceWithItsTime) {
+    RunResult r = RunRobot(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Tumble/MS",
+                           "--duration 7", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::regex told(
+        R"(aibo-robot: the robot falls over at (\d+\.\d+) s: no paws hold its centre of mass)");
+    std::vector<double> times;
+    for (std::sregex_iterator i(r.err.begin(), r.err.end(), told), end; i != end; ++i)
+        times.push_back(std::stod((*i)[1]));
+    // Down once on the way to 2 s and once on the way to 6 s.
+    ASSERT_EQ(times.size(), 2u) << r.err;
+    EXPECT_GT(times[0], 1.0);
+    EXPECT_LT(times[0], 2.5);
+    EXPECT_GT(times[1], 5.0);
+    EXPECT_LT(times[1], 6.5);
 }
 
 TEST_F(LocomotionTest, LyingDownLowersTheCameraAndSittingTheRear) {

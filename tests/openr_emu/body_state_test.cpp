@@ -91,4 +91,16 @@ TEST(BodyState, LegsWavingWithTheBodyHeldUpMoveNothing) {
     EXPECT_GT(ProcessBody().Pose().x_mm, start.x_mm + 10);
 }
 
+TEST(BodyState, AFallCountsOnceHoweverLongItLasts) {
+    Pose(0, 0, 0, 0);
+    const int before = ProcessBody().Falls();
+    // Every leg swung far back: all four paws behind the centre of mass.
+    for (int frame = 0; frame < 5; ++frame) Pose(-80, 0, 60, 0);
+    EXPECT_TRUE(ProcessBody().Pose().stance.falls);
+    EXPECT_EQ(ProcessBody().Falls(), before + 1);
+    Pose(0, 0, 0, 0);
+    EXPECT_FALSE(ProcessBody().Pose().stance.falls);
+    EXPECT_EQ(ProcessBody().Falls(), before + 1);
+}
+
 }  // namespace

@@ -75,6 +75,7 @@ void Body::Update() {
         m_pose.y_mm += s * step.dx_mm + c * step.dy_mm;
         m_pose.heading_rad += step.dtheta_rad;
     }
+    if (stance.falls && !m_pose.stance.falls) ++m_falls;
     m_started = true;
     for (int leg = 0; leg < 4; ++leg) m_pose.paws[leg] = paws[leg];
     m_pose.stance = stance;
@@ -84,6 +85,11 @@ void Body::SetLifted(bool lifted) {
     std::lock_guard<std::mutex> lock(m_mutex);
     m_lifted = lifted;
     if (m_lifted) HoldUp(m_pose.stance);
+}
+
+int Body::Falls() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_falls;
 }
 
 void Body::SetStart(double x_mm, double y_mm, double heading_rad) {

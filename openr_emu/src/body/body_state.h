@@ -38,6 +38,9 @@ public:
     // touches the ground, so waving legs move nothing, the paw switches
     // read 0 and the accelerometers see the body level. Off by default.
     void SetLifted(bool lifted);
+    // How many times the body has fallen over: the stance's falls turning
+    // on counts one, however long it stays down.
+    int Falls() const;
     // Places the body on the field, before the run (heading in radians).
     void SetStart(double x_mm, double y_mm, double heading_rad);
 
@@ -48,6 +51,7 @@ private:
     BodyPose m_pose;
     bool m_started = false;
     bool m_lifted = false;
+    int m_falls = 0;
 };
 
 Body& ProcessBody();

@@ -252,6 +252,16 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
 void VirtualRobot::Tick() {
     ProcessJoints().Step(static_cast<double>(MOTION_FRAME_US));
     ProcessBody().Update();
+    if (int falls = ProcessBody().Falls(); falls != m_falls_told) {
+        m_falls_told = falls;
+        const std::string text = "the robot falls over at " + aperios::SecondsText(m_kernel.Now()) +
+                                 " s: no paws hold its centre of mass";
+        if (m_notice_sink) {
+            m_notice_sink(text);
+        } else {
+            std::fprintf(stderr, "%s\n", text.c_str());
+        }
+    }
     if (m_body_sink) TraceBody();
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;

@@ -83,6 +83,9 @@ public:
     void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
     void SetJointSink(JointSink sink) { m_joint_sink = std::move(sink); }
     void SetBodySink(JointSink sink) { m_body_sink = std::move(sink); }
+    // Where notices for the user go (one line each, no newline): the body
+    // falling over. Without a sink they go to stderr.
+    void SetNoticeSink(JointSink sink) { m_notice_sink = std::move(sink); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
 
@@ -136,6 +139,8 @@ private:
     std::function<void(const EffectorEvent&)> m_sink;
     JointSink m_joint_sink;
     JointSink m_body_sink;
+    JointSink m_notice_sink;
+    int m_falls_told = 0;
     void TraceJoints();
     void TraceBody();
 

@@ -1,0 +1,37 @@
+// Tumble: a test robot that falls over twice (TumbleScript.h).
+#ifndef Tumble_h_DEFINED
+#define Tumble_h_DEFINED
+
+#include <OPENR/OObject.h>
+#include <OPENR/OSubject.h>
+#include <OPENR/OObserver.h>
+#include <OPENR/ODataFormats.h>
+#include "def.h"
+#include "TumbleScript.h"
+
+const int TUMBLE_VECTORS = 2;
+
+class Tumble : public OObject {
+public:
+    Tumble();
+    virtual ~Tumble() {}
+
+    OSubject* subject[numOfSubject];
+    OObserver* observer[numOfObserver];
+
+    virtual OStatus DoInit(const OSystemEvent& event);
+    virtual OStatus DoStart(const OSystemEvent& event);
+    virtual OStatus DoStop(const OSystemEvent& event);
+    virtual OStatus DoDestroy(const OSystemEvent& event);
+
+    void Ready(const OReadyEvent& event);
+
+private:
+    void SendNext();
+
+    OPrimitiveID joint_[TUMBLE_JOINTS];
+    RCRegion* region_[TUMBLE_VECTORS];
+    int frame_;
+};
+
+#endif
