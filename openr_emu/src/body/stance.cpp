@@ -5,7 +5,9 @@
 // which the body can rest touches the lower convex hull of the paw centres
 // (the balls all have one radius, so the ground is that plane moved down by
 // the radius). Four paws give at most four triples, so the search is a loop,
-// not a hull algorithm.
+// not a hull algorithm. The paws' load shares come from the rest pose with
+// the paws as springs (Loads), and the body's motion between two frames is
+// the load-weighted rigid fit of the paws' places on the ground.
 #include "stance.h"
 
 #include <algorithm>
