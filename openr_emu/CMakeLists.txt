@@ -23,6 +23,9 @@ add_library(OPENR SHARED
   src/camera/camera_settings.cpp
   src/camera/cdt_state.cpp
   src/camera/fbk_image_vector.cpp
+  src/body/camera_pose.cpp
+  src/body/psd.cpp
+  src/body/touch.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
 target_include_directories(OPENR PUBLIC include)

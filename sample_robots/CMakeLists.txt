@@ -39,7 +39,7 @@ openr_add_memory_stick(TARGET PowerWatch_ms DIR PowerWatch/MS
                        CONF_DIR PowerWatch/MS/OPEN-R/MW/CONF OBJECTS PowerWatch)
 
 openr_add_object(TARGET Crawl STUB_CFG Crawl/Crawl/stub.cfg OCF Crawl/Crawl/crawl.ocf
-                 SOURCES Crawl/Crawl/Crawl.cc INCLUDE_DIRS Crawl/Crawl BIN_NAME CRAWL.BIN)
+                 SOURCES Crawl/Crawl/Crawl.cc INCLUDE_DIRS Crawl/Crawl include BIN_NAME CRAWL.BIN)
 openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/CONF
                        OBJECTS Crawl)
 
@@ -68,7 +68,17 @@ openr_add_object(TARGET Beep STUB_CFG Beep/Beep/stub.cfg OCF Beep/Beep/beep.ocf
 openr_add_memory_stick(TARGET Beep_ms DIR Beep/MS CONF_DIR Beep/MS/OPEN-R/MW/CONF
                        OBJECTS Beep)
 
+openr_add_object(TARGET Turn STUB_CFG Turn/Turn/stub.cfg OCF Turn/Turn/turn.ocf
+                 SOURCES Turn/Turn/Turn.cc INCLUDE_DIRS Turn/Turn include BIN_NAME TURN.BIN)
+openr_add_memory_stick(TARGET Turn_ms DIR Turn/MS CONF_DIR Turn/MS/OPEN-R/MW/CONF
+                       OBJECTS Turn)
+
+openr_add_object(TARGET Poses STUB_CFG Poses/Poses/stub.cfg OCF Poses/Poses/poses.ocf
+                 SOURCES Poses/Poses/Poses.cc INCLUDE_DIRS Poses/Poses BIN_NAME POSES.BIN)
+openr_add_memory_stick(TARGET Poses_ms DIR Poses/MS CONF_DIR Poses/MS/OPEN-R/MW/CONF
+                       OBJECTS Poses)
+
 # Every sample's memory stick, built by default.
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
-                                            PowerWatch_ms Crawl_ms BallTrack_ms MasterSlave_ms
-                                            SensorPrint_ms Beep_ms)
+                                            PowerWatch_ms Crawl_ms Turn_ms Poses_ms BallTrack_ms
+                                            MasterSlave_ms SensorPrint_ms Beep_ms)

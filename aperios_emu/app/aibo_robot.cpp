@@ -1,4 +1,5 @@
 // aibo-robot: boots one robot's memory-stick tree and runs it.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -6,13 +7,17 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <string>
 #include <unistd.h>
 
 #include "aperios/crash.h"
 #include "aperios/runner.h"
+#include "body/body_state.h"
 #include "body/power.h"
+#include "body/psd.h"
+#include "body/touch.h"
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
 #include "sound/audio_robot.h"
@@ -32,6 +37,11 @@ void Usage(FILE* out) {
         "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
         "  --trace FILE         write one line per dispatched message to FILE\n"
         "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+        "  --lifted             hold the body in the air: no paw touches the ground\n"
+        "  --press NAME@T+D     press a touch sensor (head, head-front, chin, back) at T s\n"
+        "                       for D s; repeatable\n"
+        "  --start X,Y,DEG      start on the field at X, Y mm facing DEG (default 0,0,0:\n"
+        "                       the centre, facing +x)\n"
         "  --speaker-wav FILE   write what the speaker plays to FILE (WAV, its own format)\n"
         "  --mic-wav FILE       the mic hears FILE (WAV, 16000 Hz 16-bit, mono or stereo),\n"
         "                       then silence (default: silence)\n"
@@ -72,6 +82,9 @@ int main(int argc, char** argv) {
     camera.scene_path = std::string(AIBO_DATA_DIR) + "/scenes/field_2004.scene";
     std::string scenario_file;
     std::vector<openr::image::BallMove> ball_moves;
+    bool lifted = false;
+    double start[3] = {0, 0, 0};
+    bool start_given = false;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -99,6 +112,42 @@ int main(int argc, char** argv) {
                 return 1;
             }
             pause_at = number;
+        } else if (arg == "--press") {
+            const char* text = value("--press");
+            std::string error;
+            std::optional<openr::body::Press> press = openr::body::ParsePress(text, &error);
+            if (!press) {
+                std::fprintf(stderr, "aibo-robot: --press: %s\n", error.c_str());
+                return 1;
+            }
+            openr::body::ProcessTouch().Schedule(*press);
+        } else if (arg == "--start") {
+            start_given = true;
+            const char* text = value("--start");
+            char* end = nullptr;
+            const char* at = text;
+            for (int k = 0; k < 3; ++k) {
+                start[k] = std::strtod(at, &end);
+                bool separator_ok = k < 2 ? *end == ',' : *end == 0;
+                if (end == at || !separator_ok || !std::isfinite(start[k])) {
+                    std::fprintf(stderr,
+                                 "aibo-robot: --start: expected X,Y,DEG (mm, mm, degrees): %s\n",
+                                 text);
+                    return 1;
+                }
+                at = end + 1;
+            }
+            const openr::body::EmbeddedField field;
+            if (std::fabs(start[0]) >= field.half_length_mm ||
+                std::fabs(start[1]) >= field.half_width_mm) {
+                std::fprintf(stderr,
+                             "aibo-robot: --start: %s is outside the field's walls (|x| < %g, "
+                             "|y| < %g mm)\n",
+                             text, field.half_length_mm, field.half_width_mm);
+                return 1;
+            }
+        } else if (arg == "--lifted") {
+            lifted = true;
         } else if (arg == "--realtime") {
             options.realtime = true;
         } else if (arg == "--design") {
@@ -187,6 +236,13 @@ int main(int argc, char** argv) {
     try {
         camera::WorldState scenario;
         if (!scenario_file.empty()) scenario = camera::LoadScenario(scenario_file);
+        // The scenario's first robot is this one: where it starts, unless
+        // --start says otherwise.
+        if (!scenario.robots.empty() && !start_given) {
+            start[0] = scenario.robots[0].x;
+            start[1] = scenario.robots[0].y;
+            start[2] = scenario.robots[0].heading * 180.0 / 3.14159265358979;
+        }
         field = std::make_unique<openr::image::EmbeddedField>(std::move(scenario), ball_moves);
         openr::image::EmbeddedField* f = field.get();
         camera_source = std::make_unique<openr::image::CameraImageSource>(
@@ -222,9 +278,16 @@ int main(int argc, char** argv) {
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &camera_source, pause_at](aperios::Kernel& kernel) {
+                                      &body, &camera_source, pause_at, lifted,
+                                      start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(camera_source));
+        if (lifted) openr::body::ProcessBody().SetLifted(true);
+        robot->SetNoticeSink([](const std::string& text) {
+            std::fprintf(stderr, "aibo-robot: %s\n", text.c_str());
+        });
+        openr::body::ProcessBody().SetStart(start[0], start[1],
+                                            start[2] * 3.14159265358979 / 180.0);
         if (joints) {
             std::ofstream* out = joints.get();
             robot->SetJointSink([out](const std::string& line) { *out << line; });

@@ -11,6 +11,17 @@ openr_add_object(TARGET HandStub OCF robots/HandStub/handStub.ocf
 openr_add_memory_stick(TARGET HandStub_ms DIR HandStub/MS
                        CONF_DIR robots/HandStub/MS/OPEN-R/MW/CONF OBJECTS HandStub)
 
+openr_add_object(TARGET TouchProbe STUB_CFG robots/TouchProbe/stub.cfg
+                 OCF robots/TouchProbe/touchProbe.ocf SOURCES robots/TouchProbe/TouchProbe.cc
+                 INCLUDE_DIRS robots/TouchProbe BIN_NAME TCHPROBE.BIN)
+openr_add_memory_stick(TARGET TouchProbe_ms DIR TouchProbe/MS
+                       CONF_DIR robots/TouchProbe/MS/OPEN-R/MW/CONF OBJECTS TouchProbe)
+
+openr_add_object(TARGET Tumble STUB_CFG robots/Tumble/stub.cfg OCF robots/Tumble/tumble.ocf
+                 SOURCES robots/Tumble/Tumble.cc INCLUDE_DIRS robots/Tumble BIN_NAME TUMBLE.BIN)
+openr_add_memory_stick(TARGET Tumble_ms DIR Tumble/MS CONF_DIR robots/Tumble/MS/OPEN-R/MW/CONF
+                       OBJECTS Tumble)
+
 aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
@@ -31,3 +42,13 @@ add_dependencies(sound_boot_test aibo-robot sample_robots MicListen_ms)
 # The camera on the embedded field: BallTrack finds and follows the ball.
 aibo_add_test(NAME camera_field_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/camera_field_test.cpp)
 add_dependencies(camera_field_test aibo-robot sample_robots)
+aibo_add_test(NAME locomotion_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/locomotion_test.cpp
+              LIBS aibo::openr)
+target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu/src
+                           ${CMAKE_SOURCE_DIR}/sample_robots/include
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Crawl/Crawl
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Turn/Turn
+                           ${CMAKE_SOURCE_DIR}/sample_robots/Poses/Poses)
+add_dependencies(locomotion_test aibo-robot sample_robots Tumble_ms)
+aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_test.cpp)
+add_dependencies(touch_run_test aibo-robot TouchProbe_ms)

@@ -1,6 +1,7 @@
 // The body's stance and pose.
 #include "body_state.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -66,16 +67,50 @@ void Body::Update() {
     Paws(paws);
     Stance stance = StanceOnFlatGround(Ers210(), paws);
     std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_lifted) HoldUp(stance);
     if (m_started) {
-        Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance.contact, stance.contact);
+        Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance, stance);
         double c = std::cos(m_pose.heading_rad), s = std::sin(m_pose.heading_rad);
         m_pose.x_mm += c * step.dx_mm - s * step.dy_mm;
         m_pose.y_mm += s * step.dx_mm + c * step.dy_mm;
         m_pose.heading_rad += step.dtheta_rad;
     }
+    if (stance.falls && !m_pose.stance.falls) ++m_falls;
     m_started = true;
     for (int leg = 0; leg < 4; ++leg) m_pose.paws[leg] = paws[leg];
     m_pose.stance = stance;
+}
+
+void Body::SetLifted(bool lifted) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_lifted = lifted;
+    if (m_lifted) HoldUp(m_pose.stance);
+}
+
+int Body::Falls() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_falls;
+}
+
+void Body::SetStart(double x_mm, double y_mm, double heading_rad) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_pose.x_mm = x_mm;
+    m_pose.y_mm = y_mm;
+    m_pose.heading_rad = heading_rad;
+}
+
+void Body::HoldUp(Stance& stance) {
+    // Held level by the trunk, the lowest paw LIFTED_CLEARANCE_MM clear of
+    // the floor: nothing touches, nothing bears weight, nothing tilts.
+    stance.height_mm += LIFTED_CLEARANCE_MM;
+    stance.pitch_rad = 0.0;
+    stance.roll_rad = 0.0;
+    stance.up = Vec3{0.0, 0.0, 1.0};
+    stance.falls = false;
+    for (int leg = 0; leg < 4; ++leg) {
+        stance.contact[leg] = false;
+        stance.load[leg] = 0.0;
+    }
 }
 
 BodyPose Body::Pose() const {
@@ -86,6 +121,30 @@ BodyPose Body::Pose() const {
 Body& ProcessBody() {
     static Body body;
     return body;
+}
+
+BodyOnFloor OnFloor(const BodyPose& pose) {
+    BodyOnFloor floor;
+    floor.x_mm = pose.x_mm;
+    floor.y_mm = pose.y_mm;
+    floor.heading_rad = pose.heading_rad;
+    floor.height_mm = pose.stance.height_mm;
+    floor.pitch_rad = pose.stance.pitch_rad;
+    floor.roll_rad = pose.stance.roll_rad;
+    return floor;
+}
+
+CameraPose CameraOf(const BodyPose& pose) {
+    static const std::array<OPrimitiveID, 3> NECK = [] {
+        static const char* const LOCATORS[3] = {"PRM:/r1/c1-Joint2:j1", "PRM:/r1/c1/c2-Joint2:j2",
+                                                "PRM:/r1/c1/c2/c3-Joint2:j3"};
+        PrimitiveTable table = Ers210Primitives();
+        std::array<OPrimitiveID, 3> ids{};
+        for (int j = 0; j < 3; ++j) ids[j] = PrimitiveIDOfIndex(FindPrimitive(table, LOCATORS[j]));
+        return ids;
+    }();
+    return CameraPoseOnFloor(Ers210(), OnFloor(pose), MeasuredRadians(NECK[0]),
+                             MeasuredRadians(NECK[1]), MeasuredRadians(NECK[2]));
 }
 
 int LegOfLocator(const char* locator) {

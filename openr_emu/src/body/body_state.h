@@ -7,6 +7,7 @@
 
 #include <mutex>
 
+#include "camera_pose.h"
 #include "ers210_geometry.h"
 #include "stance.h"
 
@@ -14,12 +15,17 @@ namespace openr {
 namespace body {
 
 struct BodyPose {
-    double x_mm = 0.0;  // on the floor, from where the run began
+    // On the embedded field (psd.h): the run begins at the start pose
+    // (Body::SetStart; by default the centre, facing +x).
+    double x_mm = 0.0;
     double y_mm = 0.0;
     double heading_rad = 0.0;  // counter-clockwise seen from above
     Stance stance;
     Vec3 paws[4];  // paw ball centres, body frame, Leg order
 };
+
+// How far the lowest paw hangs above the floor when the body is lifted.
+constexpr double LIFTED_CLEARANCE_MM = 100.0;
 
 class Body {
 public:
@@ -28,14 +34,34 @@ public:
     // pose by the contact feet's motion since the last update.
     void Update();
     BodyPose Pose() const;
+    // Holds the body in the air (a hand under its trunk, or a stand): no paw
+    // touches the ground, so waving legs move nothing, the paw switches
+    // read 0 and the accelerometers see the body level. Off by default.
+    void SetLifted(bool lifted);
+    // How many times the body has fallen over: the stance's falls turning
+    // on counts one, however long it stays down.
+    int Falls() const;
+    // Places the body on the field, before the run (heading in radians).
+    void SetStart(double x_mm, double y_mm, double heading_rad);
 
 private:
+    void HoldUp(Stance& stance);
+
     mutable std::mutex m_mutex;
     BodyPose m_pose;
     bool m_started = false;
+    bool m_lifted = false;
+    int m_falls = 0;
 };
 
 Body& ProcessBody();
+
+// The body's pose as camera_pose.h takes it.
+BodyOnFloor OnFloor(const BodyPose& pose);
+
+// The camera's pose for a body pose and the neck joints' measured angles
+// (PRM:/r1/c1-Joint2:j1 tilt, .../c2-Joint2:j2 pan, .../c3-Joint2:j3 roll).
+CameraPose CameraOf(const BodyPose& pose);
 
 // The leg a paw switch locator belongs to, or -1 (r2 left fore, r3 left
 // hind, r4 right fore, r5 right hind).

@@ -6,6 +6,7 @@
 #include "body/joints.h"
 #include "body/power.h"
 #include "body/sensors.h"
+#include "body/touch.h"
 
 #include <MCOOP.h>
 #include <OPENR/OPENRMessages.h>
@@ -41,7 +42,8 @@ const Selector IMAGE_READY = 11;
 const char* const EFFECTOR_CSV_HEADER = "time_s,locator,kind,value\n";
 const char* const JOINTS_CSV_HEADER = "time_s,locator,command_urad,measured_urad\n";
 const char* const BODY_CSV_HEADER =
-    "time_s,x_mm,y_mm,heading_deg,height_mm,pitch_deg,roll_deg,contacts_lf_lh_rf_rh,falls\n";
+    "time_s,x_mm,y_mm,heading_deg,height_mm,pitch_deg,roll_deg,contacts_lf_lh_rf_rh,falls,"
+    "camera_z_mm\n";
 
 std::string EffectorCsvLine(const EffectorEvent& event) {
     static const char* const KINDS[] = {"joint", "ear", "led"};
@@ -270,6 +272,16 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
 void VirtualRobot::Tick() {
     ProcessJoints().Step(static_cast<double>(MOTION_FRAME_US));
     ProcessBody().Update();
+    if (int falls = ProcessBody().Falls(); falls != m_falls_told) {
+        m_falls_told = falls;
+        const std::string text = "the robot falls over at " + aperios::SecondsText(m_kernel.Now()) +
+                                 " s: no paws hold its centre of mass";
+        if (m_notice_sink) {
+            m_notice_sink(text);
+        } else {
+            std::fprintf(stderr, "%s\n", text.c_str());
+        }
+    }
     if (m_body_sink) TraceBody();
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;
@@ -284,6 +296,7 @@ void VirtualRobot::Tick() {
             if (channel.vectors.size() < 2) Ask(channel);
         }
     }
+    ProcessTouch().SetTime(static_cast<double>(m_kernel.Now()) * 1e-6);
     SampleSensors();
     m_camera->OnFrame(m_kernel.Now(), m_frame);
     if (m_joint_sink) TraceJoints();
@@ -292,12 +305,13 @@ void VirtualRobot::Tick() {
 void VirtualRobot::TraceBody() {
     BodyPose p = ProcessBody().Pose();
     const double DEG = 180.0 / 3.14159265358979;
+    const CameraPose camera = CameraOf(p);
     char line[256];
-    std::snprintf(line, sizeof(line), "%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d\n",
+    std::snprintf(line, sizeof(line), "%s,%.2f,%.2f,%.3f,%.2f,%.3f,%.3f,%d%d%d%d,%d,%.2f\n",
                   aperios::SecondsText(m_kernel.Now()).c_str(), p.x_mm, p.y_mm, p.heading_rad * DEG,
                   p.stance.height_mm, p.stance.pitch_rad * DEG, p.stance.roll_rad * DEG,
                   p.stance.contact[0], p.stance.contact[1], p.stance.contact[2],
-                  p.stance.contact[3], p.stance.falls ? 1 : 0);
+                  p.stance.contact[3], p.stance.falls ? 1 : 0, camera.position[2]);
     m_body_sink(line);
 }
 

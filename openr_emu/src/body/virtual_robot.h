@@ -67,7 +67,8 @@ std::string EffectorCsvLine(const EffectorEvent& event);
 // The CSV of --trace joints=FILE: every 8 ms, each commanded joint's
 // command and measured angle.
 extern const char* const JOINTS_CSV_HEADER;
-// The CSV of --trace body=FILE: every 8 ms, the body's pose and stance.
+// The CSV of --trace body=FILE: every 8 ms, the body's pose and stance, and
+// the camera's height above the floor.
 extern const char* const BODY_CSV_HEADER;
 using JointSink = std::function<void(const std::string& csv_line)>;
 
@@ -87,6 +88,9 @@ public:
     void SetEventSink(std::function<void(const EffectorEvent&)> sink) { m_sink = std::move(sink); }
     void SetJointSink(JointSink sink) { m_joint_sink = std::move(sink); }
     void SetBodySink(JointSink sink) { m_body_sink = std::move(sink); }
+    // Where notices for the user go (one line each, no newline): the body
+    // falling over. Without a sink they go to stderr.
+    void SetNoticeSink(JointSink sink) { m_notice_sink = std::move(sink); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
     // What OVirtualRobotComm.FbkImageSensor's images are made of (the camera
@@ -145,6 +149,8 @@ private:
     std::function<void(const EffectorEvent&)> m_sink;
     JointSink m_joint_sink;
     JointSink m_body_sink;
+    JointSink m_notice_sink;
+    int m_falls_told = 0;
     void TraceJoints();
     void TraceBody();
 

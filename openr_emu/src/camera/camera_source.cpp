@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "body/body_state.h"
+#include "body/camera_pose.h"
 #include "body/ers210_primitives.h"
 #include "body/joints.h"
 #include "camera/camera_settings.h"
@@ -150,16 +151,26 @@ EmbeddedField::EmbeddedField(::camera::WorldState scenario, std::vector<BallMove
 
 ::camera::RobotState EmbeddedField::Self() const {
     ::camera::RobotState self = m_scenario.robots[0];
+    // The body's pose is on the field already (it began at the start pose).
     body::BodyPose pose = body::ProcessBody().Pose();
-    double c = std::cos(self.heading), s = std::sin(self.heading);
-    self.x += c * pose.x_mm - s * pose.y_mm;
-    self.y += s * pose.x_mm + c * pose.y_mm;
-    self.heading += pose.heading_rad;
+    self.x = pose.x_mm;
+    self.y = pose.y_mm;
+    self.heading = pose.heading_rad;
     self.joints = MeasuredJoints();
     return self;
 }
 
-::camera::CameraPose EmbeddedField::CameraNow() const { return ::camera::RobotCameraPose(Self()); }
+// The body model's camera (its stance's height, pitch and roll, the neck's
+// measured joints), stored column by column there and row by row here.
+::camera::CameraPose EmbeddedField::CameraNow() const {
+    body::CameraPose c = body::CameraOf(body::ProcessBody().Pose());
+    ::camera::CameraPose pose;
+    for (int i = 0; i < 3; ++i) pose.position[i] = c.position[i];
+    for (int r = 0; r < 3; ++r) {
+        for (int k = 0; k < 3; ++k) pose.rotation[3 * r + k] = c.rotation[3 * k + r];
+    }
+    return pose;
+}
 
 void EmbeddedField::StateAt(aperios::Micros at, ::camera::WorldState& out) const {
     out = m_scenario;

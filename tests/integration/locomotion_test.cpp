@@ -1,0 +1,220 @@
+// Boots the gait samples with aibo-robot and checks where their legs carry
+// the body, through the whole stack (effector, servos, leg kinematics,
+// stance, body pose): Crawl walks as far as its stride geometry predicts,
+// Turn turns on the spot by the angle its geometry predicts, legs that
+// wave with the body held up (--lifted) move nothing, and Poses' lying down
+// lowers the camera (sitting lowers the rear), and a fall is told to the
+// user once, with its time. The predictions come
+// from the gaits' own key poses (CrawlGait.h, TurnGait.h) through the leg
+// forward kinematics, not from typed-in figures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "CrawlGait.h"
+#include "PosesScript.h"
+#include "TurnGait.h"
+#include "body/ers210_geometry.h"
+#include "robot_run.h"
+
+namespace aibo_test {
+namespace {
+
+using openr::body::Ers210;
+using openr::body::Leg;
+using openr::body::LegForward;
+using openr::body::Vec3;
+
+constexpr double PI = 3.14159265358979323846;
+
+Vec3 Paw(int leg, const double* joints) {
+    return LegForward(Ers210(), static_cast<Leg>(leg), joints[leg * 3], joints[leg * 3 + 1],
+                      joints[leg * 3 + 2]);
+}
+
+// A leg stands in a frame when its knee is at the gait's stance angle.
+bool Stands(const FourBeatGait& gait, int leg, const double* joints) {
+    return std::fabs(joints[leg * 3 + 2] - gait.stanceKneeDeg * PI / 180.0) < 1e-9;
+}
+
+// What one cycle's stance phases predict, frame by frame over the gait's
+// own targets: each leg's paw travel in the body frame while it stands
+// (backward, in mm, and clockwise about the body origin, in radians: the
+// body moves by the opposite), averaged over the four legs.
+struct Prediction {
+    double stride_mm = 0.0;
+    double turn_rad = 0.0;
+};
+
+Prediction Predict(const FourBeatGait& gait) {
+    Prediction p;
+    double before[GAIT_JOINTS];
+    double after[GAIT_JOINTS];
+    GaitTargets(gait, gait.startFrames, before);
+    for (int f = 1; f <= GaitCycleFrames(gait); ++f) {
+        GaitTargets(gait, gait.startFrames + f, after);
+        for (int leg = 0; leg < GAIT_LEGS; ++leg) {
+            if (!Stands(gait, leg, before) || !Stands(gait, leg, after)) continue;
+            const Vec3 a = Paw(leg, before);
+            const Vec3 b = Paw(leg, after);
+            p.stride_mm += (a.x - b.x) / GAIT_LEGS;
+            double swept = std::atan2(b.y, b.x) - std::atan2(a.y, a.x);
+            p.turn_rad -= std::remainder(swept, 2 * PI) / GAIT_LEGS;
+        }
+        std::copy(after, after + GAIT_JOINTS, before);
+    }
+    return p;
+}
+
+struct Sample {
+    double x = 0.0;
+    double y = 0.0;
+    double heading_deg = 0.0;
+    double pitch_deg = 0.0;
+    bool falls = false;
+    double camera_z = 0.0;
+};
+
+class LocomotionTest : public ::testing::Test {
+protected:
+    void SetUp() override { scratch = ScratchDir("locomotion"); }
+    void TearDown() override { std::filesystem::remove_all(scratch); }
+
+    // Runs a sample with the body traced; one row per 8 ms frame.
+    std::vector<Sample> Run(const std::string& robot, double seconds,
+                            const std::string& extra = "") {
+        auto csv = scratch / "body.csv";
+        RunResult r = RunRobot(BuiltTree(robot),
+                               "--duration " + std::to_string(seconds) + " --trace body='" +
+                                   csv.string() + "' " + extra,
+                               scratch);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::vector<Sample> rows;
+        std::istringstream in(Slurp(csv));
+        // time, x, y, heading, height, pitch, roll, contacts, falls, camera z
+        std::regex row(
+            R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),[\d.]+,(-?[\d.]+),-?[\d.]+,\d{4},(\d),([\d.]+))");
+        for (std::string line; std::getline(in, line);) {
+            std::smatch m;
+            if (!std::regex_match(line, m, row)) continue;
+            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]),
+                            m[5] == "1", std::stod(m[6])});
+        }
+        return rows;
+    }
+
+    std::filesystem::path scratch;
+};
+
+constexpr int CYCLES = 6;
+
+TEST_F(LocomotionTest, CrawlWalksAsFarAsItsStridePredicts) {
+    const Prediction p = Predict(CRAWL_GAIT);
+    ASSERT_GT(p.stride_mm, 50.0);  // a J1 sweep of 32 deg on 135 mm legs
+    const int cycle = GaitCycleFrames(CRAWL_GAIT);
+    // Measured from the end of the first cycle, when the servos have
+    // caught up with the ease-in.
+    const int from = CRAWL_GAIT.startFrames + cycle;
+    const int to = from + CYCLES * cycle;
+    std::vector<Sample> rows = Run("Crawl", (to + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), to);
+    const double walked = rows[to].x - rows[from].x;
+    EXPECT_NEAR(walked, CYCLES * p.stride_mm, 0.1 * CYCLES * p.stride_mm);
+    EXPECT_LT(std::fabs(rows[to].y - rows[from].y), 0.1 * walked);
+    EXPECT_LT(std::fabs(rows[to].heading_deg - rows[from].heading_deg), 5.0);
+    for (size_t i = 0; i < rows.size(); ++i) ASSERT_FALSE(rows[i].falls) << "frame " << i;
+}
+
+TEST_F(LocomotionTest, TurnTurnsOnTheSpotByWhatItsGeometryPredicts) {
+    const Prediction p = Predict(TURN_GAIT);
+    ASSERT_GT(p.turn_rad, 0.1);  // counter-clockwise, some 15-20 deg a cycle
+    const int cycle = GaitCycleFrames(TURN_GAIT);
+    const int from = TURN_GAIT.startFrames + cycle;
+    const int to = from + CYCLES * cycle;
+    std::vector<Sample> rows = Run("Turn", (to + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), to);
+    const double turned = (rows[to].heading_deg - rows[from].heading_deg) * PI / 180.0;
+    // Within 15 %: the paws push along their circles only as straight lines
+    // of J1 and J2 allow, and they do not all sit on one circle.
+    EXPECT_NEAR(turned, CYCLES * p.turn_rad, 0.15 * CYCLES * p.turn_rad);
+    // On the spot: the body origin stays within a paw's stance travel of
+    // where it stood while it turns by more than a right angle.
+    double farthest = 0.0;
+    for (int i = from; i <= to; ++i)
+        farthest =
+            std::max(farthest, std::hypot(rows[i].x - rows[from].x, rows[i].y - rows[from].y));
+    EXPECT_LT(farthest, 60.0);
+    for (size_t i = 0; i < rows.size(); ++i) ASSERT_FALSE(rows[i].falls) << "frame " << i;
+}
+
+TEST_F(LocomotionTest, LegsWavingWithTheBodyHeldUpMoveNothing) {
+    // Crawl's legs go through their whole walk, but no paw is on the ground.
+    std::vector<Sample> rows = Run("Crawl", 5.0, "--lifted");
+    ASSERT_GT(rows.size(), 500u);
+    for (const Sample& s : rows) {
+        EXPECT_EQ(s.x, 0.0);
+        EXPECT_EQ(s.y, 0.0);
+        EXPECT_EQ(s.heading_deg, 0.0);
+    }
+}
+
+TEST_F(LocomotionTest, TheBodyStartsWhereToldAndWalksFromThere) {
+    std::vector<Sample> rows = Run("Crawl", 4.0, "--start -500,200,90");
+    ASSERT_GT(rows.size(), 400u);
+    EXPECT_EQ(rows[0].x, -500.0);
+    EXPECT_EQ(rows[0].y, 200.0);
+    EXPECT_EQ(rows[0].heading_deg, 90.0);
+    // Facing +y, the walk goes up the field.
+    EXPECT_GT(rows.back().y, rows[0].y + 50.0);
+    EXPECT_LT(std::fabs(rows.back().x - rows[0].x), 30.0);
+}
+
+TEST_F(LocomotionTest, AStartOffTheFieldOrMisspeltIsRefused) {
+    RunResult r = RunRobot(BuiltTree("Crawl"), "--duration 1 --start 3000,0,0", scratch);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--start: 3000,0,0 is outside the field's walls"), std::string::npos)
+        << r.err;
+    r = RunRobot(BuiltTree("Crawl"), "--duration 1 --start 10,20", scratch);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--start: expected X,Y,DEG (mm, mm, degrees): 10,20"), std::string::npos)
+        << r.err;
+}
+
+TEST_F(LocomotionTest, EachFallIsToldOnceWithItsTime) {
+    RunResult r = RunRobot(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Tumble/MS",
+                           "--duration 7", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::regex told(
+        R"(aibo-robot: the robot falls over at (\d+\.\d+) s: no paws hold its centre of mass)");
+    std::vector<double> times;
+    for (std::sregex_iterator i(r.err.begin(), r.err.end(), told), end; i != end; ++i)
+        times.push_back(std::stod((*i)[1]));
+    // Down once on the way to 2 s and once on the way to 6 s.
+    ASSERT_EQ(times.size(), 2u) << r.err;
+    EXPECT_GT(times[0], 1.0);
+    EXPECT_LT(times[0], 2.5);
+    EXPECT_GT(times[1], 5.0);
+    EXPECT_LT(times[1], 6.5);
+}
+
+TEST_F(LocomotionTest, LyingDownLowersTheCameraAndSittingTheRear) {
+    std::vector<Sample> rows = Run("Poses", (POSES_LYING_FRAME + 16) * 0.008);
+    ASSERT_GT(static_cast<int>(rows.size()), POSES_LYING_FRAME);
+    const Sample& standing = rows[POSES_STANDING_FRAME];
+    const Sample& sitting = rows[POSES_SITTING_FRAME];
+    const Sample& lying = rows[POSES_LYING_FRAME];
+    // Standing: the camera at the body's 148 mm plus the head's 98.
+    EXPECT_NEAR(standing.camera_z, 148.0 + 98.0, 10.0);
+    EXPECT_NEAR(standing.pitch_deg, 0.0, 3.0);
+    // Sitting: the rear down, the nose up.
+    EXPECT_GT(sitting.pitch_deg, 5.0);
+    // Lying: the camera well down.
+    EXPECT_LT(lying.camera_z, standing.camera_z - 50.0);
+    for (const Sample& s : {standing, sitting, lying}) EXPECT_FALSE(s.falls);
+}
+
+}  // namespace
+}  // namespace aibo_test
