@@ -43,6 +43,7 @@ endif()
 add_subdirectory(aperios_emu)
 add_subdirectory(openr_emu)
 add_subdirectory(camera_model)
+add_subdirectory(world_server)
 include(OpenR)
 add_subdirectory(sample_robots)
 

@@ -18,3 +18,10 @@ target_compile_definitions(roundtrip_bench PRIVATE AIBO_BENCH_DIR="${CMAKE_CURRE
 set_target_properties(roundtrip_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 add_dependencies(roundtrip_bench roundtrip_ms)
 aibo_target_warnings(roundtrip_bench)
+
+# --- World server (protocol and network) ----------------------------------------------------
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE aibo::world_net benchmark::benchmark)
+set_target_properties(server_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(server_bench)
+# --- end world server -----------------------------------------------------------------------

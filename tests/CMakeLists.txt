@@ -3,4 +3,5 @@
 add_subdirectory(aperios_emu)
 add_subdirectory(openr_emu)
 add_subdirectory(camera_model)
+add_subdirectory(world_server)
 add_subdirectory(integration)

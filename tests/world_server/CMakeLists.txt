@@ -1,0 +1,20 @@
+# Tests of world_server.
+
+# --- Protocol and network -------------------------------------------------------------------
+# The codec (round trips, each decode error, a seeded run of the fuzz entry point), the
+# server over loopback with the lock-step stand-in host, and the libFuzzer target (clang).
+aibo_add_test(NAME world_protocol_test SOURCES protocol_test.cpp codec_fuzz_test.cpp
+              LIBS aibo::world_protocol)
+aibo_add_test(NAME world_server_test SOURCES server_test.cpp LIBS aibo::world_net)
+if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  # The codec is compiled into the target, not linked, so that libFuzzer sees its coverage.
+  add_executable(world_codec_fuzz codec_fuzz.cpp ${CMAKE_SOURCE_DIR}/world_server/src/protocol.cpp)
+  target_include_directories(world_codec_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/tests
+                                                      ${CMAKE_SOURCE_DIR}/world_server/include)
+  target_compile_options(world_codec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(world_codec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  set_target_properties(world_codec_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                    ${CMAKE_BINARY_DIR}/tests)
+  aibo_target_warnings(world_codec_fuzz)
+endif()
+# --- end protocol and network ---------------------------------------------------------------

@@ -1,0 +1,280 @@
+// Tests of the world protocol's codec: every message survives a round trip byte for byte,
+// the encoding is the documented little-endian layout, the decoder copes with frames split
+// anywhere, and each kind of bad frame is refused with its own error and a reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "world/protocol.h"
+
+namespace {
+
+using world::DecodeErrorKind;
+using world::Message;
+
+world::RobotTick SampleRobotTick() {
+    world::RobotTick tick;
+    tick.tick = 123456;
+    tick.dx = 1.25;
+    tick.dy = -0.5;
+    tick.dtheta = 0.003;
+    tick.attitude = {105.0, -0.02, 0.01};
+    tick.joints = {{0, -523599}, {1, 1000}, {14, 2147483647}, {15, -2147483647 - 1}};
+    tick.contacts = {{100.0, 20.0, 5.0, 300.0, -10.0}, {-1.0, 2.0, 3.0, 4.0, 5.0}};
+    return tick;
+}
+
+world::WorldTick SampleWorldTick() {
+    world::WorldTick tick;
+    tick.tick = 77;
+    tick.pose = {-1000.0, 250.5, 3.14};
+    tick.ball = {10.0, -20.0, 40.0, 40.0};
+    world::OtherRobot a;
+    a.robot_id = 2;
+    a.team = world::Team::BLUE;
+    a.pose = {1.0, 2.0, -1.5};
+    a.joints = {{3, 42}};
+    world::OtherRobot b;
+    b.robot_id = 9;
+    b.pose = {0.0, -0.0, 0.0};
+    tick.others = {a, b};
+    return tick;
+}
+
+std::vector<Message> SampleMessages() {
+    world::Hello hello;
+    hello.robot_name = "striker-1";
+    hello.team = world::Team::BLUE;
+    world::Welcome welcome;
+    welcome.robot_id = 7;
+    welcome.first_tick = 12;
+    welcome.start = {-1000.0, 300.0, 0.0};
+    welcome.seed = 0x0123456789abcdefull;
+    return {hello,
+            welcome,
+            world::Reject{"the field is full"},
+            SampleRobotTick(),
+            SampleWorldTick(),
+            world::Bye{""},
+            world::RobotTick{},
+            world::WorldTick{}};
+}
+
+// Decodes one whole frame; the test fails unless it yields exactly one message.
+Message DecodeOne(const std::vector<uint8_t>& frame) {
+    world::Decoder decoder;
+    decoder.Feed(frame.data(), frame.size());
+    std::optional<Message> message = decoder.Next();
+    EXPECT_TRUE(message.has_value()) << (decoder.Error() ? decoder.Error()->reason : "none");
+    EXPECT_FALSE(decoder.Next().has_value());
+    EXPECT_EQ(decoder.Buffered(), 0u);
+    return message ? *message : Message{world::Bye{"decode failed"}};
+}
+
+world::DecodeError DecodeFails(const std::vector<uint8_t>& bytes) {
+    world::Decoder decoder;
+    decoder.Feed(bytes.data(), bytes.size());
+    EXPECT_FALSE(decoder.Next().has_value());
+    EXPECT_TRUE(decoder.Failed());
+    return decoder.Error().value_or(world::DecodeError{DecodeErrorKind::TRUNCATED, ""});
+}
+
+// A frame with the given type and raw payload.
+std::vector<uint8_t> RawFrame(uint8_t type, const std::vector<uint8_t>& payload) {
+    std::vector<uint8_t> frame;
+    uint32_t length = static_cast<uint32_t>(payload.size());
+    for (int i = 0; i < 4; ++i) frame.push_back(static_cast<uint8_t>(length >> (8 * i)));
+    frame.push_back(type);
+    frame.insert(frame.end(), payload.begin(), payload.end());
+    return frame;
+}
+
+// Replaces a frame's payload by its first keep bytes, fixing the header's length.
+std::vector<uint8_t> Truncated(const std::vector<uint8_t>& frame, size_t keep) {
+    std::vector<uint8_t> payload(frame.begin() + world::FRAME_HEADER_SIZE,
+                                 frame.begin() + world::FRAME_HEADER_SIZE + keep);
+    return RawFrame(frame[4], payload);
+}
+
+TEST(WorldProtocol, EveryMessageRoundTrips) {
+    for (const Message& message : SampleMessages()) {
+        std::vector<uint8_t> frame = world::EncodeFrame(message);
+        Message decoded = DecodeOne(frame);
+        EXPECT_TRUE(decoded == message) << world::TypeName(frame[4]);
+        EXPECT_EQ(world::EncodeFrame(decoded), frame) << world::TypeName(frame[4]);
+    }
+}
+
+TEST(WorldProtocol, FrameLayoutIsLittleEndianWithTypeByte) {
+    world::Welcome welcome;
+    welcome.robot_id = 0x04030201;
+    welcome.tick_us = 8000;
+    welcome.first_tick = 0;
+    welcome.start = {1.0, 0.0, 0.0};
+    welcome.seed = 1;
+    std::vector<uint8_t> frame = world::EncodeFrame(welcome);
+    // id, tick length, first tick (3 x u32), pose (3 x f64), seed (u64).
+    ASSERT_EQ(frame.size(), world::FRAME_HEADER_SIZE + 12 + 24 + 8);
+    EXPECT_EQ(frame[0], 44);
+    EXPECT_EQ(frame[1], 0);
+    EXPECT_EQ(frame[4], static_cast<uint8_t>(world::MessageType::WELCOME));
+    EXPECT_EQ(frame[5], 0x01);
+    EXPECT_EQ(frame[8], 0x04);
+    EXPECT_EQ(frame[9], 8000 & 0xFF);
+    EXPECT_EQ(frame[10], 8000 >> 8);
+    // 1.0 is 0x3FF0000000000000: its high bytes come last.
+    EXPECT_EQ(frame[17 + 6], 0xF0);
+    EXPECT_EQ(frame[17 + 7], 0x3F);
+    EXPECT_EQ(frame.back(), 0);
+    EXPECT_EQ(frame[frame.size() - 8], 1);
+}
+
+TEST(WorldProtocol, DecoderTakesBytesOneAtATime) {
+    std::vector<uint8_t> stream;
+    std::vector<Message> messages = SampleMessages();
+    for (const Message& message : messages) world::AppendFrame(message, stream);
+    world::Decoder decoder;
+    std::vector<Message> decoded;
+    for (uint8_t byte : stream) {
+        decoder.Feed(&byte, 1);
+        while (std::optional<Message> message = decoder.Next()) decoded.push_back(*message);
+    }
+    ASSERT_FALSE(decoder.Failed());
+    ASSERT_EQ(decoded.size(), messages.size());
+    for (size_t i = 0; i < messages.size(); ++i) EXPECT_TRUE(decoded[i] == messages[i]) << i;
+    EXPECT_EQ(decoder.Buffered(), 0u);
+}
+
+TEST(WorldProtocol, PartialFrameWaitsForTheRest) {
+    std::vector<uint8_t> frame = world::EncodeFrame(SampleRobotTick());
+    world::Decoder decoder;
+    decoder.Feed(frame.data(), frame.size() - 1);
+    EXPECT_FALSE(decoder.Next().has_value());
+    EXPECT_FALSE(decoder.Failed());
+    EXPECT_EQ(decoder.Buffered(), frame.size() - 1);
+    decoder.Feed(&frame.back(), 1);
+    EXPECT_TRUE(decoder.Next().has_value());
+}
+
+TEST(WorldProtocol, OversizedFrameFailsFromItsHeader) {
+    // Only the header arrives: the decoder must not wait for 64 KiB + 1 bytes.
+    std::vector<uint8_t> header = {0x01, 0x00, 0x01, 0x00,
+                                   static_cast<uint8_t>(world::MessageType::ROBOT_TICK)};
+    world::DecodeError error = DecodeFails(header);
+    EXPECT_EQ(error.kind, DecodeErrorKind::OVERSIZED);
+    EXPECT_NE(error.reason.find("65537"), std::string::npos) << error.reason;
+    EXPECT_NE(error.reason.find("RobotTick"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, UnknownTypeFails) {
+    world::DecodeError error = DecodeFails(RawFrame(99, {1, 2, 3}));
+    EXPECT_EQ(error.kind, DecodeErrorKind::UNKNOWN_TYPE);
+    EXPECT_NE(error.reason.find("99"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, TruncatedPayloadFailsForEveryType) {
+    for (const Message& message : SampleMessages()) {
+        std::vector<uint8_t> frame = world::EncodeFrame(message);
+        size_t payload = frame.size() - world::FRAME_HEADER_SIZE;
+        // An empty Bye's payload is two bytes; cut every payload by at least one byte.
+        for (size_t keep : {size_t{0}, payload / 2, payload - 1}) {
+            world::DecodeError error = DecodeFails(Truncated(frame, keep));
+            EXPECT_TRUE(error.kind == DecodeErrorKind::TRUNCATED ||
+                        error.kind == DecodeErrorKind::BAD_STRING)
+                << world::TypeName(frame[4]) << " cut to " << keep << ": " << error.reason;
+            EXPECT_NE(error.reason.find(world::TypeName(frame[4])), std::string::npos)
+                << error.reason;
+        }
+    }
+}
+
+TEST(WorldProtocol, ListCountPastThePayloadIsTruncatedNotAllocated) {
+    std::vector<uint8_t> frame = world::EncodeFrame(world::RobotTick{});
+    // The joint count sits after the tick (4) and six reals (48): claim 65535 joints.
+    frame[world::FRAME_HEADER_SIZE + 52] = 0xFF;
+    frame[world::FRAME_HEADER_SIZE + 53] = 0xFF;
+    world::DecodeError error = DecodeFails(frame);
+    EXPECT_EQ(error.kind, DecodeErrorKind::TRUNCATED);
+    EXPECT_NE(error.reason.find("joints"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, BadStringLengthFails) {
+    // A Reject whose reason claims 10 bytes but carries 3.
+    world::DecodeError error = DecodeFails(RawFrame(3, {10, 0, 'a', 'b', 'c'}));
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_STRING);
+    // A robot name over the limit, even with the bytes present.
+    std::vector<uint8_t> payload = {1, 0, 65, 0};
+    payload.insert(payload.end(), 65, 'x');
+    payload.push_back(0);
+    payload.push_back(0);
+    payload.push_back(0);
+    error = DecodeFails(RawFrame(1, payload));
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_STRING);
+    EXPECT_NE(error.reason.find("robot name"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, TrailingBytesFail) {
+    std::vector<uint8_t> frame = world::EncodeFrame(world::Bye{"done"});
+    std::vector<uint8_t> payload(frame.begin() + world::FRAME_HEADER_SIZE, frame.end());
+    payload.push_back(0);
+    world::DecodeError error = DecodeFails(RawFrame(frame[4], payload));
+    EXPECT_EQ(error.kind, DecodeErrorKind::TRAILING_BYTES);
+    EXPECT_NE(error.reason.find("Bye"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, HelloOfAnotherVersionFails) {
+    world::Hello hello;
+    hello.protocol_version = world::PROTOCOL_VERSION + 1;
+    hello.robot_name = "old";
+    world::DecodeError error = DecodeFails(world::EncodeFrame(hello));
+    EXPECT_EQ(error.kind, DecodeErrorKind::VERSION_MISMATCH);
+    EXPECT_NE(error.reason.find(std::to_string(world::PROTOCOL_VERSION + 1)), std::string::npos)
+        << error.reason;
+}
+
+TEST(WorldProtocol, BadTeamAndNonFiniteRealsFail) {
+    world::Hello hello;
+    hello.robot_name = "r";
+    std::vector<uint8_t> frame = world::EncodeFrame(hello);
+    // version (2), name length (2), "r" (1), then the team byte.
+    frame[world::FRAME_HEADER_SIZE + 5] = 2;
+    EXPECT_EQ(DecodeFails(frame).kind, DecodeErrorKind::BAD_VALUE);
+
+    world::RobotTick tick;
+    tick.dx = 1.0;
+    frame = world::EncodeFrame(tick);
+    double nan = std::numeric_limits<double>::quiet_NaN();
+    std::memcpy(&frame[world::FRAME_HEADER_SIZE + 4], &nan, sizeof nan);
+    world::DecodeError error = DecodeFails(frame);
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_VALUE);
+    EXPECT_NE(error.reason.find("dx"), std::string::npos) << error.reason;
+}
+
+TEST(WorldProtocol, DecoderStaysFailedAfterAnError) {
+    std::vector<uint8_t> bytes = RawFrame(99, {});
+    world::AppendFrame(world::Bye{"late"}, bytes);
+    world::Decoder decoder;
+    decoder.Feed(bytes.data(), bytes.size());
+    EXPECT_FALSE(decoder.Next().has_value());
+    ASSERT_TRUE(decoder.Failed());
+    decoder.Feed(bytes.data(), bytes.size());
+    EXPECT_FALSE(decoder.Next().has_value());
+    EXPECT_EQ(decoder.Error()->kind, DecodeErrorKind::UNKNOWN_TYPE);
+}
+
+TEST(WorldProtocol, EncodingOverLimitsThrows) {
+    world::Hello hello;
+    hello.robot_name.assign(world::MAX_NAME_LENGTH + 1, 'x');
+    EXPECT_THROW(world::EncodeFrame(hello), std::length_error);
+    world::WorldTick tick;
+    tick.others.resize(3000);
+    for (auto& other : tick.others) other.joints.resize(20);
+    std::vector<uint8_t> out = {1, 2, 3};
+    EXPECT_THROW(world::AppendFrame(tick, out), std::length_error);
+    // What was there before stays; nothing half-written is left behind.
+    EXPECT_EQ(out.size(), 3u);
+}
+
+}  // namespace

@@ -1,0 +1,24 @@
+# world_server: the world, its wire protocol and its server.
+
+# --- Protocol and network (world_protocol, world_net, aibo-world) ---------------------------
+# world_protocol: the wire codec, pure (no sockets). world_net: sessions, server, the
+# lock-step stand-in host and the robot-side client on Boost.Asio (header-only Boost).
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(world_protocol STATIC src/protocol.cpp)
+add_library(aibo::world_protocol ALIAS world_protocol)
+target_include_directories(world_protocol PUBLIC include)
+aibo_target_warnings(world_protocol)
+
+add_library(world_net STATIC src/server.cpp src/lockstep_host.cpp src/client.cpp)
+add_library(aibo::world_net ALIAS world_net)
+target_include_directories(world_net PUBLIC include)
+target_link_libraries(world_net PUBLIC world_protocol Boost::boost Threads::Threads)
+target_compile_definitions(world_net PUBLIC BOOST_ASIO_NO_DEPRECATED)
+aibo_target_warnings(world_net)
+
+add_executable(aibo-world app/aibo_world.cpp)
+target_link_libraries(aibo-world PRIVATE world_net)
+aibo_target_warnings(aibo-world)
+# --- end protocol and network ---------------------------------------------------------------

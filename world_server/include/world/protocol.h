@@ -1,0 +1,213 @@
+// The wire protocol between aibo-world and each aibo-robot: messages, their encoding and a
+// decoder for a byte stream. Pure code: no sockets, no clock, no global state.
+//
+// A frame is [u32 little-endian payload length][u8 message type][payload]. Every integer is
+// little-endian and every real an IEEE-754 double written byte by byte in the same order, so
+// the encoding does not depend on the host's layout or padding. Strings are a u16 length and
+// that many bytes; lists a u16 count and that many elements. Lengths are in millimetres,
+// angles in radians unless a name says otherwise; joint angles travel as signed microradians.
+//
+// The robot opens with Hello; the world answers Welcome (or Reject, and closes). Then, in
+// lock-step, the robot sends RobotTick for the tick named in Welcome, the world answers
+// WorldTick for that tick once every robot's input is in, the robot sends the next tick, and
+// so on. Either side may send Bye before it closes.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace world {
+
+// The version this build speaks; a Hello with any other is refused.
+constexpr uint16_t PROTOCOL_VERSION = 1;
+// Bytes before a frame's payload: its length (u32) and its type (u8).
+constexpr size_t FRAME_HEADER_SIZE = 5;
+// The largest payload either side accepts. A WorldTick for 32 robots with 20 joints each is
+// under 6 KiB, so this leaves room without letting a garbled length claim gigabytes.
+constexpr size_t MAX_PAYLOAD_SIZE = 64 * 1024;
+// Limits on strings, so a name cannot fill a log line or a frame.
+constexpr size_t MAX_NAME_LENGTH = 64;
+constexpr size_t MAX_REASON_LENGTH = 512;
+// The model name a Hello must carry: the only body the world knows.
+constexpr const char* MODEL_ERS210 = "ERS-210";
+
+enum class MessageType : uint8_t {
+    HELLO = 1,
+    WELCOME = 2,
+    REJECT = 3,
+    ROBOT_TICK = 4,
+    WORLD_TICK = 5,
+    BYE = 6,
+};
+
+enum class Team : uint8_t { RED = 0, BLUE = 1 };
+
+// A pose on the field: x, y in millimetres from the centre spot, heading in radians.
+struct Pose {
+    double x = 0.0;
+    double y = 0.0;
+    double heading = 0.0;
+};
+
+// One joint's angle. The id is the world's joint index for the model (the ERS-210 has 15
+// leg, head and tail joints plus the mouth and ears); the value is signed microradians.
+struct JointAngle {
+    uint8_t id = 0;
+    int32_t microrad = 0;
+};
+
+// A point of the robot's body that can touch the ball, in the field frame, with its
+// horizontal velocity (mm/s), so that the world can resolve kicks.
+struct ContactPoint {
+    double x = 0.0;
+    double y = 0.0;
+    double z = 0.0;
+    double vx = 0.0;
+    double vy = 0.0;
+};
+
+// The body's attitude as the legs hold it: body height above the ground (mm), pitch and roll.
+struct Attitude {
+    double height = 0.0;
+    double pitch = 0.0;
+    double roll = 0.0;
+};
+
+struct Ball {
+    double x = 0.0;
+    double y = 0.0;
+    double z = 0.0;
+    double radius = 0.0;
+};
+
+// Robot to world, first frame: who is connecting.
+struct Hello {
+    uint16_t protocol_version = PROTOCOL_VERSION;
+    std::string robot_name;
+    Team team = Team::RED;
+    std::string model = MODEL_ERS210;
+};
+
+// World to robot: accepted. The robot's first RobotTick must carry first_tick.
+struct Welcome {
+    uint32_t robot_id = 0;
+    uint32_t tick_us = 8000;
+    uint32_t first_tick = 0;
+    Pose start;
+    uint64_t seed = 0;
+};
+
+// World to robot: refused; the world closes the connection after it.
+struct Reject {
+    std::string reason;
+};
+
+// Robot to world, once per tick: what the legs did to the body during that tick.
+struct RobotTick {
+    uint32_t tick = 0;
+    // Body displacement in the body frame at the start of the tick (mm, mm, rad).
+    double dx = 0.0;
+    double dy = 0.0;
+    double dtheta = 0.0;
+    Attitude attitude;
+    std::vector<JointAngle> joints;
+    std::vector<ContactPoint> contacts;
+};
+
+// Another robot as a camera must draw it.
+struct OtherRobot {
+    uint32_t robot_id = 0;
+    Team team = Team::RED;
+    Pose pose;
+    std::vector<JointAngle> joints;
+};
+
+// World to robot, once per tick: the robot's true pose and what its camera must draw.
+struct WorldTick {
+    uint32_t tick = 0;
+    Pose pose;
+    Ball ball;
+    std::vector<OtherRobot> others;
+};
+
+// Either side, before closing.
+struct Bye {
+    std::string reason;
+};
+
+using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye>;
+
+bool operator==(const Pose& a, const Pose& b);
+bool operator==(const JointAngle& a, const JointAngle& b);
+bool operator==(const ContactPoint& a, const ContactPoint& b);
+bool operator==(const Attitude& a, const Attitude& b);
+bool operator==(const Ball& a, const Ball& b);
+bool operator==(const Hello& a, const Hello& b);
+bool operator==(const Welcome& a, const Welcome& b);
+bool operator==(const Reject& a, const Reject& b);
+bool operator==(const RobotTick& a, const RobotTick& b);
+bool operator==(const OtherRobot& a, const OtherRobot& b);
+bool operator==(const WorldTick& a, const WorldTick& b);
+bool operator==(const Bye& a, const Bye& b);
+
+// The type byte a message travels with.
+MessageType TypeOf(const Message& message);
+// "Hello", "WorldTick", ...; "unknown" for a byte that names no type.
+const char* TypeName(uint8_t type);
+
+// Appends one complete frame (header and payload) to out. A message whose payload would
+// exceed MAX_PAYLOAD_SIZE, or whose strings or lists exceed their limits, is our own bug:
+// it throws std::length_error rather than send a frame the peer must refuse.
+void AppendFrame(const Message& message, std::vector<uint8_t>& out);
+std::vector<uint8_t> EncodeFrame(const Message& message);
+
+enum class DecodeErrorKind {
+    OVERSIZED,         // the header claims a payload over the limit
+    TRUNCATED,         // the payload ends before its type's fields do
+    UNKNOWN_TYPE,      // the type byte names no message
+    BAD_STRING,        // a string's length runs past the payload or over its limit
+    BAD_VALUE,         // a field holds a value its type forbids (team, non-finite real)
+    TRAILING_BYTES,    // the payload goes on after its type's fields end
+    VERSION_MISMATCH,  // a Hello for another protocol version
+};
+
+const char* DecodeErrorKindName(DecodeErrorKind kind);
+
+struct DecodeError {
+    DecodeErrorKind kind = DecodeErrorKind::TRUNCATED;
+    // A sentence naming the message type and field, e.g. "RobotTick: truncated in joints".
+    std::string reason;
+};
+
+// Decodes one payload of the given type; the whole payload must be used.
+std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* data, size_t size);
+
+// Turns a byte stream, fed in pieces of any size as a socket delivers them, into messages.
+// After the first error it stays failed: a stream that lost its framing cannot be trusted
+// again, so the connection must be closed.
+class Decoder {
+public:
+    explicit Decoder(size_t max_payload = MAX_PAYLOAD_SIZE);
+
+    void Feed(const void* data, size_t size);
+
+    // The next complete message, or nothing when more bytes are needed or the stream failed.
+    std::optional<Message> Next();
+
+    bool Failed() const { return m_error.has_value(); }
+    const std::optional<DecodeError>& Error() const { return m_error; }
+    // Bytes held that belong to no message yet.
+    size_t Buffered() const { return m_buffer.size() - m_read; }
+
+private:
+    size_t m_max_payload;
+    std::vector<uint8_t> m_buffer;
+    size_t m_read = 0;
+    std::optional<DecodeError> m_error;
+};
+
+}  // namespace world
