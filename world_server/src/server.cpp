@@ -236,6 +236,10 @@ void Server::Accept() {
         if (m_stopped) return;
         if (!ec) {
             ++m_accepted_total;
+            // Lock-step frames are small and each waits for an answer: do not let Nagle's
+            // algorithm hold them back.
+            boost::system::error_code ignored;
+            socket.set_option(tcp::no_delay(true), ignored);
             auto session =
                 std::make_shared<Session>(std::move(socket), *this, m_live_session_objects);
             m_sessions.insert(session);
