@@ -6,6 +6,8 @@
 aibo_add_test(NAME world_protocol_test SOURCES protocol_test.cpp codec_fuzz_test.cpp
               LIBS aibo::world_protocol)
 aibo_add_test(NAME world_server_test SOURCES server_test.cpp LIBS aibo::world_net)
+aibo_add_test(NAME aibo_world_test SOURCES aibo_world_test.cpp LIBS aibo::world_net)
+add_dependencies(aibo_world_test aibo-world)
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   # The codec is compiled into the target, not linked, so that libFuzzer sees its coverage.
   add_executable(world_codec_fuzz codec_fuzz.cpp ${CMAKE_SOURCE_DIR}/world_server/src/protocol.cpp)
