@@ -172,6 +172,11 @@ void LockstepHost::OnLate() {
         // Drop leads to OnLeave, which steps once the last late robot is gone.
         m_server->Drop(id, "late: no input for tick " + std::to_string(m_tick) + " within " +
                                std::to_string(m_options.late_bound.count()) + " ms");
+        // A robot the server no longer knew would otherwise be waited for forever.
+        auto it = m_robots.find(id);
+        if (it != m_robots.end() && !it->second.frozen && !it->second.has_input) {
+            OnLeave(id, "late");
+        }
     }
 }
 

@@ -435,7 +435,7 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
         }
     }
     return DecodeError{DecodeErrorKind::UNKNOWN_TYPE,
-                       "unknown message type " + std::to_string(type)};
+                       "type byte " + std::to_string(type) + " names no message"};
 }
 
 Decoder::Decoder(size_t max_payload) : m_max_payload(max_payload) {}
