@@ -30,11 +30,13 @@ constexpr auto WAIT = 10s;
 class WorldFixture {
 public:
     explicit WorldFixture(world::LockstepOptions host_options = {},
-                          std::chrono::milliseconds handshake = 2000ms)
+                          std::chrono::milliseconds handshake = 2000ms,
+                          size_t max_write_queue_bytes = 1024 * 1024)
         : m_host(host_options) {
         world::ServerOptions options;
         options.port = 0;
         options.handshake_timeout = handshake;
+        options.max_write_queue_bytes = max_write_queue_bytes;
         options.log = [this](const std::string& line) {
             std::lock_guard<std::mutex> lock(m_log_mutex);
             m_log.push_back(line);
@@ -51,9 +53,10 @@ public:
     world::ServerStats Stats() { return m_server->StatsFromOtherThread(); }
 
     // The first log line holding every one of the given pieces, waiting for it a while.
-    std::string FindLog(const std::vector<std::string>& pieces) {
-        auto deadline = std::chrono::steady_clock::now() + WAIT;
-        while (std::chrono::steady_clock::now() < deadline) {
+    std::string FindLog(const std::vector<std::string>& pieces,
+                        std::chrono::milliseconds wait = WAIT) {
+        auto deadline = std::chrono::steady_clock::now() + wait;
+        do {
             {
                 std::lock_guard<std::mutex> lock(m_log_mutex);
                 for (const std::string& line : m_log) {
@@ -64,7 +67,7 @@ public:
                 }
             }
             std::this_thread::sleep_for(5ms);
-        }
+        } while (std::chrono::steady_clock::now() < deadline);
         return {};
     }
     std::string AllLog() {
@@ -306,6 +309,28 @@ TEST(WorldServer, BadHandshakesAreRefused) {
     EXPECT_EQ(ec, boost::asio::error::eof);
     EXPECT_FALSE(world.FindLog({"no Hello within the handshake timeout"}).empty());
     EXPECT_TRUE(world.WaitIdle());
+}
+
+// A robot that sends its inputs but never reads its ticks makes the world's answers pile up;
+// past the write-queue bound the world closes it rather than hold them all.
+TEST(WorldServer, RobotThatNeverReadsIsClosedAtTheQueueBound) {
+    constexpr size_t QUEUE_BOUND = 16 * 1024;
+    WorldFixture world(world::LockstepOptions{}, 2000ms, QUEUE_BOUND);
+    world::Welcome welcome;
+    auto hoarder = Join(world, "hoarder", &welcome);
+    // Far more answers than the kernel's socket buffers hold on loopback.
+    bool sending = true;
+    for (uint32_t t = welcome.first_tick; sending && t < welcome.first_tick + 2000000; ++t) {
+        sending = hoarder->Send(Input(t));
+        if (t % 1024 == 0 && !world.FindLog({"(hoarder) closed: not reading"}, 0ms).empty()) {
+            break;
+        }
+    }
+    EXPECT_FALSE(world.FindLog({"127.0.0.1:", "(hoarder) closed: not reading"}).empty())
+        << world.AllLog();
+    hoarder->Close();
+    EXPECT_TRUE(world.WaitIdle());
+    EXPECT_EQ(world.Stats().buffered_bytes, 0u);
 }
 
 // The bytes the process holds, for the record of the loop below (not asserted: allocators

@@ -62,18 +62,19 @@ public:
     // The server and host forget the session now; the socket closes once the write is done.
     void Close(const std::string& reason, bool say_bye, std::optional<Message> last = {}) {
         if (m_closed) return;
+        // The server lets go of this session below; it must last until this call returns.
+        auto self = shared_from_this();
         if (last) Send(*last);
         if (say_bye) Send(Bye{reason.substr(0, MAX_REASON_LENGTH)});
         m_closed = true;
         m_handshake_timer.cancel();
-        m_server.Closed(shared_from_this(), reason);
+        m_server.Closed(self, reason);
         if (m_write_queue.empty()) {
             Shutdown();
             return;
         }
         // A peer that reads nothing must not keep a closed session alive: give the last
         // frames a moment, then close regardless.
-        auto self = shared_from_this();
         m_handshake_timer.expires_after(CLOSE_LINGER);
         m_handshake_timer.async_wait([this, self](const boost::system::error_code& ec) {
             if (!ec) Shutdown();
@@ -273,7 +274,9 @@ void Server::Closed(const std::shared_ptr<Session>& session, const std::string& 
 bool Server::Send(uint32_t robot_id, const Message& message) {
     auto it = m_robots.find(robot_id);
     if (it == m_robots.end()) return false;
-    it->second->Send(message);
+    // A send that overflows the queue closes the session, which removes it from m_robots.
+    std::shared_ptr<Session> session = it->second;
+    session->Send(message);
     return true;
 }
 
