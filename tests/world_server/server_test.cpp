@@ -77,12 +77,12 @@ public:
         return all;
     }
 
-    // Waits until the server holds no session at all, objects included.
-    bool WaitIdle() {
+    // Waits until the server holds only this many sessions, objects included.
+    bool WaitIdle(size_t sessions = 0) {
         auto deadline = std::chrono::steady_clock::now() + WAIT;
         while (std::chrono::steady_clock::now() < deadline) {
             world::ServerStats stats = Stats();
-            if (stats.sessions == 0 && stats.live_session_objects == 0) return true;
+            if (stats.sessions == sessions && stats.live_session_objects == sessions) return true;
             std::this_thread::sleep_for(5ms);
         }
         return false;
@@ -349,34 +349,41 @@ long ResidentKiB() {
     return -1;
 }
 
+// Rounds of 32 robots joining, stepping and leaving (half with Bye, half abruptly) beside
+// one robot that stays throughout: it keeps stepping, sees the field empty after each
+// round, and the server ends each round holding its session alone.
 TEST(WorldServer, ThirtyTwoRobotsJoinAndLeaveInALoop) {
     WorldFixture world;
     constexpr int ROBOTS = 32;
     constexpr int ROUNDS = 10;
+    world::Welcome steady_welcome;
+    auto steady = Join(world, "steady", &steady_welcome);
+    uint32_t t = steady_welcome.first_tick;
     long resident_before = 0;
     size_t peak_buffered = 0;
     for (int round = 0; round < ROUNDS; ++round) {
         std::vector<std::unique_ptr<world::Client>> clients;
-        std::vector<world::Welcome> welcomes(ROBOTS);
         for (int i = 0; i < ROBOTS; ++i) {
+            world::Welcome welcome;
             clients.push_back(Join(world, "r" + std::to_string(round) + "-" + std::to_string(i),
-                                   &welcomes[i], i % 2 ? world::Team::BLUE : world::Team::RED));
+                                   &welcome, i % 2 ? world::Team::BLUE : world::Team::RED));
             ASSERT_TRUE(clients.back()->IsConnected());
+            // Nobody has sent the open tick yet: every newcomer is asked for it.
+            ASSERT_EQ(welcome.first_tick, t);
         }
-        // Robots joined one by one while none had sent: all wait for the same first tick.
-        uint32_t first = welcomes[0].first_tick;
-        for (const auto& welcome : welcomes) ASSERT_EQ(welcome.first_tick, first);
-        for (uint32_t t = first; t < first + 3; ++t) {
+        clients.push_back(std::move(steady));
+        for (uint32_t end = t + 3; t < end; ++t) {
             for (auto& client : clients) ASSERT_TRUE(client->Send(Input(t)));
             for (auto& client : clients) {
                 std::optional<world::WorldTick> tick = client->ReceiveTick(WAIT);
                 ASSERT_TRUE(tick.has_value()) << client->Error();
                 EXPECT_EQ(tick->tick, t);
-                EXPECT_EQ(tick->others.size(), size_t{ROBOTS - 1});
+                EXPECT_EQ(tick->others.size(), size_t{ROBOTS});
             }
         }
         peak_buffered = std::max(peak_buffered, world.Stats().buffered_bytes);
-        // Half say Bye, half vanish.
+        steady = std::move(clients.back());
+        clients.pop_back();
         for (int i = 0; i < ROBOTS; ++i) {
             if (i % 2) {
                 clients[i]->Leave("round over");
@@ -385,15 +392,26 @@ TEST(WorldServer, ThirtyTwoRobotsJoinAndLeaveInALoop) {
             }
         }
         clients.clear();
-        ASSERT_TRUE(world.WaitIdle()) << "round " << round;
+        // The world steps once the leavers are gone, and the steady robot is alone.
+        ASSERT_TRUE(steady->Send(Input(t)));
+        std::optional<world::WorldTick> tick = steady->ReceiveTick(WAIT);
+        ASSERT_TRUE(tick.has_value()) << steady->Error();
+        EXPECT_EQ(tick->tick, t);
+        EXPECT_TRUE(tick->others.empty());
+        ++t;
+        ASSERT_TRUE(world.WaitIdle(1)) << "round " << round;
         if (round == 0) resident_before = ResidentKiB();
     }
     world::ServerStats stats = world.Stats();
+    EXPECT_EQ(stats.joined, 1u);
+    EXPECT_EQ(stats.accepted_total, uint64_t{ROBOTS * ROUNDS + 1});
+    steady->Leave("done");
+    ASSERT_TRUE(world.WaitIdle());
+    stats = world.Stats();
     EXPECT_EQ(stats.sessions, 0u);
     EXPECT_EQ(stats.joined, 0u);
     EXPECT_EQ(stats.live_session_objects, 0u);
     EXPECT_EQ(stats.buffered_bytes, 0u);
-    EXPECT_EQ(stats.accepted_total, uint64_t{ROBOTS * ROUNDS});
     // Only the frames of one tick can be pending: far below a megabyte.
     EXPECT_LT(peak_buffered, size_t{64 * 1024});
     ::testing::Test::RecordProperty("resident_kib_after_round_1", std::to_string(resident_before));
