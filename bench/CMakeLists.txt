@@ -66,3 +66,9 @@ target_link_libraries(cmos_tradeoff PRIVATE aibo::camera)
 set_target_properties(cmos_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(cmos_tradeoff)
 # --- end CMOS camera model ---
+# --- World server (protocol and network) ----------------------------------------------------
+add_executable(server_bench server_bench.cpp)
+target_link_libraries(server_bench PRIVATE aibo::world_net benchmark::benchmark)
+set_target_properties(server_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(server_bench)
+# --- end world server -----------------------------------------------------------------------
