@@ -859,6 +859,18 @@ TEST(OpenrApiTest, PowerCallsCheckTheirArguments) {
     EXPECT_EQ(OPENR::UnobservePowerStatus(OServiceEntry()), oINVALID_ARG);
 }
 
+TEST(OpenrApiTest, TheVolumeSwitchKeepsItsLevel) {
+    OVolumeSwitch vol = ovolumeSW0;
+    EXPECT_EQ(OPENR::GetVolumeSwitch(&vol), oSUCCESS);
+    EXPECT_EQ(vol, ovolumeSW2);  // the level at boot
+    EXPECT_EQ(OPENR::SetVolumeSwitch(ovolumeSW3), oSUCCESS);
+    EXPECT_EQ(OPENR::GetVolumeSwitch(&vol), oSUCCESS);
+    EXPECT_EQ(vol, ovolumeSW3);
+    EXPECT_EQ(OPENR::SetVolumeSwitch(4), oFAIL);
+    EXPECT_EQ(OPENR::GetVolumeSwitch(NULL), oFAIL);
+    EXPECT_EQ(OPENR::SetVolumeSwitch(ovolumeSW2), oSUCCESS);
+}
+
 TEST(OpenrApiTest, OtherCallsAreNotEmulatedYet) {
     OMemoryStickStatus ms = omemorystickWRITABLE;
     EXPECT_EQ(OPENR::GetMemoryStickStatus(&ms), oNOT_SUPPORTED);
@@ -866,10 +878,6 @@ TEST(OpenrApiTest, OtherCallsAreNotEmulatedYet) {
     EXPECT_EQ(OPENR::Fatal(ofatalPAUSE_SW), oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::SetTime(OTime(0, 0)), oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::SetTimeDifference(9), oNOT_SUPPORTED);
-    EXPECT_EQ(OPENR::SetVolumeSwitch(ovolumeSW2), oNOT_SUPPORTED);
-    OVolumeSwitch vol = ovolumeSW3;
-    EXPECT_EQ(OPENR::GetVolumeSwitch(&vol), oNOT_SUPPORTED);
-    EXPECT_EQ(vol, ovolumeSW0);
     EXPECT_EQ(OPENR::RequireMWInfo(1), oNOT_SUPPORTED);
     EXPECT_EQ(OPENR::CancelMWInfo(1), oNOT_SUPPORTED);
     bool required = true;

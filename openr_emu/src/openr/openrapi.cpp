@@ -19,6 +19,7 @@
 
 #include <MCOOP.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -1221,15 +1222,21 @@ OStatus GetTimeDifference(sbyte* timeDifference) {
     return oSUCCESS;
 }
 
+// The volume switch under the body: a setting programs read to choose their
+// speaker volume (Sony's SoundAgent does). It starts at level 2, the middle
+// of the loud half; the speaker itself plays what it is given.
+static std::atomic<OVolumeSwitch> g_volume_switch{ovolumeSW2};
+
 OStatus SetVolumeSwitch(OVolumeSwitch volSW) {
-    return Unsupported("OPENR::SetVolumeSwitch", oNOT_SUPPORTED);
+    if (volSW > ovolumeSW3) return oFAIL;
+    g_volume_switch = volSW;
+    return oSUCCESS;
 }
 
 OStatus GetVolumeSwitch(OVolumeSwitch* volSW) {
-    const char* call = "OPENR::GetVolumeSwitch";
-    if (volSW == NULL) return Unsupported(call, oINVALID_ARG);
-    *volSW = ovolumeSW0;
-    return Unsupported(call, oNOT_SUPPORTED);
+    if (volSW == NULL) return oFAIL;
+    *volSW = g_volume_switch;
+    return oSUCCESS;
 }
 
 OStatus RequireMWInfo(MWIID mwiID) { return Unsupported("OPENR::RequireMWInfo", oNOT_SUPPORTED); }
