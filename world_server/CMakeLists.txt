@@ -38,3 +38,17 @@ add_executable(aibo-world app/aibo_world.cpp)
 target_link_libraries(aibo-world PRIVATE world_net)
 aibo_target_warnings(aibo-world)
 # --- end protocol and network ---------------------------------------------------------------
+
+# --- The match launcher (aibo-match) --------------------------------------------------------
+# world_match: the match file and summary file parsers and the launcher that forks aibo-world
+# and the robots (world/match.h); aibo-match is its thin main.
+add_library(world_match STATIC src/match.cpp)
+add_library(aibo::world_match ALIAS world_match)
+target_include_directories(world_match PUBLIC include)
+target_link_libraries(world_match PRIVATE aperios_config)
+aibo_target_warnings(world_match)
+
+add_executable(aibo-match app/aibo_match.cpp)
+target_link_libraries(aibo-match PRIVATE world_match)
+aibo_target_warnings(aibo-match)
+# --- end of the match launcher --------------------------------------------------------------

@@ -23,3 +23,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   aibo_target_warnings(world_codec_fuzz)
 endif()
 # --- end protocol and network ---------------------------------------------------------------
+
+# --- The match launcher ---------------------------------------------------------------------
+# Match and summary files, and aibo-match run with fake world and robot scripts.
+aibo_add_test(NAME match_test SOURCES match_test.cpp LIBS aibo::world_match)
+add_dependencies(match_test aibo-match)

@@ -1,0 +1,149 @@
+// The match launcher's library (aibo-match): the match file, the world's
+// summary file, the command lines of the world and of each robot, and the
+// launcher that runs them as child processes.
+//
+// A match file has one record per line; '#' starts a comment, blank lines
+// are skipped, and every value is key=value with no spaces:
+//
+//   world seed=42 realtime=no duration=20 port=0 [record=PATH]
+//   robot name=red1 team=red ms=build/sample_robots/Chaser/MS start=-1000,0,0
+//
+// The world line may be left out (seed 0, lock-step, 20 s, port 0, no
+// recording) and may appear once. Every robot needs a name (letters, digits,
+// '-' and '_', unique), a team (red or blue), a memory-stick tree (ms) and a
+// start (X,Y,DEG: mm, mm, degrees counter-clockwise from +x). Relative
+// paths are taken from the directory aibo-match runs in. Any mistake is an
+// error naming the file and line.
+//
+// The processes, as the launcher starts them (the contract with aibo-world
+// and aibo-robot):
+//
+//   aibo-world --port P --seed N [--realtime] --duration S --summary FILE
+//              [--record FILE]
+//   aibo-robot MS --world 127.0.0.1:PORT --name NAME --team red|blue
+//              --start X,Y,DEG --duration S
+//
+// aibo-world prints "listening on HOST:PORT" on stdout once it accepts
+// robots (with port 0, the port it picked); the robots start after that.
+// While the match runs it may print progress lines
+//
+//   tick N score red A blue B
+//
+// on stdout; the launcher shows the latest once a second. When the match is
+// over it writes the summary FILE and exits 0.
+//
+// The summary file: one record per line, "key value ...", '#' comments;
+// records the launcher does not know are skipped, so the world may add some:
+//
+//   ticks N                                   ticks stepped (8 ms each)
+//   virtual_s S                               virtual seconds played (optional:
+//                                             ticks x 0.008 when left out)
+//   score red A blue B                        goals of each team
+//   goal T_S TEAM                             one per goal: virtual time, the
+//                                             team that scored (optional)
+//   robot NAME touches N distance_mm D        per robot: ball touches, distance
+//                                             its body walked
+//
+// WriteSummaryText writes exactly this format.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace world {
+
+struct MatchWorld {
+    std::uint64_t seed = 0;
+    bool realtime = false;
+    double duration_s = 20.0;
+    int port = 0;
+    std::string record;  // empty: no recording
+    int line = 0;        // 0 when the file has no world line
+};
+
+struct MatchRobot {
+    std::string name;
+    std::string team;  // "red" or "blue"
+    std::string ms;    // the memory-stick tree
+    double x_mm = 0.0;
+    double y_mm = 0.0;
+    double heading_deg = 0.0;
+    int line = 0;
+};
+
+struct MatchSpec {
+    std::string file;
+    MatchWorld world;
+    std::vector<MatchRobot> robots;
+};
+
+// A parse's outcome: the spec, or an error "FILE:LINE: what is wrong".
+struct MatchParse {
+    std::optional<MatchSpec> spec;
+    std::string error;
+};
+
+MatchParse ParseMatch(const std::string& text, const std::string& file);
+MatchParse LoadMatch(const std::filesystem::path& path);
+
+// Checks what the parser cannot: that each robot's tree holds
+// OPEN-R/MW/CONF/OBJECT.CFG. "" when all do, else "FILE:LINE: ...".
+std::string CheckMatchTrees(const MatchSpec& spec);
+
+struct RobotSummary {
+    std::string name;
+    int touches = 0;
+    double distance_mm = 0.0;
+};
+
+struct GoalRecord {
+    double time_s = 0.0;
+    std::string team;
+};
+
+struct MatchSummary {
+    long long ticks = 0;
+    double virtual_s = 0.0;
+    int red = 0;
+    int blue = 0;
+    std::vector<GoalRecord> goals;
+    std::vector<RobotSummary> robots;
+};
+
+struct SummaryParse {
+    std::optional<MatchSummary> summary;
+    std::string error;  // "FILE:LINE: ..."
+};
+
+SummaryParse ParseSummary(const std::string& text, const std::string& file);
+std::string WriteSummaryText(const MatchSummary& summary);
+
+// The argument vectors (without the executable) the launcher passes.
+std::vector<std::string> WorldArguments(const MatchWorld& world, const std::string& summary_file);
+std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::string& world_address,
+                                        double duration_s);
+
+// The address in a "listening on HOST:PORT" line, or "" when it is not one.
+std::string ListeningAddress(const std::string& line);
+
+struct LaunchOptions {
+    std::string world_bin;
+    std::string robot_bin;
+    std::filesystem::path out_dir;  // summary.txt and each process's log
+    double ready_timeout_s = 20.0;  // for the world's "listening on" line
+    double wall_timeout_s = 0.0;    // 0: 60 s plus 20 times the duration
+};
+
+// Runs the match: starts the world, then the robots, in a process group of
+// their own; shows a progress line a second on out; when the world exits
+// reads its summary and prints it. A robot that dies is reported and the
+// match goes on. Returns 0 when the world ended well and its summary was
+// read, else 1 (the reason on err).
+int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& out,
+             std::ostream& err);
+
+}  // namespace world

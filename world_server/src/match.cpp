@@ -1,0 +1,693 @@
+#include "world/match.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "aperios/config.h"
+
+namespace world {
+namespace {
+
+std::vector<std::string> Words(const std::string& line) {
+    std::vector<std::string> words;
+    std::istringstream in(line);
+    for (std::string w; in >> w;) words.push_back(w);
+    return words;
+}
+
+std::string StripComment(const std::string& line) {
+    auto hash = line.find('#');
+    return hash == std::string::npos ? line : line.substr(0, hash);
+}
+
+bool ParseDouble(const std::string& text, double* value) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(text.c_str(), &end);
+    if (errno != 0 || *end != '\0' || !std::isfinite(v)) return false;
+    *value = v;
+    return true;
+}
+
+bool ParseInteger(const std::string& text, long long low, long long high, long long* value) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    long long v = std::strtoll(text.c_str(), &end, 10);
+    if (errno != 0 || *end != '\0' || v < low || v > high) return false;
+    *value = v;
+    return true;
+}
+
+std::string Hint(const std::string& wanted, const std::vector<std::string>& known) {
+    std::string close = aperios::ClosestName(wanted, known);
+    return close.empty() ? "" : " (did you mean '" + close + "'?)";
+}
+
+bool ValidName(const std::string& name) {
+    if (name.empty() || name.size() > 32) return false;
+    for (char c : name) {
+        bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '-' || c == '_';
+        if (!ok) return false;
+    }
+    return true;
+}
+
+// Splits "key=value" words; the error names the word.
+bool SplitPairs(const std::vector<std::string>& words, std::vector<std::string>* keys,
+                std::vector<std::string>* values, std::string* error) {
+    for (size_t i = 1; i < words.size(); ++i) {
+        auto eq = words[i].find('=');
+        if (eq == std::string::npos || eq == 0) {
+            *error = "expected key=value, got '" + words[i] + "'";
+            return false;
+        }
+        keys->push_back(words[i].substr(0, eq));
+        values->push_back(words[i].substr(eq + 1));
+    }
+    return true;
+}
+
+std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<std::string>& values,
+                       MatchWorld* w) {
+    static const std::vector<std::string> KNOWN = {"seed", "realtime", "duration", "port",
+                                                   "record"};
+    std::set<std::string> seen;
+    for (size_t i = 0; i < keys.size(); ++i) {
+        const std::string& k = keys[i];
+        const std::string& v = values[i];
+        if (!seen.insert(k).second) return "world: " + k + " given twice";
+        long long n = 0;
+        if (k == "seed") {
+            if (v.empty() || v[0] == '-' || !ParseInteger(v, 0, LLONG_MAX, &n))
+                return "world: seed must be a whole number from 0, got '" + v + "'";
+            w->seed = static_cast<std::uint64_t>(n);
+        } else if (k == "realtime") {
+            if (v == "yes")
+                w->realtime = true;
+            else if (v == "no")
+                w->realtime = false;
+            else
+                return "world: realtime must be yes or no, got '" + v + "'";
+        } else if (k == "duration") {
+            double d = 0.0;
+            if (!ParseDouble(v, &d) || d <= 0.0 || d > 3600.0)
+                return "world: duration must be seconds above 0 and up to 3600, got '" + v + "'";
+            w->duration_s = d;
+        } else if (k == "port") {
+            if (!ParseInteger(v, 0, 65535, &n))
+                return "world: port must be a number from 0 to 65535, got '" + v + "'";
+            w->port = static_cast<int>(n);
+        } else if (k == "record") {
+            if (v.empty()) return "world: record needs a file path";
+            w->record = v;
+        } else {
+            return "world: unknown key '" + k + "'" + Hint(k, KNOWN);
+        }
+    }
+    return "";
+}
+
+std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<std::string>& values,
+                       MatchRobot* r) {
+    static const std::vector<std::string> KNOWN = {"name", "team", "ms", "start"};
+    std::set<std::string> seen;
+    for (size_t i = 0; i < keys.size(); ++i) {
+        const std::string& k = keys[i];
+        const std::string& v = values[i];
+        if (!seen.insert(k).second) return "robot: " + k + " given twice";
+        if (k == "name") {
+            if (!ValidName(v))
+                return "robot: name must be 1 to 32 letters, digits, '-' or '_', got '" + v + "'";
+            r->name = v;
+        } else if (k == "team") {
+            if (v != "red" && v != "blue")
+                return "robot: team must be red or blue, got '" + v + "'";
+            r->team = v;
+        } else if (k == "ms") {
+            if (v.empty()) return "robot: ms needs the path of a memory-stick tree";
+            r->ms = v;
+        } else if (k == "start") {
+            std::vector<std::string> parts;
+            std::string part;
+            std::istringstream in(v);
+            while (std::getline(in, part, ',')) parts.push_back(part);
+            if (parts.size() != 3 || !ParseDouble(parts[0], &r->x_mm) ||
+                !ParseDouble(parts[1], &r->y_mm) || !ParseDouble(parts[2], &r->heading_deg))
+                return "robot: start must be X,Y,DEG (mm, mm, degrees), got '" + v + "'";
+        } else {
+            return "robot: unknown key '" + k + "'" + Hint(k, KNOWN);
+        }
+    }
+    for (const char* needed : {"name", "team", "ms", "start"}) {
+        if (!seen.count(needed))
+            return "robot " + (r->name.empty() ? std::string() : r->name + " ") + "needs " +
+                   needed + "=";
+    }
+    return "";
+}
+
+std::string FormatNumber(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+MatchParse ParseMatch(const std::string& text, const std::string& file) {
+    MatchParse result;
+    MatchSpec spec;
+    spec.file = file;
+    std::istringstream in(text);
+    std::string raw;
+    int line_no = 0;
+    auto fail = [&](int line, const std::string& what) {
+        result.error = file + ":" + std::to_string(line) + ": " + what;
+        return result;
+    };
+    std::map<std::string, int> names;
+    while (std::getline(in, raw)) {
+        ++line_no;
+        if (!raw.empty() && raw.back() == '\r') raw.pop_back();
+        std::vector<std::string> words = Words(StripComment(raw));
+        if (words.empty()) continue;
+        std::vector<std::string> keys, values;
+        std::string error;
+        if (words[0] != "world" && words[0] != "robot")
+            return fail(line_no, "unknown record '" + words[0] + "'" +
+                                     Hint(words[0], {"world", "robot"}) +
+                                     "; expected world or robot");
+        if (!SplitPairs(words, &keys, &values, &error)) return fail(line_no, error);
+        if (words[0] == "world") {
+            if (spec.world.line != 0)
+                return fail(line_no, "a second world line (the first is line " +
+                                         std::to_string(spec.world.line) + ")");
+            error = ParseWorld(keys, values, &spec.world);
+            if (!error.empty()) return fail(line_no, error);
+            spec.world.line = line_no;
+        } else {
+            MatchRobot robot;
+            robot.line = line_no;
+            error = ParseRobot(keys, values, &robot);
+            if (!error.empty()) return fail(line_no, error);
+            auto [at, fresh] = names.emplace(robot.name, line_no);
+            if (!fresh)
+                return fail(line_no, "robot name " + robot.name + " is taken (line " +
+                                         std::to_string(at->second) + ")");
+            spec.robots.push_back(robot);
+        }
+    }
+    if (spec.robots.empty()) return fail(line_no == 0 ? 1 : line_no, "no robot lines");
+    result.spec = spec;
+    return result;
+}
+
+MatchParse LoadMatch(const std::filesystem::path& path) {
+    std::optional<std::string> text = aperios::ReadTextFile(path);
+    if (!text) {
+        MatchParse r;
+        r.error = path.string() + ": cannot read the match file";
+        return r;
+    }
+    return ParseMatch(*text, path.string());
+}
+
+std::string CheckMatchTrees(const MatchSpec& spec) {
+    for (const MatchRobot& r : spec.robots) {
+        std::error_code ec;
+        auto cfg = std::filesystem::path(r.ms) / "OPEN-R/MW/CONF/OBJECT.CFG";
+        if (!std::filesystem::is_regular_file(cfg, ec))
+            return spec.file + ":" + std::to_string(r.line) + ": robot " + r.name +
+                   ": no memory-stick tree at " + r.ms + " (no OPEN-R/MW/CONF/OBJECT.CFG)";
+    }
+    return "";
+}
+
+SummaryParse ParseSummary(const std::string& text, const std::string& file) {
+    SummaryParse result;
+    MatchSummary s;
+    bool have_virtual = false;
+    std::istringstream in(text);
+    std::string raw;
+    int line_no = 0;
+    auto fail = [&](const std::string& what) {
+        result.error = file + ":" + std::to_string(line_no) + ": " + what;
+        return result;
+    };
+    while (std::getline(in, raw)) {
+        ++line_no;
+        std::vector<std::string> w = Words(StripComment(raw));
+        if (w.empty()) continue;
+        long long n = 0;
+        if (w[0] == "ticks") {
+            if (w.size() != 2 || !ParseInteger(w[1], 0, LLONG_MAX, &n))
+                return fail("expected 'ticks N'");
+            s.ticks = n;
+        } else if (w[0] == "virtual_s") {
+            if (w.size() != 2 || !ParseDouble(w[1], &s.virtual_s) || s.virtual_s < 0)
+                return fail("expected 'virtual_s SECONDS'");
+            have_virtual = true;
+        } else if (w[0] == "score") {
+            long long red = 0, blue = 0;
+            if (w.size() != 5 || w[1] != "red" || w[3] != "blue" ||
+                !ParseInteger(w[2], 0, 1000000, &red) || !ParseInteger(w[4], 0, 1000000, &blue))
+                return fail("expected 'score red A blue B'");
+            s.red = static_cast<int>(red);
+            s.blue = static_cast<int>(blue);
+        } else if (w[0] == "goal") {
+            GoalRecord g;
+            if (w.size() != 3 || !ParseDouble(w[1], &g.time_s) || (w[2] != "red" && w[2] != "blue"))
+                return fail("expected 'goal TIME_S red|blue'");
+            g.team = w[2];
+            s.goals.push_back(g);
+        } else if (w[0] == "robot") {
+            RobotSummary r;
+            if (w.size() != 6 || w[2] != "touches" || w[4] != "distance_mm" ||
+                !ParseInteger(w[3], 0, 1000000000, &n) || !ParseDouble(w[5], &r.distance_mm))
+                return fail("expected 'robot NAME touches N distance_mm D'");
+            r.name = w[1];
+            r.touches = static_cast<int>(n);
+            s.robots.push_back(r);
+        }
+    }
+    if (!have_virtual) s.virtual_s = s.ticks * 0.008;
+    result.summary = s;
+    return result;
+}
+
+std::string WriteSummaryText(const MatchSummary& s) {
+    std::ostringstream out;
+    out << "# aibo-world match summary (format: world/match.h)\n";
+    out << "ticks " << s.ticks << "\n";
+    out << "virtual_s " << FormatNumber(s.virtual_s) << "\n";
+    out << "score red " << s.red << " blue " << s.blue << "\n";
+    for (const GoalRecord& g : s.goals)
+        out << "goal " << FormatNumber(g.time_s) << " " << g.team << "\n";
+    for (const RobotSummary& r : s.robots)
+        out << "robot " << r.name << " touches " << r.touches << " distance_mm "
+            << FormatNumber(r.distance_mm) << "\n";
+    return out.str();
+}
+
+std::vector<std::string> WorldArguments(const MatchWorld& world, const std::string& summary_file) {
+    std::vector<std::string> args = {"--port", std::to_string(world.port), "--seed",
+                                     std::to_string(world.seed)};
+    if (world.realtime) args.push_back("--realtime");
+    args.insert(args.end(),
+                {"--duration", FormatNumber(world.duration_s), "--summary", summary_file});
+    if (!world.record.empty()) args.insert(args.end(), {"--record", world.record});
+    return args;
+}
+
+std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::string& world_address,
+                                        double duration_s) {
+    return {robot.ms,
+            "--world",
+            world_address,
+            "--name",
+            robot.name,
+            "--team",
+            robot.team,
+            "--start",
+            FormatNumber(robot.x_mm) + "," + FormatNumber(robot.y_mm) + "," +
+                FormatNumber(robot.heading_deg),
+            "--duration",
+            FormatNumber(duration_s)};
+}
+
+std::string ListeningAddress(const std::string& line) {
+    const std::string KEY = "listening on ";
+    auto at = line.find(KEY);
+    if (at == std::string::npos) return "";
+    std::string rest = line.substr(at + KEY.size());
+    auto end = rest.find_first_of(" \t\r\n");
+    if (end != std::string::npos) rest = rest.substr(0, end);
+    auto colon = rest.rfind(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size()) return "";
+    long long port = 0;
+    if (!ParseInteger(rest.substr(colon + 1), 1, 65535, &port)) return "";
+    return rest;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Starts bin with args in process group pgid (0: a new group led by the
+// child), stdout to a pipe (when pipe_out is given) or the log, stderr to
+// the log. Returns the pid, or -1 with the reason in error.
+pid_t Spawn(const std::string& bin, const std::vector<std::string>& args, pid_t pgid,
+            const std::filesystem::path& log, int* pipe_out, std::string* error) {
+    int fds[2] = {-1, -1};
+    if (pipe_out && pipe(fds) != 0) {
+        *error = std::string("pipe: ") + std::strerror(errno);
+        return -1;
+    }
+    int log_fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+    if (log_fd < 0) {
+        *error = "cannot write " + log.string() + ": " + std::strerror(errno);
+        if (pipe_out) {
+            close(fds[0]);
+            close(fds[1]);
+        }
+        return -1;
+    }
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(bin.c_str()));
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    pid_t pid = fork();
+    if (pid < 0) {
+        *error = std::string("fork: ") + std::strerror(errno);
+        close(log_fd);
+        if (pipe_out) {
+            close(fds[0]);
+            close(fds[1]);
+        }
+        return -1;
+    }
+    if (pid == 0) {
+        setpgid(0, pgid);
+        dup2(pipe_out ? fds[1] : log_fd, STDOUT_FILENO);
+        dup2(log_fd, STDERR_FILENO);
+        int null_fd = open("/dev/null", O_RDONLY);
+        if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
+        execv(bin.c_str(), argv.data());
+        std::fprintf(stderr, "aibo-match: cannot run %s: %s\n", bin.c_str(), std::strerror(errno));
+        _exit(127);
+    }
+    // Set from both sides, so the group exists whichever runs first.
+    setpgid(pid, pgid == 0 ? pid : pgid);
+    close(log_fd);
+    if (pipe_out) {
+        close(fds[1]);
+        fcntl(fds[0], F_SETFL, O_NONBLOCK);
+        fcntl(fds[0], F_SETFD, FD_CLOEXEC);
+        *pipe_out = fds[0];
+    }
+    return pid;
+}
+
+std::string DescribeStatus(int status) {
+    if (WIFEXITED(status)) return "exit " + std::to_string(WEXITSTATUS(status));
+    if (WIFSIGNALED(status)) {
+        int sig = WTERMSIG(status);
+        const char* name = strsignal(sig);
+        return "killed by signal " + std::to_string(sig) +
+               (name ? std::string(" (") + name + ")" : "");
+    }
+    return "ended";
+}
+
+// Lines read from the world's stdout, copied to its log as they come.
+class LineReader {
+public:
+    LineReader(int fd, const std::filesystem::path& log) : m_fd(fd), m_log(log, std::ios::app) {}
+    ~LineReader() {
+        if (m_fd >= 0) close(m_fd);
+    }
+    // Waits up to timeout_ms for data; appends complete lines. False at EOF.
+    bool Read(int timeout_ms, std::vector<std::string>* lines) {
+        if (m_fd < 0) return false;
+        pollfd p{m_fd, POLLIN, 0};
+        int n = poll(&p, 1, timeout_ms);
+        if (n <= 0) return true;
+        char buf[4096];
+        ssize_t got = read(m_fd, buf, sizeof(buf));
+        if (got == 0) {
+            if (!m_partial.empty()) lines->push_back(m_partial);
+            m_partial.clear();
+            close(m_fd);
+            m_fd = -1;
+            return false;
+        }
+        if (got < 0) return errno == EAGAIN || errno == EINTR;
+        m_log.write(buf, got);
+        m_log.flush();
+        m_partial.append(buf, static_cast<size_t>(got));
+        for (auto nl = m_partial.find('\n'); nl != std::string::npos; nl = m_partial.find('\n')) {
+            lines->push_back(m_partial.substr(0, nl));
+            m_partial.erase(0, nl + 1);
+        }
+        return true;
+    }
+
+private:
+    int m_fd;
+    std::ofstream m_log;
+    std::string m_partial;
+};
+
+volatile sig_atomic_t g_interrupted = 0;
+
+void OnInterrupt(int) { g_interrupted = 1; }
+
+struct Child {
+    std::string name;
+    pid_t pid = -1;
+    bool alive = false;
+    std::string end;
+};
+
+}  // namespace
+
+int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& out,
+             std::ostream& err) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (ec) {
+        err << "aibo-match: cannot make " << options.out_dir.string() << ": " << ec.message()
+            << "\n";
+        return 1;
+    }
+    if (!spec.world.record.empty()) {
+        fs::path parent = fs::path(spec.world.record).parent_path();
+        if (!parent.empty()) fs::create_directories(parent, ec);
+    }
+    const fs::path summary_file = options.out_dir / "summary.txt";
+    fs::remove(summary_file, ec);
+    const fs::path world_log = options.out_dir / "world.log";
+    const double wall_limit =
+        options.wall_timeout_s > 0.0 ? options.wall_timeout_s : 60.0 + 20.0 * spec.world.duration_s;
+
+    // The children run in a process group of their own, out of reach of the
+    // terminal's Ctrl-C: an interrupted launcher stops them itself. A pipe
+    // closed by a dying world must not kill it.
+    signal(SIGPIPE, SIG_IGN);
+    g_interrupted = 0;
+    signal(SIGINT, OnInterrupt);
+    signal(SIGTERM, OnInterrupt);
+    const Clock::time_point start = Clock::now();
+    std::string error;
+    int world_out = -1;
+    std::vector<std::string> world_args = WorldArguments(spec.world, summary_file.string());
+    pid_t world_pid = Spawn(options.world_bin, world_args, 0, world_log, &world_out, &error);
+    if (world_pid < 0) {
+        err << "aibo-match: cannot start the world: " << error << "\n";
+        return 1;
+    }
+    const pid_t group = world_pid;
+    out << "aibo-match: world started (pid " << world_pid << "), log in " << world_log.string()
+        << "\n";
+    LineReader reader(world_out, world_log);
+    std::vector<Child> robots;
+    int world_status = 0;
+    bool world_alive = true;
+    auto stop_all = [&](int sig) { kill(-group, sig); };
+    auto reap = [&]() {
+        int status = 0;
+        if (world_alive && waitpid(world_pid, &status, WNOHANG) == world_pid) {
+            world_alive = false;
+            world_status = status;
+        }
+        for (Child& c : robots) {
+            if (c.alive && waitpid(c.pid, &status, WNOHANG) == c.pid) {
+                c.alive = false;
+                c.end = DescribeStatus(status);
+                if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+                    out << "aibo-match: robot " << c.name << " stopped: " << c.end << " (log "
+                        << (options.out_dir / (c.name + ".log")).string()
+                        << "); the match goes on\n";
+            }
+        }
+    };
+
+    // The world's address, from its first words on stdout.
+    std::string address;
+    std::string progress;
+    bool open = true;
+    while (address.empty()) {
+        std::vector<std::string> lines;
+        open = reader.Read(100, &lines);
+        for (const std::string& l : lines) {
+            if (address.empty()) address = ListeningAddress(l);
+        }
+        reap();
+        if (!address.empty()) break;
+        if (!world_alive || !open || SecondsSince(start) > options.ready_timeout_s) {
+            err << "aibo-match: the world did not say \"listening on HOST:PORT\" "
+                << (world_alive ? "in time"
+                                : "before it ended (" + DescribeStatus(world_status) + ")")
+                << "; see " << world_log.string() << "\n";
+            stop_all(SIGTERM);
+            if (world_alive) waitpid(world_pid, &world_status, 0);
+            return 1;
+        }
+    }
+    // Robots reach the world on loopback whatever address it listens on.
+    std::string port = address.substr(address.rfind(':') + 1);
+    std::string robot_address = "127.0.0.1:" + port;
+    out << "aibo-match: world listening on " << address << "\n";
+    for (const MatchRobot& r : spec.robots) {
+        Child c;
+        c.name = r.name;
+        fs::path log = options.out_dir / (r.name + ".log");
+        c.pid = Spawn(options.robot_bin, RobotArguments(r, robot_address, spec.world.duration_s),
+                      group, log, nullptr, &error);
+        if (c.pid < 0) {
+            out << "aibo-match: robot " << r.name << " did not start: " << error
+                << "; the match goes on\n";
+            c.end = "not started";
+        } else {
+            c.alive = true;
+            out << "aibo-match: robot " << r.name << " (" << r.team << ") started, log in "
+                << log.string() << "\n";
+        }
+        robots.push_back(c);
+    }
+
+    // Until the world ends: a progress line a second.
+    double next_report = 1.0;
+    bool timed_out = false;
+    while (world_alive) {
+        std::vector<std::string> lines;
+        if (open) {
+            open = reader.Read(100, &lines);
+        } else {
+            usleep(100000);
+        }
+        for (const std::string& l : lines) {
+            if (l.rfind("tick ", 0) == 0) progress = l;
+        }
+        reap();
+        double wall = SecondsSince(start);
+        if (wall >= next_report && world_alive) {
+            int alive = 0;
+            for (const Child& c : robots) alive += c.alive ? 1 : 0;
+            out << "aibo-match: " << std::fixed << std::setprecision(0) << wall
+                << " s wall: " << (progress.empty() ? std::string("no tick yet") : progress)
+                << ", robots alive " << alive << "/" << robots.size() << "\n";
+            out.unsetf(std::ios::floatfield);
+            next_report += 1.0;
+        }
+        if (g_interrupted && world_alive) {
+            err << "aibo-match: interrupted; stopping the match\n";
+            timed_out = true;
+            kill(world_pid, SIGTERM);
+            waitpid(world_pid, &world_status, 0);
+            world_alive = false;
+        }
+        if (wall > wall_limit && world_alive) {
+            err << "aibo-match: the match ran past " << wall_limit
+                << " s of wall time; stopping it\n";
+            timed_out = true;
+            kill(world_pid, SIGTERM);
+            waitpid(world_pid, &world_status, 0);
+            world_alive = false;
+        }
+    }
+    const double wall_s = SecondsSince(start);
+    // The robots end with the world (their duration, or its goodbye); give
+    // them a moment, then stop those left.
+    while (SecondsSince(start) < wall_s + 3.0) {
+        reap();
+        bool any = false;
+        for (const Child& c : robots) any = any || c.alive;
+        if (!any) break;
+        usleep(50000);
+    }
+    stop_all(SIGTERM);
+    for (Child& c : robots) {
+        if (!c.alive) continue;
+        kill(c.pid, SIGTERM);
+        int status = 0;
+        waitpid(c.pid, &status, 0);
+        c.alive = false;
+        c.end = "stopped by aibo-match";
+    }
+
+    out << "aibo-match: world ended: " << DescribeStatus(world_status) << "\n";
+    if (timed_out) return 1;
+    std::optional<std::string> text = aperios::ReadTextFile(summary_file);
+    if (!text) {
+        err << "aibo-match: the world wrote no summary (" << summary_file.string() << "); see "
+            << world_log.string() << "\n";
+        return 1;
+    }
+    SummaryParse parsed = ParseSummary(*text, summary_file.string());
+    if (!parsed.summary) {
+        err << "aibo-match: " << parsed.error << "\n";
+        return 1;
+    }
+    const MatchSummary& s = *parsed.summary;
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1);
+    o << "\nMatch summary (" << spec.file << ")\n";
+    o << "  score: red " << s.red << ", blue " << s.blue << "\n";
+    for (const GoalRecord& g : s.goals)
+        o << "  goal for " << g.team << " at " << g.time_s << " s\n";
+    o << "  " << s.ticks << " ticks, " << s.virtual_s << " s of virtual time in " << wall_s
+      << " s of wall time: real-time factor " << std::setprecision(2)
+      << (wall_s > 0 ? s.virtual_s / wall_s : 0.0) << std::setprecision(1) << "\n";
+    for (const MatchRobot& r : spec.robots) {
+        const RobotSummary* found = nullptr;
+        for (const RobotSummary& rs : s.robots)
+            if (rs.name == r.name) found = &rs;
+        std::string end;
+        for (const Child& c : robots)
+            if (c.name == r.name) end = c.end;
+        o << "  " << std::left << std::setw(8) << r.name << std::right << " " << std::setw(4)
+          << r.team;
+        if (found)
+            o << "  touches " << found->touches << ", walked " << found->distance_mm << " mm";
+        else
+            o << "  (not in the summary)";
+        o << "; process: " << end << "\n";
+    }
+    if (!spec.world.record.empty()) {
+        o << "  recording: " << spec.world.record << " (watch it: aibo-world --replay "
+          << spec.world.record << ")\n";
+    }
+    o << "  logs: " << options.out_dir.string() << "\n";
+    out << o.str();
+    bool ok = WIFEXITED(world_status) && WEXITSTATUS(world_status) == 0;
+    if (!ok) err << "aibo-match: the world did not exit cleanly\n";
+    return ok ? 0 : 1;
+}
+
+}  // namespace world
