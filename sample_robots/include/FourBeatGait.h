@@ -105,4 +105,36 @@ static inline void GaitTargets(const FourBeatGait& g, int frame, double* joints)
 // The frames of one cycle.
 static inline int GaitCycleFrames(const FourBeatGait& g) { return GAIT_KEYS_PER_CYCLE * g.keyFrames; }
 
+// The gait mirrored left for right: each leg takes the steps of the leg
+// opposite it and swings in its place, so a turn to the left becomes the
+// same turn to the right.
+static inline FourBeatGait GaitMirror(const FourBeatGait& g)
+{
+    static const int OPPOSITE[GAIT_LEGS] = {2, 3, 0, 1};
+    FourBeatGait m = g;
+    for (int k = 0; k < GAIT_LEGS; k++) m.order[k] = OPPOSITE[g.order[k]];
+    for (int leg = 0; leg < GAIT_LEGS; leg++) {
+        m.j1StepDeg[leg] = g.j1StepDeg[OPPOSITE[leg]];
+        m.j2StepDeg[leg] = g.j2StepDeg[OPPOSITE[leg]];
+    }
+    return m;
+}
+
+// A walk that curves: the legs of one side take shorter steps than the
+// other's. steer from -1 to 1, positive to the left (counter-clockwise):
+// the left legs' steps shrink by that share, negative shrinks the right's.
+// steer 0 is the walk itself.
+static inline FourBeatGait GaitSteer(const FourBeatGait& walk, double steer)
+{
+    FourBeatGait s = walk;
+    if (steer > 1.0) steer = 1.0;
+    if (steer < -1.0) steer = -1.0;
+    for (int leg = 0; leg < GAIT_LEGS; leg++) {
+        bool left = leg == 0 || leg == 1;
+        if (left && steer > 0.0) s.j1StepDeg[leg] *= 1.0 - steer;
+        if (!left && steer < 0.0) s.j1StepDeg[leg] *= 1.0 + steer;
+    }
+    return s;
+}
+
 #endif

@@ -52,3 +52,7 @@ target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu
 add_dependencies(locomotion_test aibo-robot sample_robots Tumble_ms)
 aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_test.cpp)
 add_dependencies(touch_run_test aibo-robot TouchProbe_ms)
+
+# The sample team on the embedded field: the Chaser reaches the ball, the Goalie keeps its goal.
+aibo_add_test(NAME team_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/team_test.cpp)
+add_dependencies(team_test aibo-robot sample_robots)
