@@ -1,8 +1,8 @@
 // BallSight: what the Chaser and Goalie samples see of the ball. The ball's
 // colour table goes into channel 0 of the colour detection engine (from a
 // design data file); each image's layer C then marks the ball's pixels, and
-// their centre gives the ball's angle from the optical axis by the pinhole
-// model, as in the BallTrack sample.
+// the centre of the largest ball-shaped blob of them gives the ball's angle
+// from the optical axis by the pinhole model, as in the BallTrack sample.
 #ifndef BallSight_h_DEFINED
 #define BallSight_h_DEFINED
 
@@ -25,30 +25,75 @@ struct BallSight {
     double downDeg;   // and below it
 };
 
+const int SIGHT_MAX_PIXELS = 208 * 160;  // the largest layer C searched
+const double SIGHT_MIN_FILL = 0.35;      // of its bounding box a ball's blob fills
+const double SIGHT_MAX_ASPECT = 3.0;     // and no longer than this across
+
+// The largest 8-connected blob of ball pixels, if it is shaped like a ball
+// (or part of one at the image's edge): the blurred seam where a red robot
+// meets the yellow goal is orange too, but it is a thin line.
 static inline BallSight FindBall(OFbkImageVectorData* fbk) {
+    static unsigned char mark[SIGHT_MAX_PIXELS];
+    static int stack[SIGHT_MAX_PIXELS];
     OFbkImageInfo* info = fbk->GetInfo(ofbkimageLAYER_C);
     OFbkImage cdt(info, fbk->GetData(ofbkimageLAYER_C), ofbkimageBAND_CDT);
     BallSight s;
     s.seen = false;
     s.pixels = 0;
     s.rightDeg = s.downDeg = 0.0;
-    double sx = 0.0, sy = 0.0;
     // The last row of layer C is the tag, not image.
-    for (int y = 0; y < cdt.Height() - 1; y++) {
-        for (int x = 0; x < cdt.Width(); x++) {
-            if (cdt.Pixel(x, y) & ocdtCHANNEL0) {
-                s.pixels++;
-                sx += x;
-                sy += y;
+    const int w = cdt.Width(), h = cdt.Height() - 1;
+    if (w <= 0 || h <= 0 || w * h > SIGHT_MAX_PIXELS) return s;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) mark[y * w + x] = (cdt.Pixel(x, y) & ocdtCHANNEL0) ? 1 : 0;
+    int best = 0, bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
+    double bsx = 0.0, bsy = 0.0;
+    for (int start = 0; start < w * h; start++) {
+        if (mark[start] != 1) continue;
+        int top = 0, n = 0, x0 = w, x1 = -1, y0 = h, y1 = -1;
+        double sx = 0.0, sy = 0.0;
+        stack[top++] = start;
+        mark[start] = 2;
+        while (top > 0) {
+            int p = stack[--top];
+            int x = p % w, y = p / w;
+            n++;
+            sx += x;
+            sy += y;
+            if (x < x0) x0 = x;
+            if (x > x1) x1 = x;
+            if (y < y0) y0 = y;
+            if (y > y1) y1 = y;
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    if (mark[ny * w + nx] != 1) continue;
+                    mark[ny * w + nx] = 2;
+                    stack[top++] = ny * w + nx;
+                }
             }
         }
+        if (n > best) {
+            best = n;
+            bsx = sx;
+            bsy = sy;
+            bx0 = x0;
+            bx1 = x1;
+            by0 = y0;
+            by1 = y1;
+        }
     }
-    if (s.pixels < SIGHT_MIN_PIXELS) return s;
-    double cx = (cdt.Width() - 1) / 2.0, cy = (cdt.Height() - 1) / 2.0;
-    double fx = (cdt.Width() / 2.0) / tan(radians(SIGHT_FOV_H_DEG / 2.0));
-    double fy = (cdt.Height() / 2.0) / tan(radians(SIGHT_FOV_V_DEG / 2.0));
-    s.rightDeg = degrees(atan((sx / s.pixels - cx) / fx));
-    s.downDeg = degrees(atan((sy / s.pixels - cy) / fy));
+    s.pixels = best;
+    if (best < SIGHT_MIN_PIXELS) return s;
+    double bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
+    double aspect = bw > bh ? bw / bh : bh / bw;
+    if (best < SIGHT_MIN_FILL * bw * bh || aspect > SIGHT_MAX_ASPECT) return s;
+    double cx = (w - 1) / 2.0, cy = (h - 1) / 2.0;
+    double fx = (w / 2.0) / tan(radians(SIGHT_FOV_H_DEG / 2.0));
+    double fy = (h / 2.0) / tan(radians(SIGHT_FOV_V_DEG / 2.0));
+    s.rightDeg = degrees(atan((bsx / best - cx) / fx));
+    s.downDeg = degrees(atan((bsy / best - cy) / fy));
     s.seen = true;
     return s;
 }

@@ -125,6 +125,25 @@ TEST_F(TeamTest, ChaserTurnsToABallOnEitherSideAndWalksToIt) {
     }
 }
 
+// No ball, but red robots in front of the yellow goal (their blurred seam
+// with it is orange), a blue robot and the beacons as it turns: the colour
+// table and the blob's shape take none of them for the ball, and the Chaser
+// keeps turning to search.
+TEST_F(TeamTest, ChaserTakesNothingElseForTheBall) {
+    std::vector<Pose> rows = Run("Chaser",
+                                 "robot red 1500 0 0\nrobot red 1800 250 180\n"
+                                 "robot red 1850 -300 150\nrobot blue 1200 -500 90\n",
+                                 20.0);
+    ASSERT_GT(rows.size(), 2000u);
+    EXPECT_EQ(out.find("Chaser: ball found"), std::string::npos) << out;
+    double lo = 1e9, hi = -1e9;
+    for (const Pose& p : rows) {
+        lo = std::fmin(lo, p.heading_deg);
+        hi = std::fmax(hi, p.heading_deg);
+    }
+    EXPECT_GT(hi - lo, 90.0);
+}
+
 TEST_F(TeamTest, GoalieFacesABallAtItsSideAndStaysInItsGoal) {
     for (double side : {1.0, -1.0}) {
         std::vector<Pose> rows = Run(

@@ -208,7 +208,7 @@ TEST_F(LauncherTest, StartsEveryoneGoesOnPastACrashAndPrintsTheSummary) {
     WriteWorld(
         "echo 'listening on 127.0.0.1:45678'\n"
         "echo 'tick 125 score red 0 blue 0'\n"
-        "sleep 2\n"
+        "sleep 2.5\n"
         "echo 'tick 250 score red 1 blue 0'\n"
         "sleep 0.5\n"
         "printf 'ticks 2500\\nscore red 1 blue 0\\ngoal 1.5 red\\n"

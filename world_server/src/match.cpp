@@ -539,16 +539,24 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
 
     // The world's address, from its first words on stdout.
     std::string address;
-    std::string progress;
+    std::string progress;  // the world's latest "tick ..." line
     bool open = true;
     while (address.empty()) {
         std::vector<std::string> lines;
         open = reader.Read(100, &lines);
         for (const std::string& l : lines) {
-            if (address.empty()) address = ListeningAddress(l);
+            if (address.empty())
+                address = ListeningAddress(l);
+            else if (l.rfind("tick ", 0) == 0)
+                progress = l;
         }
         reap();
         if (!address.empty()) break;
+        // Its stdout closed: it is ending; give it a moment to be reaped.
+        for (int i = 0; i < 40 && !open && world_alive; ++i) {
+            usleep(50000);
+            reap();
+        }
         if (!world_alive || !open || SecondsSince(start) > options.ready_timeout_s) {
             err << "aibo-match: the world did not say \"listening on HOST:PORT\" "
                 << (world_alive ? "in time"
