@@ -137,4 +137,16 @@ static inline FourBeatGait GaitSteer(const FourBeatGait& walk, double steer)
     return s;
 }
 
+// The walk played backwards: the legs swing back and push forward, fore
+// and hind swapped in the swing order (each fore leg swings before the hind
+// leg on its side, as each hind leg does before the fore leg going forward).
+static inline FourBeatGait GaitBackward(const FourBeatGait& g)
+{
+    static const int FORE_HIND[GAIT_LEGS] = {1, 0, 3, 2};
+    FourBeatGait b = g;
+    for (int k = 0; k < GAIT_LEGS; k++) b.order[k] = FORE_HIND[g.order[k]];
+    for (int leg = 0; leg < GAIT_LEGS; leg++) b.j1StepDeg[leg] = -g.j1StepDeg[leg];
+    return b;
+}
+
 #endif

@@ -22,7 +22,8 @@ enum GaitMode {
     GAIT_ARC_LEFT,
     GAIT_ARC_RIGHT,
     GAIT_TURN_LEFT,
-    GAIT_TURN_RIGHT
+    GAIT_TURN_RIGHT,
+    GAIT_BACK
 };
 
 const double GAIT_ARC_STEER = 0.6;  // share of the inner legs' steps taken off
@@ -45,6 +46,8 @@ static inline FourBeatGait GaitFor(int mode) {
             return TURN_GAIT;
         case GAIT_TURN_RIGHT:
             return GaitMirror(TURN_GAIT);
+        case GAIT_BACK:
+            return GaitBackward(CRAWL_GAIT);
         default:
             return CRAWL_GAIT;
     }
@@ -72,7 +75,7 @@ struct GaitRunner {
     int kickLeg;      // requested kick, -1 none
     int kickFrame;    // frame of the kick under way, -1 none
     int kicks;        // kicks made
-    int walkCycles;   // cycles of walking (straight or curved) played
+    int walkCycles;   // cycles walked forward (straight or curved) less those walked back
     double last[GAIT_JOINTS];
 
     // Eases from the joints the legs have now to standing, over frames.
@@ -116,6 +119,7 @@ struct GaitRunner {
                 if (frame == GaitCycleFrames(gait)) {
                     frame = 0;
                     if (Walking()) walkCycles++;
+                    if (mode == GAIT_BACK) walkCycles--;
                     if (requested != mode) BeginChange(requested);
                 }
             }

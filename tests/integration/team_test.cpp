@@ -1,9 +1,11 @@
 // Tests the sample team on the embedded field (no world server) through
 // aibo-robot: the Chaser walks to an orange ball 1000 mm ahead, and turns to
-// a ball off to either side and walks to it; the Goalie, in front of its
-// goal, turns its head and body to a ball off to its side and stays where it
-// is. The body's track comes from --trace body, the head's pan from --trace
-// joints. (Kicks move the ball only in the world server.)
+// a ball off to either side and walks to it, and takes nothing else on the
+// field for the ball; the Goalie, in front of its goal, turns its head and
+// body to a ball off to its side and stays where it is, and walks out to
+// kick a close ball but no further than a few steps. The body's track comes
+// from --trace body, the head's pan from --trace joints. (Kicks move the
+// ball only in the world server.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -160,6 +162,19 @@ TEST_F(TeamTest, GoalieFacesABallAtItsSideAndStaysInItsGoal) {
         for (const Pose& p : rows)
             ASSERT_LT(std::hypot(p.x + 1900, p.y), 100.0) << "at " << p.t << " s";
     }
+}
+
+// A ball 250 mm in front of the Goalie: it walks out, kicks, and goes no
+// further than its few steps out of the goal (the ball stays put on the
+// embedded field, so it goes on kicking at it).
+TEST_F(TeamTest, GoalieKicksAtACloseBallAndKeepsNearItsGoal) {
+    std::vector<Pose> rows = Run("Goalie", "ball orange -1650 0\nrobot red -1900 0 0\n", 20.0);
+    ASSERT_GT(rows.size(), 2000u);
+    EXPECT_EQ(out.find(" 0 kicks"), std::string::npos) << out;
+    double farthest = 0.0;
+    for (const Pose& p : rows) farthest = std::fmax(farthest, std::hypot(p.x + 1900, p.y));
+    EXPECT_GT(farthest, 100.0);
+    EXPECT_LT(farthest, 320.0);
 }
 
 }  // namespace

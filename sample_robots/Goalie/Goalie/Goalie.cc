@@ -65,15 +65,16 @@ void Goalie::Notify(const ONotifyEvent& event) {
         // Sweeping, now far and now near.
         body_.AimHead((images_ / 80) % 2 ? -55.0 : -15.0, PLAYER_PAN_LIMIT * sin(images_ * 0.04));
     }
-    bool close = seen_ && elevation_ < GOALIE_CLOSE_TILT_DEG;
-    if (!seen_) {
-        body_.legs.Request(GAIT_STAND);
-    } else if (fabs(bearing_) > GOALIE_FACE_DEG) {
-        body_.legs.Request(bearing_ > 0.0 ? GAIT_TURN_LEFT : GAIT_TURN_RIGHT);
-    } else if (close && body_.legs.walkCycles < GOALIE_MAX_WALK_CYCLES) {
+    bool close = seen_ && elevation_ < GOALIE_CLOSE_TILT_DEG && fabs(bearing_) < GOALIE_FACE_DEG;
+    if (close && body_.legs.walkCycles < GOALIE_MAX_WALK_CYCLES) {
         body_.legs.Request(GAIT_WALK);
         if (fabs(bearing_) < GOALIE_KICK_DEG && body_.legs.kickLeg < 0)
             body_.legs.RequestKick(bearing_ >= 0.0 ? GAIT_LEFT_FORE : GAIT_RIGHT_FORE);
+    } else if (!close && body_.legs.walkCycles > 0) {
+        // Back into the goal, as many cycles as it walked out.
+        body_.legs.Request(GAIT_BACK);
+    } else if (seen_ && fabs(bearing_) > GOALIE_FACE_DEG) {
+        body_.legs.Request(bearing_ > 0.0 ? GAIT_TURN_LEFT : GAIT_TURN_RIGHT);
     } else {
         body_.legs.Request(GAIT_STAND);
     }

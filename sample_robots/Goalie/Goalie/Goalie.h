@@ -3,8 +3,9 @@
 // goal, turning on the spot to face the ball when the ball is off to a
 // side, so that it stands between ball and goal. A ball that comes close
 // (head tilted well down) it walks at and kicks away with the fore leg on
-// the ball's side, for a few steps at most, so that it does not leave its
-// area. With the ball out of sight it stands and sweeps its head.
+// the ball's side, for a few steps at most, and then walks back as far as
+// it came, so that it does not leave its area. With the ball out of sight it
+// stands and sweeps its head.
 #ifndef Goalie_h_DEFINED
 #define Goalie_h_DEFINED
 
