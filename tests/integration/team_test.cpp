@@ -62,6 +62,33 @@ protected:
         return rows;
     }
 
+    // The fastest forward swing of a fore leg's J1 (measured, degrees per
+    // second) and how far forward either got, degrees.
+    void ForeLegSwing(double* fastest, double* farthest) {
+        *fastest = 0.0;
+        *farthest = -1e9;
+        for (const char* locator : {"PRM:/r2/c1-Joint2:j1", "PRM:/r4/c1-Joint2:j1"}) {
+            std::istringstream in(Slurp(scratch / "joints.csv"));
+            double last_t = -1.0, last = 0.0;
+            for (std::string line; std::getline(in, line);) {
+                std::istringstream s(line);
+                std::string t, loc, command, measured;
+                std::getline(s, t, ',');
+                std::getline(s, loc, ',');
+                std::getline(s, command, ',');
+                std::getline(s, measured, ',');
+                if (loc != locator) continue;
+                double time = std::atof(t.c_str());
+                double deg = std::atof(measured.c_str()) / 1e6 * 180.0 / M_PI;
+                if (last_t >= 0.0 && time > last_t)
+                    *fastest = std::fmax(*fastest, (deg - last) / (time - last_t));
+                *farthest = std::fmax(*farthest, deg);
+                last_t = time;
+                last = deg;
+            }
+        }
+    }
+
     // The head's measured pan at the end of the run, degrees.
     double FinalPan() {
         std::istringstream in(Slurp(scratch / "joints.csv"));
@@ -106,6 +133,12 @@ TEST_F(TeamTest, ChaserWalksToTheBallAhead) {
     }
     EXPECT_NE(out.find("kicks"), std::string::npos);
     EXPECT_EQ(out.find(" 0 kicks"), std::string::npos) << "close to the ball it kicks: " << out;
+    // A kick: a fore leg swings far forward, several times faster than a
+    // step of the walk (8 degrees in 64 ms, some 125 degrees a second).
+    double fastest = 0.0, farthest = 0.0;
+    ForeLegSwing(&fastest, &farthest);
+    EXPECT_GT(farthest, 45.0);
+    EXPECT_GT(fastest, 600.0);
 }
 
 TEST_F(TeamTest, ChaserTurnsToABallOnEitherSideAndWalksToIt) {
