@@ -1,0 +1,153 @@
+// BallSight: what the Chaser and Goalie samples see of the ball. The ball's
+// colour table goes into channel 0 of the colour detection engine (from a
+// design data file); each image's layer C then marks the ball's pixels, and
+// the centre of the largest ball-shaped blob of them gives the ball's angle
+// from the optical axis by the pinhole model, as in the BallTrack sample.
+#ifndef BallSight_h_DEFINED
+#define BallSight_h_DEFINED
+
+#include <math.h>
+#include <stdio.h>
+#include <OPENR/OPENRAPI.h>
+#include <OPENR/OSyslog.h>
+#include <OPENR/OUnits.h>
+#include <OPENR/ODataFormats.h>
+#include <OPENR/OFbkImage.h>
+
+const double SIGHT_FOV_H_DEG = 57.6;
+const double SIGHT_FOV_V_DEG = 47.8;
+const int SIGHT_MIN_PIXELS = 8;  // in layer C; fewer are a red and yellow edge
+
+struct BallSight {
+    bool seen;
+    int pixels;       // in layer C
+    double rightDeg;  // the ball's angle right of the optical axis
+    double downDeg;   // and below it
+};
+
+const int SIGHT_MAX_PIXELS = 208 * 160;  // the largest layer C searched
+const double SIGHT_MIN_FILL = 0.35;      // of its bounding box a ball's blob fills
+const double SIGHT_MAX_ASPECT = 3.0;     // and no longer than this across
+
+// The largest 8-connected blob of ball pixels, if it is shaped like a ball
+// (or part of one at the image's edge): the blurred seam where a red robot
+// meets the yellow goal is orange too, but it is a thin line.
+static inline BallSight FindBall(OFbkImageVectorData* fbk) {
+    static unsigned char mark[SIGHT_MAX_PIXELS];
+    static int stack[SIGHT_MAX_PIXELS];
+    OFbkImageInfo* info = fbk->GetInfo(ofbkimageLAYER_C);
+    OFbkImage cdt(info, fbk->GetData(ofbkimageLAYER_C), ofbkimageBAND_CDT);
+    BallSight s;
+    s.seen = false;
+    s.pixels = 0;
+    s.rightDeg = s.downDeg = 0.0;
+    // The last row of layer C is the tag, not image.
+    const int w = cdt.Width(), h = cdt.Height() - 1;
+    if (w <= 0 || h <= 0 || w * h > SIGHT_MAX_PIXELS) return s;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) mark[y * w + x] = (cdt.Pixel(x, y) & ocdtCHANNEL0) ? 1 : 0;
+    int best = 0, bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
+    double bsx = 0.0, bsy = 0.0;
+    for (int start = 0; start < w * h; start++) {
+        if (mark[start] != 1) continue;
+        int top = 0, n = 0, x0 = w, x1 = -1, y0 = h, y1 = -1;
+        double sx = 0.0, sy = 0.0;
+        stack[top++] = start;
+        mark[start] = 2;
+        while (top > 0) {
+            int p = stack[--top];
+            int x = p % w, y = p / w;
+            n++;
+            sx += x;
+            sy += y;
+            if (x < x0) x0 = x;
+            if (x > x1) x1 = x;
+            if (y < y0) y0 = y;
+            if (y > y1) y1 = y;
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                    if (mark[ny * w + nx] != 1) continue;
+                    mark[ny * w + nx] = 2;
+                    stack[top++] = ny * w + nx;
+                }
+            }
+        }
+        if (n > best) {
+            best = n;
+            bsx = sx;
+            bsy = sy;
+            bx0 = x0;
+            bx1 = x1;
+            by0 = y0;
+            by1 = y1;
+        }
+    }
+    s.pixels = best;
+    if (best < SIGHT_MIN_PIXELS) return s;
+    double bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
+    double aspect = bw > bh ? bw / bh : bh / bw;
+    if (best < SIGHT_MIN_FILL * bw * bh || aspect > SIGHT_MAX_ASPECT) return s;
+    double cx = (w - 1) / 2.0, cy = (h - 1) / 2.0;
+    double fx = (w / 2.0) / tan(radians(SIGHT_FOV_H_DEG / 2.0));
+    double fy = (h / 2.0) / tan(radians(SIGHT_FOV_V_DEG / 2.0));
+    s.rightDeg = degrees(atan((bsx / best - cx) / fx));
+    s.downDeg = degrees(atan((bsy / best - cy) / fy));
+    s.seen = true;
+    return s;
+}
+
+// The design data file named by keyword has lines "y_min y_max cr_min
+// cr_max cb_min cb_max"; every Y segment (Y/8) a line covers gets its Cr and
+// Cb ranges in channel 0. False (and a log line naming who) on failure.
+static inline bool LoadBallColours(const char* who, const char* keyword, OPrimitiveID camera) {
+    ODesignDataID dataID;
+    byte* addr;
+    size_t size;
+    if (OPENR::FindDesignData(keyword, &dataID, &addr, &size) != oSUCCESS) {
+        OSYSLOG1((osyslogERROR, "%s: no %s in DESIGNDB.CFG", who, keyword));
+        return false;
+    }
+    MemoryRegionID cdtID;
+    OCdtVectorData* cdt;
+    if (OPENR::NewCdtVectorData(&cdtID, &cdt) != oSUCCESS) {
+        OSYSLOG1((osyslogERROR, "%s: NewCdtVectorData failed", who));
+        OPENR::DeleteDesignData(dataID);
+        return false;
+    }
+    cdt->SetNumData(1);
+    OCdtInfo* info = cdt->GetInfo(0);
+    info->Init(camera, ocdtCHANNEL0);
+    // Init leaves every segment holding Cr = Cb = 128, which grey walls and
+    // the white lines hit; the segments no line names hold nothing instead.
+    for (int seg = 0; seg < ocdtMAX_Y_SEGMENT; seg++) info->Set(seg, 0, 255, 0, 255);
+    char line[128];
+    size_t pos = 0;
+    int ranges = 0;
+    while (pos < size) {
+        size_t n = 0;
+        while (pos < size && addr[pos] != '\n' && n + 1 < sizeof(line)) line[n++] = addr[pos++];
+        while (pos < size && addr[pos] != '\n') pos++;
+        pos++;
+        line[n] = '\0';
+        int y0, y1, cr0, cr1, cb0, cb1;
+        if (line[0] == '#') continue;
+        if (sscanf(line, "%d %d %d %d %d %d", &y0, &y1, &cr0, &cr1, &cb0, &cb1) != 6) continue;
+        for (int seg = y0 / 8; seg <= y1 / 8 && seg < ocdtMAX_Y_SEGMENT; seg++) {
+            info->Set(seg, cr1, cr0, cb1, cb0);
+        }
+        ranges++;
+    }
+    OPENR::DeleteDesignData(dataID);
+    OStatus result = OPENR::SetCdtVectorData(cdtID);
+    OPENR::DeleteCdtVectorData(cdtID);
+    if (ranges == 0 || result != oSUCCESS) {
+        OSYSLOG1(
+            (osyslogERROR, "%s: colour table not set (%d ranges, status %d)", who, ranges, result));
+        return false;
+    }
+    return true;
+}
+
+#endif
