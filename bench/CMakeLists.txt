@@ -66,6 +66,23 @@ target_link_libraries(cmos_tradeoff PRIVATE aibo::camera)
 set_target_properties(cmos_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(cmos_tradeoff)
 # --- end CMOS camera model ---
+# --- Whole camera frames with the real renderer, and the speed-vs-accuracy study ---
+add_executable(frame_bench frame_bench.cpp)
+target_link_libraries(frame_bench PRIVATE aibo::camera benchmark::benchmark)
+target_compile_definitions(frame_bench PRIVATE AIBO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+if(OpenCV_FOUND)
+  target_include_directories(frame_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(frame_bench PRIVATE ${OpenCV_LIBS})
+  target_compile_definitions(frame_bench PRIVATE AIBO_BENCH_OPENCV)
+endif()
+set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(frame_bench)
+add_executable(camera_tradeoff camera_tradeoff.cpp)
+target_link_libraries(camera_tradeoff PRIVATE aibo::camera)
+target_compile_definitions(camera_tradeoff PRIVATE AIBO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(camera_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(camera_tradeoff)
+# --- end whole camera frames ---
 # --- World server (protocol and network) ----------------------------------------------------
 add_executable(server_bench server_bench.cpp)
 target_link_libraries(server_bench PRIVATE aibo::world_net benchmark::benchmark)

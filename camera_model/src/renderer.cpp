@@ -217,6 +217,51 @@ struct Renderer::Impl {
     std::vector<Vertex> robot_vertices;
     RenderStats stats;
     const char* driver = "";
+    // The inputs of the last band drawn, for ReusesLast().
+    bool last_valid = false;
+    CameraPose last_pose;
+    WorldState last_state;
+    int last_own = -1, last_begin = 0, last_end = 0;
+
+    // Whether the colour buffer already holds exactly this band drawn from
+    // these inputs: the last draw was the same band from an equal pose and
+    // world, and nothing has drawn into this context since.
+    bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
+                    int own_robot) const {
+        if (!last_valid || row_begin != last_begin || row_end != last_end ||
+            own_robot != last_own) {
+            return false;
+        }
+        if (!std::equal(pose.position, pose.position + 3, last_pose.position) ||
+            !std::equal(pose.rotation, pose.rotation + 9, last_pose.rotation)) {
+            return false;
+        }
+        if (state.has_ball != last_state.has_ball ||
+            (state.has_ball && (state.ball.colour != last_state.ball.colour ||
+                                !std::equal(state.ball.position, state.ball.position + 3,
+                                            last_state.ball.position)))) {
+            return false;
+        }
+        if (state.robots.size() != last_state.robots.size()) return false;
+        for (std::size_t i = 0; i < state.robots.size(); ++i) {
+            const RobotState &a = state.robots[i], &b = last_state.robots[i];
+            if (a.team != b.team || a.x != b.x || a.y != b.y || a.heading != b.heading ||
+                a.joints.tilt != b.joints.tilt || a.joints.pan != b.joints.pan ||
+                a.joints.roll != b.joints.roll || a.joints.legs != b.joints.legs) {
+                return false;
+            }
+        }
+        return true;
+    }
+    void Remember(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
+                  int own_robot) {
+        last_valid = true;
+        last_pose = pose;
+        last_state = state;
+        last_own = own_robot;
+        last_begin = row_begin;
+        last_end = row_end;
+    }
 
     void MakeCurrent() {
         if (OSMesaGetCurrentContext() == context) return;
@@ -278,7 +323,6 @@ struct Renderer::Impl {
         if (lens_covered) {
             stats.ball_drawn = true;
             stats.objects_drawn = 1;
-            glFinish();
             return;
         }
 
@@ -355,7 +399,7 @@ struct Renderer::Impl {
         }
         robot_vertices.swap(mesh.vertices);
         DrawVertices(robot_vertices);
-        glFinish();
+        // No glFinish: glReadPixels waits for the drawing it reads.
     }
 
     void ReadRows(int row_begin, int row_end, RgbImage& out) {
@@ -458,7 +502,15 @@ void Renderer::RenderRows(const CameraPose& pose, const WorldState& state, int r
         m.stats = RenderStats();
         return;
     }
-    m.Draw(pose, state, row_begin, row_end, own_robot);
+    if (m.ReusesLast(pose, state, row_begin, row_end, own_robot)) {
+        // The colour buffer holds this very band: only the read-back is
+        // needed, and it gives the same pixels a new draw would.
+        m.MakeCurrent();
+        m.stats.reused = true;
+    } else {
+        m.Draw(pose, state, row_begin, row_end, own_robot);
+        m.Remember(pose, state, row_begin, row_end, own_robot);
+    }
     m.ReadRows(row_begin, row_end, out);
 }
 

@@ -58,6 +58,11 @@ struct RenderStats {
     int objects_culled = 0;
     bool ball_drawn = false;
     int robots_drawn = 0;
+    // The last call asked for the same rows from an equal pose, world and
+    // own robot as the call before it: the context's colour buffer still
+    // held them, so nothing was drawn and the other counts are those of
+    // that earlier draw. A still camera in a still world renders once.
+    bool reused = false;
 };
 
 // A renderer owns an OSMesa context and is used from one thread at a time;
@@ -87,7 +92,9 @@ public:
     // model's line exposure renders each band of rows from the pose and
     // state at that band's exposure time. The rows are clamped to the image;
     // an empty band draws nothing. `out` must be the renderer's size (it is
-    // resized, losing its rows, if not).
+    // resized, losing its rows, if not). A call whose band, pose, state and
+    // own robot equal the last call's reads the rows back without drawing
+    // them again (RenderStats::reused): the pixels are the same.
     void RenderRows(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                     RgbImage& out, int own_robot = -1);
 
