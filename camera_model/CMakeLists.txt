@@ -22,7 +22,7 @@ aibo_target_warnings(aibo-camera)
 # --- end scene and renderer
 # The multiresolution filter (layers H, M, L) and the colour detection engine
 # (layer C).
-target_sources(camera_model PRIVATE src/multires.cpp src/cdt.cpp src/cdt_file.cpp)
+target_sources(camera_model PRIVATE src/multires.cpp src/cdt.cpp src/cdt_file.cpp src/panel.cpp)
 # --- CMOS model: profiles, line exposure, distortion, vignetting, blur, noise ---
 set(CAMERA_CMOS_SOURCES src/cmos.cpp src/cmos_profile.cpp)
 target_sources(camera_model PRIVATE ${CAMERA_CMOS_SOURCES})

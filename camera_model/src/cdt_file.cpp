@@ -1,11 +1,9 @@
-// Colour table files (cdt_file.h) and the Fig. 5 panel.
+// Colour table files (cdt_file.h).
 #include "camera/cdt_file.h"
 
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-#include "camera/colour.h"
 
 namespace camera {
 
@@ -91,46 +89,5 @@ CdtColours ParseCdtTable(const std::string& text, const std::string& file) {
 }
 
 CdtColours LoadCdtTable(const std::string& path) { return ParseCdtTable(ReadTextFile(path), path); }
-
-RgbImage Fig5Panel(const RgbImage& plain, const YCrCbImage& sensor, const std::uint8_t* layer_c,
-                   const CdtColours& colours) {
-    const int w = plain.width, h = plain.height;
-    if (sensor.Width() != w || sensor.Height() != h || w % 4 != 0 || h % 4 != 0 || !layer_c) {
-        throw std::invalid_argument("Fig5Panel: the images' sizes disagree");
-    }
-    RgbImage panel(3 * w, h);
-    for (int y = 0; y < h; ++y) {
-        const std::uint8_t* src = plain.Row(y);
-        std::uint8_t* row = panel.Row(y);
-        std::copy(src, src + 3 * w, row);
-        row += 3 * w;
-        for (int x = 0; x < w; ++x) {
-            // BT.601 full range back to RGB, the inverse of colour.h's.
-            const double Y = sensor.y.At(x, y), cr = sensor.cr.At(x, y) - 128.0,
-                         cb = sensor.cb.At(x, y) - 128.0;
-            const double r = Y + 1.402 * cr, b = Y + 1.772 * cb;
-            const double g = (Y - 0.299 * r - 0.114 * b) / 0.587;
-            row[3 * x] = ClampToByte(r);
-            row[3 * x + 1] = ClampToByte(g);
-            row[3 * x + 2] = ClampToByte(b);
-        }
-        row += 3 * w;
-        const std::uint8_t* classes = layer_c + static_cast<std::size_t>(y / 4) * (w / 4);
-        for (int x = 0; x < w; ++x) {
-            const std::uint8_t bits = classes[x / 4];
-            Rgb c{0, 0, 0};
-            for (int k = 0; k < CDT_CHANNELS; ++k) {
-                if (bits & (1u << k)) {
-                    c = colours.display[k];
-                    break;
-                }
-            }
-            row[3 * x] = c.r;
-            row[3 * x + 1] = c.g;
-            row[3 * x + 2] = c.b;
-        }
-    }
-    return panel;
-}
 
 }  // namespace camera

@@ -37,13 +37,4 @@ CdtColours ParseCdtTable(const std::string& text, const std::string& file);
 // Reads and parses a table file.
 CdtColours LoadCdtTable(const std::string& path);
 
-// The three images of the paper's Fig. 5 side by side (3 width x height):
-// the plain render, the CMOS image (Y, Cr, Cb back to RGB) and the colour
-// classes of layer C (layer_c: width / 4 x height / 4 bytes, bit k = channel
-// k; each pixel takes the display colour of its lowest set channel, black
-// when none), each layer-C pixel drawn as a 4 x 4 block. Throws
-// std::invalid_argument when the sizes disagree.
-RgbImage Fig5Panel(const RgbImage& plain, const YCrCbImage& sensor, const std::uint8_t* layer_c,
-                   const CdtColours& colours);
-
 }  // namespace camera
