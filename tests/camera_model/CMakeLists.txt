@@ -24,3 +24,19 @@ aibo_add_test(NAME multires_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/multires_te
 aibo_add_test(NAME cdt_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cdt_test.cpp LIBS aibo::camera)
 aibo_add_test(NAME cmos_test SOURCES cmos_test.cpp LIBS aibo::camera)
 aibo_add_test(NAME cmos_profile_test SOURCES cmos_profile_test.cpp LIBS aibo::camera)
+# The whole frame (renderer, CMOS model, filters) where methods fail; the colour table file.
+aibo_add_test(NAME frame_pipeline_test SOURCES frame_pipeline_test.cpp LIBS aibo::camera)
+# aibo-camera's Fig. 5 panel, and a bad profile file named with its line.
+add_test(NAME AiboCamera.WritesPanel
+         COMMAND aibo-camera --scene ${CMAKE_SOURCE_DIR}/data/scenes/field_2004.scene
+                 --scenario ${CMAKE_SOURCE_DIR}/data/scenarios/pink_ball.scenario --robot 0
+                 --panel -o ${CMAKE_BINARY_DIR}/aibo_camera_panel.png)
+set_tests_properties(AiboCamera.WritesPanel PROPERTIES
+                     PASS_REGULAR_EXPRESSION "channel 0 pink: [1-9][0-9]+ pixels.*1056 x 288 \\(panel\\)")
+file(WRITE ${CMAKE_BINARY_DIR}/aibo_camera_bad.profile "preset = full\nblur_sigma_px = -1\n")
+add_test(NAME AiboCamera.BadProfileNamesFileAndLine
+         COMMAND aibo-camera --scene ${CMAKE_SOURCE_DIR}/data/scenes/field_2004.scene
+                 --camera 0,0,200,0,0,0 --profile ${CMAKE_BINARY_DIR}/aibo_camera_bad.profile
+                 -o ${CMAKE_BINARY_DIR}/aibo_camera_bad_profile.png)
+set_tests_properties(AiboCamera.BadProfileNamesFileAndLine PROPERTIES
+                     PASS_REGULAR_EXPRESSION "aibo_camera_bad.profile:2")
