@@ -8,6 +8,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -175,6 +176,21 @@ struct StaticObject {
     double radius = 0.0;
 };
 
+// Draws by every renderer of the process: a band is reused only if no
+// renderer has drawn since (Mesa may keep one framebuffer for all contexts
+// of one size, so another renderer's draw can overwrite this one's rows).
+std::atomic<std::uint64_t> g_draws{0};
+
+// The height of the colour buffer a band of `rows` rows is drawn into: the
+// next power of two, or the whole image. A few sizes serve every band plan
+// (OSMesa keeps a framebuffer per size), and a small buffer is cleared,
+// rasterised and read back whole.
+int BandBufferHeight(int rows, int height) {
+    int h = 1;
+    while (h < rows) h *= 2;
+    return h >= height ? height : h;
+}
+
 StaticObject Bounded(const std::vector<Vertex>& v) {
     StaticObject o;
     if (v.empty()) return o;
@@ -211,6 +227,8 @@ struct Renderer::Impl {
     Intrinsics k;
     OSMesaContext context = nullptr;
     std::vector<std::uint8_t> buffer;    // OSMesa's RGBA colour buffer
+    int current_height = 0;              // the height the context was made current with
+    int buffer_height = 0;               // the buffer height of the band being drawn
     std::vector<std::uint8_t> readback;  // rows read back, bottom row first
     std::vector<StaticObject> statics;
     GLuint ball_lists[2] = {0, 0};  // orange, pink
@@ -219,6 +237,7 @@ struct Renderer::Impl {
     const char* driver = "";
     // The inputs of the last band drawn, for ReusesLast().
     bool last_valid = false;
+    std::uint64_t last_draw = 0;
     CameraPose last_pose;
     WorldState last_state;
     int last_own = -1, last_begin = 0, last_end = 0;
@@ -228,8 +247,8 @@ struct Renderer::Impl {
     // world, and nothing has drawn into this context since.
     bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                     int own_robot) const {
-        if (!last_valid || row_begin != last_begin || row_end != last_end ||
-            own_robot != last_own) {
+        if (!last_valid || last_draw != g_draws.load() || row_begin != last_begin ||
+            row_end != last_end || own_robot != last_own) {
             return false;
         }
         if (!std::equal(pose.position, pose.position + 3, last_pose.position) ||
@@ -256,6 +275,7 @@ struct Renderer::Impl {
     void Remember(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                   int own_robot) {
         last_valid = true;
+        last_draw = g_draws.load();
         last_pose = pose;
         last_state = state;
         last_own = own_robot;
@@ -263,11 +283,16 @@ struct Renderer::Impl {
         last_end = row_end;
     }
 
-    void MakeCurrent() {
-        if (OSMesaGetCurrentContext() == context) return;
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, k.height)) {
+    // Makes the context current with a colour buffer `height` rows high
+    // (OSMesa only writes the user memory on glFinish, which is never
+    // called: every size shares `buffer`, the rows are read with
+    // glReadPixels).
+    void MakeCurrent(int height) {
+        if (OSMesaGetCurrentContext() == context && current_height == height) return;
+        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
             throw std::runtime_error("OSMesaMakeCurrent failed");
         }
+        current_height = height;
     }
 
     // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
@@ -295,13 +320,16 @@ struct Renderer::Impl {
 
     void Draw(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
               int own_robot) {
-        MakeCurrent();
+        // The band is drawn into the top `rows` rows of a buffer of
+        // buffer_height rows (OpenGL counts rows from the bottom), the
+        // projection shifted and scaled so that the band's image rows land
+        // there; the buffer's rows below the band are not read.
+        buffer_height = BandBufferHeight(row_end - row_begin, k.height);
+        MakeCurrent(buffer_height);
+        ++g_draws;
         stats = RenderStats();
-        const int rows = row_end - row_begin;
-        glViewport(0, 0, k.width, k.height);
-        glEnable(GL_SCISSOR_TEST);
-        // OpenGL counts rows from the bottom.
-        glScissor(0, k.height - row_end, k.width, rows);
+        glViewport(0, 0, k.width, buffer_height);
+        glDisable(GL_SCISSOR_TEST);
         Rgb bg = scene.background;
         const bool lens_covered = state.has_ball && LensInBall(pose, state.ball);
         if (lens_covered) {
@@ -337,6 +365,17 @@ struct Renderer::Impl {
         proj[2][2] = -(FAR_MM + NEAR_MM) / (FAR_MM - NEAR_MM);
         proj[3][2] = -2 * FAR_MM * NEAR_MM / (FAR_MM - NEAR_MM);
         proj[2][3] = -1.0;
+        if (buffer_height != k.height) {
+            // Window y in the full image (from the bottom) minus `off` is
+            // window y in the buffer: NDC y scaled by h / buffer_height and
+            // moved to match.
+            const double bh = buffer_height;
+            const double off = h - bh - row_begin;
+            glm::dmat4 band(1.0);
+            band[1][1] = h / bh;
+            band[3][1] = (h - 2 * off) / bh - 1;
+            proj = band * proj;
+        }
         glMatrixMode(GL_PROJECTION);
         glLoadMatrixd(glm::value_ptr(proj));
 
@@ -405,7 +444,7 @@ struct Renderer::Impl {
     void ReadRows(int row_begin, int row_end, RgbImage& out) {
         const int rows = row_end - row_begin;
         readback.resize(static_cast<std::size_t>(k.width) * rows * 4);
-        glReadPixels(0, k.height - row_end, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
+        glReadPixels(0, buffer_height - rows, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
                      readback.data());
         for (int i = 0; i < rows; ++i) {
             // readback's row 0 is the band's bottom row.
@@ -446,7 +485,7 @@ Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new 
     m.context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (m.context == nullptr) throw std::runtime_error("OSMesa cannot make a GL 2.1 context");
     m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
-    m.MakeCurrent();
+    m.MakeCurrent(height);
     m.driver = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (m.driver == nullptr) m.driver = "";
 
@@ -505,7 +544,7 @@ void Renderer::RenderRows(const CameraPose& pose, const WorldState& state, int r
     if (m.ReusesLast(pose, state, row_begin, row_end, own_robot)) {
         // The colour buffer holds this very band: only the read-back is
         // needed, and it gives the same pixels a new draw would.
-        m.MakeCurrent();
+        m.MakeCurrent(m.buffer_height);
         m.stats.reused = true;
     } else {
         m.Draw(pose, state, row_begin, row_end, own_robot);

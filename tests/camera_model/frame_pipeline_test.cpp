@@ -229,7 +229,13 @@ TEST_F(FramePipeline, ReusedBandIsTheSameAsADrawnOne) {
     other.Render(pose, state, fresh, 0);
     EXPECT_EQ(second.rgb, first.rgb);
     EXPECT_EQ(second.rgb, fresh.rgb);
-    // Another renderer drew in between: this one's buffer is its own.
+    // Another renderer drew something else in between (OSMesa may share one
+    // framebuffer among contexts of one size): the band is drawn again.
+    camera::RgbImage elsewhere;
+    other.Render(camera::MakeCameraPose(0, 0, 300, 0, -90 * DEG, 0), state, elsewhere);
+    s_renderer->Render(pose, state, second, 0);
+    EXPECT_FALSE(s_renderer->LastStats().reused);
+    EXPECT_EQ(second.rgb, fresh.rgb);
     s_renderer->Render(pose, state, second, 0);
     EXPECT_TRUE(s_renderer->LastStats().reused);
     EXPECT_EQ(second.rgb, fresh.rgb);

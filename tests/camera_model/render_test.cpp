@@ -249,7 +249,44 @@ TEST_F(RenderTest, BallBehindTheCameraIsNotDrawn) {
     EXPECT_EQ(s_renderer->LastStats().robots_drawn, 1);
 }
 
+// How the rows y0..y1 of `band` differ from those of `full`: `shaded`
+// pixels within `shade` levels per channel (a colour interpolated across a
+// triangle from slightly different window positions) or the colour of one of
+// their neighbours there (a triangle's edge a rounding away); `other` pixels
+// neither (where two faces touch, such as a goal's white frame and its
+// yellow, the depth test's tie may go the other way).
+struct Differences {
+    int shaded = 0;
+    int other = 0;
+};
+Differences CompareRows(const camera::RgbImage& full, const camera::RgbImage& band, int y0, int y1,
+                        int shade = 6) {
+    Differences d;
+    for (int y = y0; y < y1; ++y) {
+        for (int x = 0; x < full.width; ++x) {
+            const camera::Rgb p = Pixel(band, x, y), f = Pixel(full, x, y);
+            if (Same(p, f)) continue;
+            bool explained = std::abs(p.r - f.r) <= shade && std::abs(p.g - f.g) <= shade &&
+                             std::abs(p.b - f.b) <= shade;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= full.width || ny >= full.height) continue;
+                    explained = explained || Same(p, Pixel(full, nx, ny));
+                }
+            }
+            ++(explained ? d.shaded : d.other);
+        }
+    }
+    return d;
+}
+
 TEST_F(RenderTest, BandRendersOnlyItsRows) {
+    // A band is drawn into a buffer of its own height with the projection
+    // moved to its rows: the same scene and the same pixel centres, so its
+    // rows are the full frame's but for a few pixels that the different
+    // arithmetic rounds otherwise (CompareRows); the rows outside it are
+    // untouched.
     const camera::CameraPose pose = camera::MakeCameraPose(-1000, 200, 150, 0, -5 * DEG, 0);
     const camera::WorldState state = camera::LoadScenario(DATA + "scenarios/match_2v2.scenario");
     camera::RgbImage full;
@@ -258,12 +295,20 @@ TEST_F(RenderTest, BandRendersOnlyItsRows) {
     std::fill(band.rgb.begin(), band.rgb.end(), 0x11);
     s_renderer->RenderRows(pose, state, 108, 144, band);
     for (int y = 0; y < full.height; ++y) {
-        const bool inside = y >= 108 && y < 144;
-        for (int x = 0; x < full.width * 3; ++x) {
-            const std::uint8_t expected = inside ? full.Row(y)[x] : 0x11;
-            ASSERT_EQ(band.Row(y)[x], expected) << "row " << y;
-        }
+        if (y >= 108 && y < 144) continue;
+        for (int x = 0; x < full.width * 3; ++x) ASSERT_EQ(band.Row(y)[x], 0x11) << "row " << y;
     }
+    const Differences d = CompareRows(full, band, 108, 144);
+    EXPECT_LE(d.shaded, 36 * full.width / 200);  // 0.5 %
+    EXPECT_LE(d.other, 36 * full.width / 2000);  // 0.05 %
+    // A whole frame in bands of every height from 1 to 13 rows.
+    camera::RgbImage bands(full.width, full.height);
+    for (int y0 = 0, rows = 1; y0 < full.height; y0 += rows, rows = rows % 13 + 1) {
+        s_renderer->RenderRows(pose, state, y0, y0 + rows, bands);
+    }
+    const Differences all = CompareRows(full, bands, 0, full.height);
+    EXPECT_LE(all.shaded, full.width * full.height / 200);
+    EXPECT_LE(all.other, full.width * full.height / 2000);
     // An empty or out-of-range band changes nothing.
     camera::RgbImage before = band;
     s_renderer->RenderRows(pose, state, 200, 200, band);
