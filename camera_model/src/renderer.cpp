@@ -14,6 +14,10 @@
 #include <stdexcept>
 #include <vector>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -185,6 +189,42 @@ std::atomic<std::uint64_t> g_draws{0};
 // next power of two, or the whole image. A few sizes serve every band plan
 // (OSMesa keeps a framebuffer per size), and a small buffer is cleared,
 // rasterised and read back whole.
+void RgbaToRgbScalar(const std::uint8_t* src, std::uint8_t* dst, int from, int width) {
+    for (int x = from; x < width; ++x) {
+        dst[3 * x + 0] = src[4 * x + 0];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x + 2];
+    }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// Four pixels a step with one byte shuffle; the 16-byte store writes 4 bytes
+// past the step's 12, which the next step overwrites, so the loop stops while
+// a whole step still fits the row.
+__attribute__((target("ssse3"))) void RgbaToRgbSsse3(const std::uint8_t* src, std::uint8_t* dst,
+                                                     int width) {
+    const __m128i pick = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    int x = 0;
+    for (; x + 6 <= width; x += 4) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * x));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 3 * x), _mm_shuffle_epi8(v, pick));
+    }
+    RgbaToRgbScalar(src, dst, x, width);
+}
+#endif
+
+// One row of RGBA to RGB.
+void RgbaToRgb(const std::uint8_t* src, std::uint8_t* dst, int width) {
+#if defined(__GNUC__) && defined(__x86_64__)
+    static const bool ssse3 = __builtin_cpu_supports("ssse3");
+    if (ssse3) {
+        RgbaToRgbSsse3(src, dst, width);
+        return;
+    }
+#endif
+    RgbaToRgbScalar(src, dst, 0, width);
+}
+
 int BandBufferHeight(int rows, int height) {
     int h = 1;
     while (h < rows) h *= 2;
@@ -444,17 +484,13 @@ struct Renderer::Impl {
     void ReadRows(int row_begin, int row_end, RgbImage& out) {
         const int rows = row_end - row_begin;
         readback.resize(static_cast<std::size_t>(k.width) * rows * 4);
+        // RGBA is the framebuffer's own format: Mesa copies it as it is.
         glReadPixels(0, buffer_height - rows, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
                      readback.data());
         for (int i = 0; i < rows; ++i) {
             // readback's row 0 is the band's bottom row.
-            const std::uint8_t* src = readback.data() + static_cast<std::size_t>(i) * k.width * 4;
-            std::uint8_t* dst = out.Row(row_end - 1 - i);
-            for (int x = 0; x < k.width; ++x) {
-                dst[3 * x + 0] = src[4 * x + 0];
-                dst[3 * x + 1] = src[4 * x + 1];
-                dst[3 * x + 2] = src[4 * x + 2];
-            }
+            RgbaToRgb(readback.data() + static_cast<std::size_t>(i) * k.width * 4,
+                      out.Row(row_end - 1 - i), k.width);
         }
     }
 };
