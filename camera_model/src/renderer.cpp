@@ -387,11 +387,19 @@ struct Renderer::Impl {
             bg = {dim(c.r), dim(c.g), dim(c.b)};
         }
         glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+        // The whole buffer is cleared (Mesa's fast clear; a scissored clear
+        // is drawn as a quad), then the scissor keeps the drawing to the
+        // band's rows at its top.
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         if (lens_covered) {
             stats.ball_drawn = true;
             stats.objects_drawn = 1;
             return;
+        }
+        const int rows = row_end - row_begin;
+        if (rows < buffer_height) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, buffer_height - rows, k.width, rows);
         }
 
         // Projection from the pinhole (see Intrinsics), into GL's eye frame
