@@ -185,10 +185,6 @@ struct StaticObject {
 // of one size, so another renderer's draw can overwrite this one's rows).
 std::atomic<std::uint64_t> g_draws{0};
 
-// The height of the colour buffer a band of `rows` rows is drawn into: the
-// next power of two, or the whole image. A few sizes serve every band plan
-// (OSMesa keeps a framebuffer per size), and a small buffer is cleared,
-// rasterised and read back whole.
 void RgbaToRgbScalar(const std::uint8_t* src, std::uint8_t* dst, int from, int width) {
     for (int x = from; x < width; ++x) {
         dst[3 * x + 0] = src[4 * x + 0];
@@ -225,6 +221,10 @@ void RgbaToRgb(const std::uint8_t* src, std::uint8_t* dst, int width) {
     RgbaToRgbScalar(src, dst, 0, width);
 }
 
+// The height of the colour buffer a band of `rows` rows is drawn into: the
+// next power of two, or the whole image. A few sizes serve every band plan
+// (OSMesa keeps a framebuffer per size), and a small buffer is cleared,
+// rasterised and read back whole.
 int BandBufferHeight(int rows, int height) {
     int h = 1;
     while (h < rows) h *= 2;
@@ -283,8 +283,8 @@ struct Renderer::Impl {
     int last_own = -1, last_begin = 0, last_end = 0;
 
     // Whether the colour buffer already holds exactly this band drawn from
-    // these inputs: the last draw was the same band from an equal pose and
-    // world, and nothing has drawn into this context since.
+    // these inputs: the last draw was the same band from an equal pose,
+    // world and own robot, and no renderer has drawn since.
     bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                     int own_robot) const {
         if (!last_valid || last_draw != g_draws.load() || row_begin != last_begin ||
