@@ -8,10 +8,15 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -175,6 +180,57 @@ struct StaticObject {
     double radius = 0.0;
 };
 
+// Draws by every renderer of the process: a band is reused only if no
+// renderer has drawn since (Mesa may keep one framebuffer for all contexts
+// of one size, so another renderer's draw can overwrite this one's rows).
+std::atomic<std::uint64_t> g_draws{0};
+
+void RgbaToRgbScalar(const std::uint8_t* src, std::uint8_t* dst, int from, int width) {
+    for (int x = from; x < width; ++x) {
+        dst[3 * x + 0] = src[4 * x + 0];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x + 2];
+    }
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// Four pixels a step with one byte shuffle; the 16-byte store writes 4 bytes
+// past the step's 12, which the next step overwrites, so the loop stops while
+// a whole step still fits the row.
+__attribute__((target("ssse3"))) void RgbaToRgbSsse3(const std::uint8_t* src, std::uint8_t* dst,
+                                                     int width) {
+    const __m128i pick = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+    int x = 0;
+    for (; x + 6 <= width; x += 4) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * x));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 3 * x), _mm_shuffle_epi8(v, pick));
+    }
+    RgbaToRgbScalar(src, dst, x, width);
+}
+#endif
+
+// One row of RGBA to RGB.
+void RgbaToRgb(const std::uint8_t* src, std::uint8_t* dst, int width) {
+#if defined(__GNUC__) && defined(__x86_64__)
+    static const bool ssse3 = __builtin_cpu_supports("ssse3");
+    if (ssse3) {
+        RgbaToRgbSsse3(src, dst, width);
+        return;
+    }
+#endif
+    RgbaToRgbScalar(src, dst, 0, width);
+}
+
+// The height of the colour buffer a band of `rows` rows is drawn into: the
+// next power of two, or the whole image. A few sizes serve every band plan
+// (OSMesa keeps a framebuffer per size), and a small buffer is cleared,
+// rasterised and read back whole.
+int BandBufferHeight(int rows, int height) {
+    int h = 1;
+    while (h < rows) h *= 2;
+    return h >= height ? height : h;
+}
+
 StaticObject Bounded(const std::vector<Vertex>& v) {
     StaticObject o;
     if (v.empty()) return o;
@@ -211,18 +267,72 @@ struct Renderer::Impl {
     Intrinsics k;
     OSMesaContext context = nullptr;
     std::vector<std::uint8_t> buffer;    // OSMesa's RGBA colour buffer
+    int current_height = 0;              // the height the context was made current with
+    int buffer_height = 0;               // the buffer height of the band being drawn
     std::vector<std::uint8_t> readback;  // rows read back, bottom row first
     std::vector<StaticObject> statics;
     GLuint ball_lists[2] = {0, 0};  // orange, pink
     std::vector<Vertex> robot_vertices;
     RenderStats stats;
     const char* driver = "";
+    // The inputs of the last band drawn, for ReusesLast().
+    bool last_valid = false;
+    std::uint64_t last_draw = 0;
+    CameraPose last_pose;
+    WorldState last_state;
+    int last_own = -1, last_begin = 0, last_end = 0;
 
-    void MakeCurrent() {
-        if (OSMesaGetCurrentContext() == context) return;
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, k.height)) {
+    // Whether the colour buffer already holds exactly this band drawn from
+    // these inputs: the last draw was the same band from an equal pose,
+    // world and own robot, and no renderer has drawn since.
+    bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
+                    int own_robot) const {
+        if (!last_valid || last_draw != g_draws.load() || row_begin != last_begin ||
+            row_end != last_end || own_robot != last_own) {
+            return false;
+        }
+        if (!std::equal(pose.position, pose.position + 3, last_pose.position) ||
+            !std::equal(pose.rotation, pose.rotation + 9, last_pose.rotation)) {
+            return false;
+        }
+        if (state.has_ball != last_state.has_ball ||
+            (state.has_ball && (state.ball.colour != last_state.ball.colour ||
+                                !std::equal(state.ball.position, state.ball.position + 3,
+                                            last_state.ball.position)))) {
+            return false;
+        }
+        if (state.robots.size() != last_state.robots.size()) return false;
+        for (std::size_t i = 0; i < state.robots.size(); ++i) {
+            const RobotState &a = state.robots[i], &b = last_state.robots[i];
+            if (a.team != b.team || a.x != b.x || a.y != b.y || a.heading != b.heading ||
+                a.joints.tilt != b.joints.tilt || a.joints.pan != b.joints.pan ||
+                a.joints.roll != b.joints.roll || a.joints.legs != b.joints.legs) {
+                return false;
+            }
+        }
+        return true;
+    }
+    void Remember(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
+                  int own_robot) {
+        last_valid = true;
+        last_draw = g_draws.load();
+        last_pose = pose;
+        last_state = state;
+        last_own = own_robot;
+        last_begin = row_begin;
+        last_end = row_end;
+    }
+
+    // Makes the context current with a colour buffer `height` rows high
+    // (OSMesa only writes the user memory on glFinish, which is never
+    // called: every size shares `buffer`, the rows are read with
+    // glReadPixels).
+    void MakeCurrent(int height) {
+        if (OSMesaGetCurrentContext() == context && current_height == height) return;
+        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
             throw std::runtime_error("OSMesaMakeCurrent failed");
         }
+        current_height = height;
     }
 
     // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
@@ -250,13 +360,16 @@ struct Renderer::Impl {
 
     void Draw(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
               int own_robot) {
-        MakeCurrent();
+        // The band is drawn into the top `rows` rows of a buffer of
+        // buffer_height rows (OpenGL counts rows from the bottom), the
+        // projection shifted and scaled so that the band's image rows land
+        // there; the buffer's rows below the band are not read.
+        buffer_height = BandBufferHeight(row_end - row_begin, k.height);
+        MakeCurrent(buffer_height);
+        ++g_draws;
         stats = RenderStats();
-        const int rows = row_end - row_begin;
-        glViewport(0, 0, k.width, k.height);
-        glEnable(GL_SCISSOR_TEST);
-        // OpenGL counts rows from the bottom.
-        glScissor(0, k.height - row_end, k.width, rows);
+        glViewport(0, 0, k.width, buffer_height);
+        glDisable(GL_SCISSOR_TEST);
         Rgb bg = scene.background;
         const bool lens_covered = state.has_ball && LensInBall(pose, state.ball);
         if (lens_covered) {
@@ -274,12 +387,19 @@ struct Renderer::Impl {
             bg = {dim(c.r), dim(c.g), dim(c.b)};
         }
         glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+        // The whole buffer is cleared (Mesa's fast clear; a scissored clear
+        // is drawn as a quad), then the scissor keeps the drawing to the
+        // band's rows at its top.
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         if (lens_covered) {
             stats.ball_drawn = true;
             stats.objects_drawn = 1;
-            glFinish();
             return;
+        }
+        const int rows = row_end - row_begin;
+        if (rows < buffer_height) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(0, buffer_height - rows, k.width, rows);
         }
 
         // Projection from the pinhole (see Intrinsics), into GL's eye frame
@@ -293,6 +413,17 @@ struct Renderer::Impl {
         proj[2][2] = -(FAR_MM + NEAR_MM) / (FAR_MM - NEAR_MM);
         proj[3][2] = -2 * FAR_MM * NEAR_MM / (FAR_MM - NEAR_MM);
         proj[2][3] = -1.0;
+        if (buffer_height != k.height) {
+            // Window y in the full image (from the bottom) minus `off` is
+            // window y in the buffer: NDC y scaled by h / buffer_height and
+            // moved to match.
+            const double bh = buffer_height;
+            const double off = h - bh - row_begin;
+            glm::dmat4 band(1.0);
+            band[1][1] = h / bh;
+            band[3][1] = (h - 2 * off) / bh - 1;
+            proj = band * proj;
+        }
         glMatrixMode(GL_PROJECTION);
         glLoadMatrixd(glm::value_ptr(proj));
 
@@ -355,23 +486,19 @@ struct Renderer::Impl {
         }
         robot_vertices.swap(mesh.vertices);
         DrawVertices(robot_vertices);
-        glFinish();
+        // No glFinish: glReadPixels waits for the drawing it reads.
     }
 
     void ReadRows(int row_begin, int row_end, RgbImage& out) {
         const int rows = row_end - row_begin;
         readback.resize(static_cast<std::size_t>(k.width) * rows * 4);
-        glReadPixels(0, k.height - row_end, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
+        // RGBA is the framebuffer's own format: Mesa copies it as it is.
+        glReadPixels(0, buffer_height - rows, k.width, rows, GL_RGBA, GL_UNSIGNED_BYTE,
                      readback.data());
         for (int i = 0; i < rows; ++i) {
             // readback's row 0 is the band's bottom row.
-            const std::uint8_t* src = readback.data() + static_cast<std::size_t>(i) * k.width * 4;
-            std::uint8_t* dst = out.Row(row_end - 1 - i);
-            for (int x = 0; x < k.width; ++x) {
-                dst[3 * x + 0] = src[4 * x + 0];
-                dst[3 * x + 1] = src[4 * x + 1];
-                dst[3 * x + 2] = src[4 * x + 2];
-            }
+            RgbaToRgb(readback.data() + static_cast<std::size_t>(i) * k.width * 4,
+                      out.Row(row_end - 1 - i), k.width);
         }
     }
 };
@@ -402,7 +529,7 @@ Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new 
     m.context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (m.context == nullptr) throw std::runtime_error("OSMesa cannot make a GL 2.1 context");
     m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
-    m.MakeCurrent();
+    m.MakeCurrent(height);
     m.driver = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (m.driver == nullptr) m.driver = "";
 
@@ -458,7 +585,15 @@ void Renderer::RenderRows(const CameraPose& pose, const WorldState& state, int r
         m.stats = RenderStats();
         return;
     }
-    m.Draw(pose, state, row_begin, row_end, own_robot);
+    if (m.ReusesLast(pose, state, row_begin, row_end, own_robot)) {
+        // The colour buffer holds this very band: only the read-back is
+        // needed, and it gives the same pixels a new draw would.
+        m.MakeCurrent(m.buffer_height);
+        m.stats.reused = true;
+    } else {
+        m.Draw(pose, state, row_begin, row_end, own_robot);
+        m.Remember(pose, state, row_begin, row_end, own_robot);
+    }
     m.ReadRows(row_begin, row_end, out);
 }
 
