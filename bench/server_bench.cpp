@@ -30,7 +30,7 @@ void BM_LockstepTicks(benchmark::State& state) {
         auto client = std::make_unique<world::Client>();
         world::Hello hello;
         hello.robot_name = "bench-" + std::to_string(i);
-        hello.team = i % 2 ? world::Team::BLUE : world::Team::RED;
+        hello.team = i % 2 ? world::Team::Blue : world::Team::Red;
         auto welcome = client->Connect("127.0.0.1", server.Port(), hello, std::chrono::seconds(10));
         if (!welcome) {
             state.SkipWithError(client->Error().c_str());

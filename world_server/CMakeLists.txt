@@ -34,7 +34,13 @@ target_link_libraries(world_net PUBLIC world_protocol Boost::boost Threads::Thre
 target_compile_definitions(world_net PUBLIC BOOST_ASIO_NO_DEPRECATED)
 aibo_target_warnings(world_net)
 
+# world_host: the world library behind the server (SimulationHost, also the monitor's backend).
+add_library(world_host STATIC src/world_host.cpp)
+add_library(aibo::world_host ALIAS world_host)
+target_link_libraries(world_host PUBLIC world_net world_server)
+aibo_target_warnings(world_host)
+
 add_executable(aibo-world app/aibo_world.cpp)
-target_link_libraries(aibo-world PRIVATE world_net)
+target_link_libraries(aibo-world PRIVATE world_host)
 aibo_target_warnings(aibo-world)
 # --- end protocol and network ---------------------------------------------------------------

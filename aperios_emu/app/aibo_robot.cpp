@@ -21,6 +21,7 @@
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
 #include "sound/audio_robot.h"
+#include "world_link.h"
 
 namespace {
 
@@ -54,6 +55,13 @@ void Usage(FILE* out) {
         "  --dump-frames DIR    every 25th image as DIR/frame_N.png: render, CMOS image,\n"
         "                       colour classes; layers H, M, L\n"
         "  --dump-every N       dump every Nth image instead\n"
+        "world server (aibo-world):\n"
+        "  --world HOST:PORT    join the world there: it places the robot (its start pose\n"
+        "                       replaces --start), moves it each 8 ms frame in lock-step, and\n"
+        "                       the camera draws its ball and robots (replacing --scenario's)\n"
+        "  --name NAME          the robot's name in the world (default: MS_DIR's last part)\n"
+        "  --team red|blue      its team (default red)\n"
+        "  --world-timeout S    a world silent this long is gone: stop (default 60)\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
@@ -85,6 +93,9 @@ int main(int argc, char** argv) {
     bool lifted = false;
     double start[3] = {0, 0, 0};
     bool start_given = false;
+    bool world_given = false;
+    aibo_robot::WorldLinkOptions world_options;
+    world_options.name.clear();
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -199,6 +210,38 @@ int main(int argc, char** argv) {
                 return 1;
             }
             camera.dump_every = static_cast<int>(number);
+        } else if (arg == "--world") {
+            const char* text = value("--world");
+            if (!aibo_robot::ParseWorldAddress(text, &world_options)) {
+                std::fprintf(stderr, "aibo-robot: --world: expected HOST:PORT: %s\n", text);
+                return 1;
+            }
+            world_given = true;
+        } else if (arg == "--name") {
+            world_options.name = value("--name");
+            if (world_options.name.empty() || world_options.name.size() > world::MAX_NAME_LENGTH) {
+                std::fprintf(stderr, "aibo-robot: --name: 1 to %zu characters\n",
+                             world::MAX_NAME_LENGTH);
+                return 1;
+            }
+        } else if (arg == "--team") {
+            std::string team = value("--team");
+            if (team == "red") {
+                world_options.team = world::Team::Red;
+            } else if (team == "blue") {
+                world_options.team = world::Team::Blue;
+            } else {
+                std::fprintf(stderr, "aibo-robot: --team: red or blue, not %s\n", team.c_str());
+                return 1;
+            }
+        } else if (arg == "--world-timeout") {
+            const char* text = value("--world-timeout");
+            if (!ParseDouble(text, &number) || number <= 0) {
+                std::fprintf(stderr, "aibo-robot: --world-timeout: not a number of seconds: %s\n",
+                             text);
+                return 1;
+            }
+            world_options.timeout = std::chrono::milliseconds(static_cast<long long>(number * 1e3));
         } else if (arg == "--trace-hash") {
             print_hash = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -218,6 +261,46 @@ int main(int argc, char** argv) {
     }
     setvbuf(stdout, nullptr, _IOLBF, 0);
     aperios::InstallCrashHandlers("aibo-robot");
+
+    // The world, when there is one, says where the robot stands before anything boots.
+    std::unique_ptr<aibo_robot::WorldLink> world_link;
+    if (world_given) {
+        if (world_options.name.empty()) {
+            world_options.name =
+                std::filesystem::path(options.ms_dir).lexically_normal().filename().string();
+            if (world_options.name.empty()) {
+                world_options.name = std::filesystem::path(options.ms_dir)
+                                         .lexically_normal()
+                                         .parent_path()
+                                         .filename()
+                                         .string();
+            }
+            if (world_options.name.empty()) world_options.name = "aibo";
+            if (world_options.name.size() > world::MAX_NAME_LENGTH) {
+                world_options.name.resize(world::MAX_NAME_LENGTH);
+            }
+        }
+        world_link = std::make_unique<aibo_robot::WorldLink>();
+        std::string error;
+        std::optional<world::Welcome> welcome = world_link->Connect(world_options, &error);
+        if (!welcome) {
+            std::fprintf(stderr, "aibo-robot: --world %s:%u: %s\n", world_options.host.c_str(),
+                         static_cast<unsigned>(world_options.port), error.c_str());
+            return aperios::EXIT_BAD_INPUT;
+        }
+        if (start_given) {
+            std::fprintf(stderr, "aibo-robot: --start is ignored: the world places the robot\n");
+        }
+        start_given = true;
+        start[0] = welcome->start.x;
+        start[1] = welcome->start.y;
+        start[2] = welcome->start.heading * 180.0 / 3.14159265358979;
+        std::fprintf(stderr,
+                     "aibo-robot: joined the world at %s:%u as robot %u (%s), at %.0f, %.0f mm, "
+                     "%.0f deg\n",
+                     world_options.host.c_str(), static_cast<unsigned>(world_options.port),
+                     welcome->robot_id, world_options.name.c_str(), start[0], start[1], start[2]);
+    }
 
     std::unique_ptr<openr::body::VirtualRobot> robot;
     std::unique_ptr<openr::sound::VirtualAudio> audio;
@@ -244,6 +327,7 @@ int main(int argc, char** argv) {
             start[2] = scenario.robots[0].heading * 180.0 / 3.14159265358979;
         }
         field = std::make_unique<openr::image::EmbeddedField>(std::move(scenario), ball_moves);
+        if (world_link) world_link->SetField(field.get());
         openr::image::EmbeddedField* f = field.get();
         camera_source = std::make_unique<openr::image::CameraImageSource>(
             camera, [f] { return f->CameraNow(); },
@@ -278,7 +362,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &camera_source, pause_at, lifted,
+                                      &body, &camera_source, &world_link, pause_at, lifted,
                                       start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(camera_source));
@@ -302,6 +386,10 @@ int main(int argc, char** argv) {
                 *out << openr::body::EffectorCsvLine(e);
             });
         }
+        if (world_link) {
+            aibo_robot::WorldLink* link = world_link.get();
+            robot->SetFrameHook([link](longword) { link->OnFrame(); });
+        }
         OID oid = robot->Install();
         if (pause_at >= 0) robot->SchedulePause(static_cast<aperios::Micros>(pause_at * 1e6));
         audio = std::make_unique<openr::sound::VirtualAudio>(kernel);
@@ -323,6 +411,11 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "trace hash %016llx after %llu messages\n",
                      static_cast<unsigned long long>(runner.kernel().TraceHash()),
                      static_cast<unsigned long long>(runner.kernel().DispatchCount()));
+    }
+    if (world_link) {
+        world_link->Leave("the robot's run ended");
+        std::fprintf(stderr, "aibo-robot: %llu world ticks\n",
+                     static_cast<unsigned long long>(world_link->Ticks()));
     }
     std::fflush(stdout);
     if (outputs) outputs->flush();

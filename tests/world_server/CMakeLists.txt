@@ -9,6 +9,7 @@ aibo_add_test(NAME world_clock_test SOURCES clock_test.cpp LIBS aibo::world)
 aibo_add_test(NAME world_protocol_test SOURCES protocol_test.cpp codec_fuzz_test.cpp
               LIBS aibo::world_protocol)
 aibo_add_test(NAME world_server_test SOURCES server_test.cpp LIBS aibo::world_net)
+aibo_add_test(NAME world_host_test SOURCES world_host_test.cpp LIBS aibo::world_host)
 aibo_add_test(NAME aibo_world_test SOURCES aibo_world_test.cpp LIBS aibo::world_net)
 add_dependencies(aibo_world_test aibo-world)
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)

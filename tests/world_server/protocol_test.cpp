@@ -33,7 +33,7 @@ world::WorldTick SampleWorldTick() {
     tick.ball = {10.0, -20.0, 40.0, 40.0};
     world::OtherRobot a;
     a.robot_id = 2;
-    a.team = world::Team::BLUE;
+    a.team = world::Team::Blue;
     a.pose = {1.0, 2.0, -1.5};
     a.joints = {{3, 42}};
     world::OtherRobot b;
@@ -46,7 +46,7 @@ world::WorldTick SampleWorldTick() {
 std::vector<Message> SampleMessages() {
     world::Hello hello;
     hello.robot_name = "striker-1";
-    hello.team = world::Team::BLUE;
+    hello.team = world::Team::Blue;
     world::Welcome welcome;
     welcome.robot_id = 7;
     welcome.first_tick = 12;

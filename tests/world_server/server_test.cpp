@@ -97,7 +97,7 @@ private:
     std::vector<std::string> m_log;
 };
 
-world::Hello HelloFor(const std::string& name, world::Team team = world::Team::RED) {
+world::Hello HelloFor(const std::string& name, world::Team team = world::Team::Red) {
     world::Hello hello;
     hello.robot_name = name;
     hello.team = team;
@@ -106,7 +106,7 @@ world::Hello HelloFor(const std::string& name, world::Team team = world::Team::R
 
 std::unique_ptr<world::Client> Join(WorldFixture& world, const std::string& name,
                                     world::Welcome* welcome_out = nullptr,
-                                    world::Team team = world::Team::RED) {
+                                    world::Team team = world::Team::Red) {
     auto client = std::make_unique<world::Client>();
     std::optional<world::Welcome> welcome =
         client->Connect("127.0.0.1", world.Port(), HelloFor(name, team), WAIT);
@@ -135,7 +135,7 @@ TEST(WorldServer, TwoRobotsStepInLockStep) {
     world::Welcome welcome_a;
     world::Welcome welcome_b;
     auto a = Join(world, "alpha", &welcome_a);
-    auto b = Join(world, "bravo", &welcome_b, world::Team::BLUE);
+    auto b = Join(world, "bravo", &welcome_b, world::Team::Blue);
     ASSERT_NE(welcome_a.robot_id, welcome_b.robot_id);
     EXPECT_EQ(welcome_a.tick_us, 8000u);
     EXPECT_EQ(welcome_b.first_tick, welcome_a.first_tick);
@@ -157,7 +157,7 @@ TEST(WorldServer, TwoRobotsStepInLockStep) {
         ASSERT_EQ(a_seen_by_b->joints.size(), 1u);
         EXPECT_EQ(a_seen_by_b->joints[0].microrad, static_cast<int32_t>(t));
         ASSERT_EQ(tick_a->others.size(), 1u);
-        EXPECT_EQ(tick_a->others[0].team, world::Team::BLUE);
+        EXPECT_EQ(tick_a->others[0].team, world::Team::Blue);
     }
     EXPECT_FALSE(world.FindLog({"joined as robot", "(alpha)"}).empty());
 }
@@ -366,7 +366,7 @@ TEST(WorldServer, ThirtyTwoRobotsJoinAndLeaveInALoop) {
         for (int i = 0; i < ROBOTS; ++i) {
             world::Welcome welcome;
             clients.push_back(Join(world, "r" + std::to_string(round) + "-" + std::to_string(i),
-                                   &welcome, i % 2 ? world::Team::BLUE : world::Team::RED));
+                                   &welcome, i % 2 ? world::Team::Blue : world::Team::Red));
             ASSERT_TRUE(clients.back()->IsConnected());
             // Nobody has sent the open tick yet: every newcomer is asked for it.
             ASSERT_EQ(welcome.first_tick, t);

@@ -1,16 +1,19 @@
-// aibo-world: the world server. Parses its options and wires the server to a host; for now
-// the host is the lock-step stand-in (bodies move as their legs report, the ball lies still)
-// until the world library is plugged in behind the same WorldHost interface.
+// aibo-world: the world server. Parses its options and wires the server to the world host
+// (SimulationHost: the world library's field, ball, kicks and goals); at the end it prints a
+// line per robot and the score, and writes them as JSON with --summary.
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 
-#include "world/lockstep_host.h"
 #include "world/server.h"
+#include "world/world_host.h"
 
 namespace {
 
@@ -22,7 +25,18 @@ void Usage(std::ostream& out) {
            "  --late-ms N        drop a robot whose input for a tick is N ms late (default 2000)\n"
            "  --freeze-on-leave  leave a robot that goes away on the field, frozen, instead of\n"
            "                     taking it off\n"
-           "  --seed N           seed handed to every robot in its Welcome (default 0)\n"
+           "  --seed N           seed of the world's random draws (kicks), also handed to every\n"
+           "                     robot in its Welcome (default 0)\n"
+           "  --realtime         step every 8 ms of the wall clock, reusing the last input of a\n"
+           "                     robot that sent nothing new (default: lock-step)\n"
+           "  --field FILE       the field and physics (default: the built-in 2004 field, the\n"
+           "                     same as data/world/field_2004.world)\n"
+           "  --place NAME=X,Y,DEG  start the robot called NAME there (mm, mm, degrees) instead\n"
+           "                     of its team's kick-off slot; repeatable\n"
+           "  --max-robots N     refuse robots beyond N on the field (default 32)\n"
+           "  --ticks N          stop after N ticks of the world\n"
+           "  --duration SECONDS stop after SECONDS of world time (ticks of 8 ms)\n"
+           "  --summary FILE     write the summary (robots, goals, touches, distance) as JSON\n"
            "  --help             this text\n";
 }
 
@@ -37,7 +51,10 @@ bool ParseNumber(const std::string& text, unsigned long long max, unsigned long 
 
 int main(int argc, char** argv) {
     world::ServerOptions server_options;
-    world::LockstepOptions host_options;
+    world::SimulationOptions host_options;
+    unsigned long long stop_after = 0;
+    double duration_s = 0;
+    std::string summary_file;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](std::string& out) {
@@ -75,6 +92,52 @@ int main(int argc, char** argv) {
                 return 2;
             }
             host_options.seed = number;
+        } else if (arg == "--realtime") {
+            host_options.realtime = true;
+        } else if (arg == "--field") {
+            if (!value(text)) return 2;
+            world::FieldLoad load = world::LoadFieldSpec(text);
+            if (!load.ok()) {
+                for (const auto& error : load.errors) std::cerr << error.ToString() << "\n";
+                return 2;
+            }
+            host_options.field = load.spec;
+        } else if (arg == "--place") {
+            if (!value(text)) return 2;
+            const size_t eq = text.find('=');
+            double x = 0, y = 0, deg = 0;
+            char tail = 0;
+            if (eq == std::string::npos || eq == 0 ||
+                std::sscanf(text.c_str() + eq + 1, "%lf,%lf,%lf%c", &x, &y, &deg, &tail) != 3 ||
+                !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(deg)) {
+                std::cerr << "aibo-world: --place needs NAME=X,Y,DEG (mm, mm, degrees): " << text
+                          << "\n";
+                return 2;
+            }
+            host_options.placements[text.substr(0, eq)] = world::Pose{x, y, deg * M_PI / 180.0};
+        } else if (arg == "--max-robots") {
+            if (!value(text) || !ParseNumber(text, 1000, number) || number == 0) {
+                std::cerr << "aibo-world: --max-robots needs a number from 1 to 1000\n";
+                return 2;
+            }
+            host_options.max_robots = number;
+        } else if (arg == "--ticks") {
+            if (!value(text) || !ParseNumber(text, ~0ull, number) || number == 0) {
+                std::cerr << "aibo-world: --ticks needs a number from 1\n";
+                return 2;
+            }
+            stop_after = number;
+        } else if (arg == "--duration") {
+            char* end = nullptr;
+            if (!value(text)) return 2;
+            const double seconds = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != 0 || !(seconds > 0) || !std::isfinite(seconds)) {
+                std::cerr << "aibo-world: --duration needs a positive number of seconds\n";
+                return 2;
+            }
+            duration_s = seconds;
+        } else if (arg == "--summary") {
+            if (!value(summary_file)) return 2;
         } else {
             std::cerr << "aibo-world: unknown option " << arg << "\n";
             Usage(std::cerr);
@@ -82,10 +145,37 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (duration_s > 0) {
+        const auto ticks =
+            static_cast<unsigned long long>(std::ceil(duration_s / host_options.field.tick_s));
+        if (stop_after == 0 || ticks < stop_after) stop_after = ticks;
+    }
+    if (!summary_file.empty()) {
+        // Found unwritable now, not after the match.
+        std::ofstream probe(summary_file);
+        if (!probe) {
+            std::cerr << "aibo-world: --summary: cannot write " << summary_file << "\n";
+            return 2;
+        }
+    }
+
     boost::asio::io_context io;
-    world::LockstepHost host(host_options);
+    world::Server* running = nullptr;
+    bool stopping = false;
+    host_options.on_step = [&](const world::WorldState& state) {
+        if (stop_after == 0 || stopping || state.tick < stop_after) return;
+        stopping = true;
+        std::cerr << "aibo-world: " << state.tick << " ticks done; stopping\n";
+        // Not from inside the step: the server is still sending this tick.
+        boost::asio::post(io, [&] {
+            if (running) running->Stop();
+            io.stop();
+        });
+    };
+    world::SimulationHost host(host_options);
     try {
         world::Server server(io, server_options, host);
+        running = &server;
         std::cerr << "aibo-world: listening on " << server_options.bind_address << ":"
                   << server.Port() << "\n";
         boost::asio::signal_set signals(io, SIGINT, SIGTERM);
@@ -95,10 +185,20 @@ int main(int argc, char** argv) {
             io.stop();
         });
         io.run();
+        running = nullptr;
     } catch (const boost::system::system_error& error) {
         std::cerr << "aibo-world: cannot listen on " << server_options.bind_address << ":"
                   << server_options.port << ": " << error.code().message() << "\n";
         return 1;
+    }
+    std::cout << host.SummaryText() << std::flush;
+    if (!summary_file.empty()) {
+        std::ofstream out(summary_file);
+        out << host.SummaryJson();
+        if (!out) {
+            std::cerr << "aibo-world: --summary: cannot write " << summary_file << "\n";
+            return 1;
+        }
     }
     return 0;
 }

@@ -14,14 +14,14 @@ namespace {
 Pose StartPose(uint32_t robot_id, Team team) {
     constexpr double SPACING_MM = 300.0;
     Pose pose;
-    pose.x = team == Team::RED ? -1000.0 : 1000.0;
+    pose.x = team == Team::Red ? -1000.0 : 1000.0;
     pose.y = SPACING_MM * static_cast<double>(robot_id % 8) - 1050.0;
-    pose.heading = team == Team::RED ? 0.0 : M_PI;
+    pose.heading = team == Team::Red ? 0.0 : M_PI;
     return pose;
 }
 
 // The ERS-210 ball: 40 mm radius, lying on the centre spot.
-constexpr Ball BALL{0.0, 0.0, 40.0, 40.0};
+constexpr WireBall BALL{0.0, 0.0, 40.0, 40.0};
 
 }  // namespace
 

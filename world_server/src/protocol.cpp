@@ -15,13 +15,13 @@ bool operator==(const Pose& a, const Pose& b) {
 bool operator==(const JointAngle& a, const JointAngle& b) {
     return a.id == b.id && a.microrad == b.microrad;
 }
-bool operator==(const ContactPoint& a, const ContactPoint& b) {
+bool operator==(const WireContact& a, const WireContact& b) {
     return a.x == b.x && a.y == b.y && a.z == b.z && a.vx == b.vx && a.vy == b.vy;
 }
 bool operator==(const Attitude& a, const Attitude& b) {
     return a.height == b.height && a.pitch == b.pitch && a.roll == b.roll;
 }
-bool operator==(const Ball& a, const Ball& b) {
+bool operator==(const WireBall& a, const WireBall& b) {
     return a.x == b.x && a.y == b.y && a.z == b.z && a.radius == b.radius;
 }
 bool operator==(const Hello& a, const Hello& b) {
@@ -165,10 +165,10 @@ public:
     }
     Team TeamField(const char* field) {
         uint8_t value = U8(field);
-        if (value > static_cast<uint8_t>(Team::BLUE)) {
+        if (value > static_cast<uint8_t>(Team::Blue)) {
             Fail(DecodeErrorKind::BAD_VALUE,
                  std::string(field) + " is " + std::to_string(value) + ", not 0 (red) or 1 (blue)");
-            return Team::RED;
+            return Team::Red;
         }
         return static_cast<Team>(value);
     }
@@ -297,7 +297,7 @@ struct PayloadWriter {
         w.F64(m.attitude.roll);
         WriteJoints(w, m.joints);
         w.Count(m.contacts.size(), "contacts");
-        for (const ContactPoint& c : m.contacts) {
+        for (const WireContact& c : m.contacts) {
             w.F64(c.x);
             w.F64(c.y);
             w.F64(c.z);
@@ -359,7 +359,7 @@ std::variant<Message, DecodeError> DecodeRobotTick(Reader& r) {
     m.attitude.roll = r.F64("roll");
     m.joints = ReadJoints(r);
     m.contacts.resize(r.Count(CONTACT_WIRE_SIZE, "contacts"));
-    for (ContactPoint& c : m.contacts) {
+    for (WireContact& c : m.contacts) {
         c.x = r.F64("contact x");
         c.y = r.F64("contact y");
         c.z = r.F64("contact z");

@@ -68,8 +68,10 @@ void Body::Update() {
     Stance stance = StanceOnFlatGround(Ers210(), paws);
     std::lock_guard<std::mutex> lock(m_mutex);
     if (m_lifted) HoldUp(stance);
+    m_last_step = Step2D{};
     if (m_started) {
         Step2D step = ContactDisplacement(m_pose.paws, paws, m_pose.stance, stance);
+        m_last_step = step;
         double c = std::cos(m_pose.heading_rad), s = std::sin(m_pose.heading_rad);
         m_pose.x_mm += c * step.dx_mm - s * step.dy_mm;
         m_pose.y_mm += s * step.dx_mm + c * step.dy_mm;
@@ -97,6 +99,18 @@ void Body::SetStart(double x_mm, double y_mm, double heading_rad) {
     m_pose.x_mm = x_mm;
     m_pose.y_mm = y_mm;
     m_pose.heading_rad = heading_rad;
+}
+
+void Body::SetFieldPose(double x_mm, double y_mm, double heading_rad) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_pose.x_mm = x_mm;
+    m_pose.y_mm = y_mm;
+    m_pose.heading_rad = heading_rad;
+}
+
+Step2D Body::LastStep() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_last_step;
 }
 
 void Body::HoldUp(Stance& stance) {

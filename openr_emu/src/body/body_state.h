@@ -43,12 +43,20 @@ public:
     int Falls() const;
     // Places the body on the field, before the run (heading in radians).
     void SetStart(double x_mm, double y_mm, double heading_rad);
+    // Puts the body where the world says it is, during the run: the world server may have
+    // stopped a move the legs made (a wall, another robot) or a referee may have moved it.
+    // The stance and the paws stay as they are.
+    void SetFieldPose(double x_mm, double y_mm, double heading_rad);
+    // The displacement of the last Update, in the body frame at its start (what the world
+    // server's RobotTick carries); zero before the second update.
+    Step2D LastStep() const;
 
 private:
     void HoldUp(Stance& stance);
 
     mutable std::mutex m_mutex;
     BodyPose m_pose;
+    Step2D m_last_step;
     bool m_started = false;
     bool m_lifted = false;
     int m_falls = 0;

@@ -282,6 +282,7 @@ void VirtualRobot::Tick() {
             std::fprintf(stderr, "%s\n", text.c_str());
         }
     }
+    if (m_frame_hook) m_frame_hook(m_frame);
     if (m_body_sink) TraceBody();
     for (Channel& channel : m_channels) {
         if (channel.vectors.empty()) continue;

@@ -91,6 +91,10 @@ public:
     // Where notices for the user go (one line each, no newline): the body
     // falling over. Without a sink they go to stderr.
     void SetNoticeSink(JointSink sink) { m_notice_sink = std::move(sink); }
+    // Called every 8 ms motion frame, after the body has moved and before the sensors and
+    // the camera sample it: the world server's link sends the frame's move there and waits
+    // for the world's answer, so one world tick passes per motion frame.
+    void SetFrameHook(std::function<void(longword frame)> hook) { m_frame_hook = std::move(hook); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
     // What OVirtualRobotComm.FbkImageSensor's images are made of (the camera
@@ -150,6 +154,7 @@ private:
     JointSink m_joint_sink;
     JointSink m_body_sink;
     JointSink m_notice_sink;
+    std::function<void(longword frame)> m_frame_hook;
     int m_falls_told = 0;
     void TraceJoints();
     void TraceBody();

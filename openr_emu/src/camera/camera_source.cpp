@@ -134,6 +134,8 @@ double Measured(const char* locator) {
 
 }  // namespace
 
+::camera::JointAngles MeasuredJointAngles() { return MeasuredJoints(); }
+
 bool ParseBallMove(const std::string& text, BallMove* move) {
     double t, x, y;
     char tail;
@@ -149,8 +151,20 @@ EmbeddedField::EmbeddedField(::camera::WorldState scenario, std::vector<BallMove
     if (m_scenario.robots.empty()) m_scenario.robots.push_back(::camera::RobotState());
 }
 
+void EmbeddedField::SetWorld(const ::camera::WorldState& world) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    m_scenario.has_ball = world.has_ball;
+    m_scenario.ball = world.ball;
+    m_scenario.robots.resize(1);
+    m_scenario.robots.insert(m_scenario.robots.end(), world.robots.begin(), world.robots.end());
+}
+
 ::camera::RobotState EmbeddedField::Self() const {
-    ::camera::RobotState self = m_scenario.robots[0];
+    ::camera::RobotState self;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        self = m_scenario.robots[0];
+    }
     // The body's pose is on the field already (it began at the start pose).
     body::BodyPose pose = body::ProcessBody().Pose();
     self.x = pose.x_mm;
@@ -173,7 +187,10 @@ EmbeddedField::EmbeddedField(::camera::WorldState scenario, std::vector<BallMove
 }
 
 void EmbeddedField::StateAt(aperios::Micros at, ::camera::WorldState& out) const {
-    out = m_scenario;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        out = m_scenario;
+    }
     out.robots[0] = Self();
     for (const BallMove& m : m_moves) {
         if (m.at > at) continue;

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -56,11 +57,19 @@ public:
     ::camera::RobotState Self() const;
     // The camera pose of Self().
     ::camera::CameraPose CameraNow() const;
+    // The world server's view replaces the scenario: the ball (none if !has_ball) and the
+    // other robots as `world` gives them (its robots are the others only; this robot stays
+    // robot 0, posed by its own body). Called once per motion frame by the world link.
+    void SetWorld(const ::camera::WorldState& world);
 
 private:
+    mutable std::mutex m_mutex;
     ::camera::WorldState m_scenario;
     std::vector<BallMove> m_moves;
 };
+
+// The measured joints of this robot's head and legs as the renderer poses a robot.
+::camera::JointAngles MeasuredJointAngles();
 
 // Reads "T,X,Y" (seconds, mm, mm) for --ball-at; false if malformed.
 bool ParseBallMove(const std::string& text, BallMove* move);

@@ -51,7 +51,7 @@ public:
 private:
     struct Robot {
         std::string name;
-        Team team = Team::RED;
+        Team team = Team::Red;
         Pose pose;
         std::vector<JointAngle> joints;
         bool frozen = false;

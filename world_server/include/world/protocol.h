@@ -20,6 +20,8 @@
 #include <variant>
 #include <vector>
 
+#include "world/state.h"
+
 namespace world {
 
 // The version this build speaks; a Hello with any other is refused.
@@ -44,7 +46,7 @@ enum class MessageType : uint8_t {
     BYE = 6,
 };
 
-enum class Team : uint8_t { RED = 0, BLUE = 1 };
+// Team is the world's (state.h): red defends the goal at -x. It travels as one byte.
 
 // A pose on the field: x, y in millimetres from the centre spot, heading in radians.
 struct Pose {
@@ -62,7 +64,7 @@ struct JointAngle {
 
 // A point of the robot's body that can touch the ball, in the field frame, with its
 // horizontal velocity (mm/s), so that the world can resolve kicks.
-struct ContactPoint {
+struct WireContact {
     double x = 0.0;
     double y = 0.0;
     double z = 0.0;
@@ -77,7 +79,7 @@ struct Attitude {
     double roll = 0.0;
 };
 
-struct Ball {
+struct WireBall {
     double x = 0.0;
     double y = 0.0;
     double z = 0.0;
@@ -88,7 +90,7 @@ struct Ball {
 struct Hello {
     uint16_t protocol_version = PROTOCOL_VERSION;
     std::string robot_name;
-    Team team = Team::RED;
+    Team team = Team::Red;
     std::string model = MODEL_ERS210;
 };
 
@@ -115,13 +117,13 @@ struct RobotTick {
     double dtheta = 0.0;
     Attitude attitude;
     std::vector<JointAngle> joints;
-    std::vector<ContactPoint> contacts;
+    std::vector<WireContact> contacts;
 };
 
 // Another robot as a camera must draw it.
 struct OtherRobot {
     uint32_t robot_id = 0;
-    Team team = Team::RED;
+    Team team = Team::Red;
     Pose pose;
     std::vector<JointAngle> joints;
 };
@@ -130,7 +132,7 @@ struct OtherRobot {
 struct WorldTick {
     uint32_t tick = 0;
     Pose pose;
-    Ball ball;
+    WireBall ball;
     std::vector<OtherRobot> others;
 };
 
@@ -143,9 +145,9 @@ using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye>;
 
 bool operator==(const Pose& a, const Pose& b);
 bool operator==(const JointAngle& a, const JointAngle& b);
-bool operator==(const ContactPoint& a, const ContactPoint& b);
+bool operator==(const WireContact& a, const WireContact& b);
 bool operator==(const Attitude& a, const Attitude& b);
-bool operator==(const Ball& a, const Ball& b);
+bool operator==(const WireBall& a, const WireBall& b);
 bool operator==(const Hello& a, const Hello& b);
 bool operator==(const Welcome& a, const Welcome& b);
 bool operator==(const Reject& a, const Reject& b);

@@ -1,0 +1,59 @@
+// The robot's end of the world server: aibo-robot --world HOST:PORT. It joins the world with
+// a Hello, takes its start pose from the Welcome, and then, once per 8 ms motion frame (the
+// virtual robot's frame hook), sends the body's move, attitude, joints and paw contacts for
+// the tick and waits for the world's answer; the answer puts the body where the world says it
+// is and gives the camera the ball and the other robots to draw. Robot code learns nothing of
+// the world but through the camera's images and the body's sensors.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "body/ers210_geometry.h"
+#include "camera/camera_source.h"
+#include "world/client.h"
+
+namespace aibo_robot {
+
+struct WorldLinkOptions {
+    std::string host = "127.0.0.1";
+    uint16_t port = 5210;
+    std::string name = "aibo";
+    world::Team team = world::Team::Red;
+    // A world that has not answered a tick in this long is taken for gone.
+    std::chrono::milliseconds timeout{60000};
+};
+
+// "HOST:PORT" (or ":PORT", or "PORT") into options; false if malformed.
+bool ParseWorldAddress(const std::string& text, WorldLinkOptions* options);
+
+class WorldLink {
+public:
+    // Connects and joins; nothing, with *error saying why, if the world refuses or is not there.
+    std::optional<world::Welcome> Connect(const WorldLinkOptions& options, std::string* error);
+    // The camera's field, which the world's answers update (may stay unset: no camera).
+    void SetField(openr::image::EmbeddedField* field) { m_field = field; }
+    // One motion frame: send this tick, wait for the world, apply its answer. A world that is
+    // gone ends the process with a message on stderr and exit status 0.
+    void OnFrame();
+    // Says Bye, at the end of the run.
+    void Leave(const std::string& reason);
+    uint64_t Ticks() const { return m_ticks; }
+
+private:
+    void Apply(const world::WorldTick& tick);
+
+    WorldLinkOptions m_options;
+    world::Client m_client;
+    uint32_t m_tick = 0;
+    uint64_t m_ticks = 0;
+    double m_tick_s = 0.008;
+    openr::image::EmbeddedField* m_field = nullptr;
+    // The paws over the field at the last frame, for their velocities.
+    openr::body::Vec3 m_last_paws[4];
+    bool m_has_last_paws = false;
+};
+
+}  // namespace aibo_robot

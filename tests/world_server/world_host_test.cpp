@@ -1,0 +1,382 @@
+// Tests of the world host (SimulationHost) behind the server, over loopback with fake robots:
+// two robots that walk into each other stop; a paw moving into the ball kicks it; pause holds
+// the world and a single step steps once; PlaceRobot and PlaceBall move things (and refuse a
+// pose in a wall); a robot that leaves is taken off or frozen; a late robot is dropped with a
+// log line naming it while the other goes on; the same seed and inputs give the same final
+// HashWorldState, another seed another; the summary names every robot.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <boost/asio/post.hpp>
+
+#include "world/client.h"
+#include "world/server.h"
+#include "world/world_host.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr auto WAIT = 10s;
+
+// A server and the world host on their own thread, with the log captured.
+class HostFixture {
+public:
+    explicit HostFixture(world::SimulationOptions options = {}) : m_host(std::move(options)) {
+        world::ServerOptions server_options;
+        server_options.port = 0;
+        server_options.log = [this](const std::string& line) {
+            std::lock_guard<std::mutex> lock(m_log_mutex);
+            m_log.push_back(line);
+        };
+        m_server = std::make_unique<world::Server>(m_io, server_options, m_host);
+        m_thread = std::thread([this] { m_io.run(); });
+    }
+    ~HostFixture() {
+        boost::asio::post(m_io, [this] { m_server->Stop(); });
+        m_thread.join();
+    }
+
+    uint16_t Port() const { return m_server->Port(); }
+
+    // Runs f on the io_context thread, where the host lives, and returns what it returns.
+    template <typename F>
+    auto OnWorld(F f) -> decltype(f(std::declval<world::SimulationHost&>())) {
+        using R = decltype(f(std::declval<world::SimulationHost&>()));
+        std::promise<R> promise;
+        boost::asio::post(m_io, [&] {
+            if constexpr (std::is_void_v<R>) {
+                f(m_host);
+                promise.set_value();
+            } else {
+                promise.set_value(f(m_host));
+            }
+        });
+        return promise.get_future().get();
+    }
+
+    std::string FindLog(const std::vector<std::string>& pieces) {
+        auto deadline = std::chrono::steady_clock::now() + WAIT;
+        do {
+            {
+                std::lock_guard<std::mutex> lock(m_log_mutex);
+                for (const std::string& line : m_log) {
+                    bool all = std::all_of(pieces.begin(), pieces.end(), [&](const auto& piece) {
+                        return line.find(piece) != std::string::npos;
+                    });
+                    if (all) return line;
+                }
+            }
+            std::this_thread::sleep_for(5ms);
+        } while (std::chrono::steady_clock::now() < deadline);
+        return {};
+    }
+
+private:
+    boost::asio::io_context m_io;
+    world::SimulationHost m_host;
+    std::unique_ptr<world::Server> m_server;
+    std::thread m_thread;
+    std::mutex m_log_mutex;
+    std::vector<std::string> m_log;
+};
+
+struct FakeRobot {
+    std::unique_ptr<world::Client> client = std::make_unique<world::Client>();
+    world::Welcome welcome;
+    uint32_t tick = 0;
+    world::Pose pose;
+};
+
+FakeRobot Join(HostFixture& world, const std::string& name, world::Team team = world::Team::Red) {
+    FakeRobot robot;
+    world::Hello hello;
+    hello.robot_name = name;
+    hello.team = team;
+    std::optional<world::Welcome> welcome =
+        robot.client->Connect("127.0.0.1", world.Port(), hello, WAIT);
+    EXPECT_TRUE(welcome.has_value()) << name << ": " << robot.client->Error();
+    if (welcome) {
+        robot.welcome = *welcome;
+        robot.tick = welcome->first_tick;
+        robot.pose = welcome->start;
+    }
+    return robot;
+}
+
+world::RobotTick Walk(uint32_t tick, double dx) {
+    world::RobotTick input;
+    input.tick = tick;
+    input.dx = dx;
+    return input;
+}
+
+// Every robot sends its input for its tick, then every robot reads the world's answer.
+std::vector<world::WorldTick> Round(std::vector<FakeRobot*> robots,
+                                    const std::vector<world::RobotTick>& inputs) {
+    for (size_t i = 0; i < robots.size(); ++i) {
+        world::RobotTick input = inputs[i];
+        input.tick = robots[i]->tick;
+        EXPECT_TRUE(robots[i]->client->Send(input)) << robots[i]->client->Error();
+    }
+    std::vector<world::WorldTick> out;
+    for (FakeRobot* robot : robots) {
+        std::optional<world::WorldTick> tick = robot->client->ReceiveTick(WAIT);
+        EXPECT_TRUE(tick.has_value()) << robot->client->Error();
+        if (!tick) return out;
+        EXPECT_EQ(tick->tick, robot->tick);
+        robot->tick = tick->tick + 1;
+        robot->pose = tick->pose;
+        out.push_back(*tick);
+    }
+    return out;
+}
+
+world::SimulationOptions Placed(std::map<std::string, world::Pose> placements) {
+    world::SimulationOptions options;
+    options.placements = std::move(placements);
+    return options;
+}
+
+TEST(WorldHost, KickOffSlotsByTeamAndJoinOrder) {
+    HostFixture world;
+    FakeRobot red0 = Join(world, "r0");
+    FakeRobot blue0 = Join(world, "b0", world::Team::Blue);
+    FakeRobot red1 = Join(world, "r1");
+    EXPECT_LT(red0.welcome.start.x, 0.0);
+    EXPECT_DOUBLE_EQ(red0.welcome.start.heading, 0.0);
+    EXPECT_GT(blue0.welcome.start.x, 0.0);
+    EXPECT_NEAR(blue0.welcome.start.heading, M_PI, 1e-12);
+    EXPECT_NE(red1.welcome.start.y, red0.welcome.start.y);
+    EXPECT_EQ(red0.welcome.start.x, world::KickOffPose(world::Team::Red, 0).x);
+    EXPECT_EQ(red1.welcome.start.y, world::KickOffPose(world::Team::Red, 1).y);
+}
+
+TEST(WorldHost, TwoRobotsWalkIntoEachOtherAndStop) {
+    HostFixture world(Placed({{"a", {-400.0, 0.0, 0.0}}, {"b", {400.0, 0.0, M_PI}}}));
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b", world::Team::Blue);
+    ASSERT_DOUBLE_EQ(a.pose.x, -400.0);
+    std::vector<double> gaps;
+    for (int i = 0; i < 200; ++i) {
+        auto ticks = Round({&a, &b}, {Walk(0, 3.0), Walk(0, 3.0)});
+        ASSERT_EQ(ticks.size(), 2u);
+        gaps.push_back(b.pose.x - a.pose.x);
+        // Each sees the other where the world has it.
+        ASSERT_EQ(ticks[0].others.size(), 1u);
+        EXPECT_DOUBLE_EQ(ticks[0].others[0].pose.x, b.pose.x);
+    }
+    // They walked towards each other, then stopped at contact: bodies 289 mm long.
+    EXPECT_GT(a.pose.x, -400.0 + 100.0);
+    EXPECT_LT(b.pose.x, 400.0 - 100.0);
+    EXPECT_GE(gaps.back(), world::ERS210_BODY_LENGTH - 1e-9);
+    EXPECT_LT(gaps.back(), world::ERS210_BODY_LENGTH + 6.0 + 1e-9);
+    EXPECT_DOUBLE_EQ(gaps[150], gaps.back());
+    const world::WorldState state = world.OnWorld([](auto& h) { return h.Snapshot(); });
+    ASSERT_EQ(state.robots.size(), 2u);
+    EXPECT_TRUE(state.robots[0].blocked);
+}
+
+TEST(WorldHost, APawMovingIntoTheBallKicksIt) {
+    world::SimulationOptions options = Placed({{"kicker", {-200.0, 0.0, 0.0}}});
+    options.seed = 7;
+    HostFixture world(options);
+    FakeRobot kicker = Join(world, "kicker");
+    world::WireBall ball;
+    for (int i = 0; i < 30; ++i) {
+        world::RobotTick input;
+        if (i == 0) {
+            // A paw 50 mm behind the ball's centre, swinging forward at 1 m/s.
+            world::WireContact paw;
+            paw.x = -50.0;
+            paw.y = 0.0;
+            paw.z = 20.0;
+            paw.vx = 1000.0;
+            input.contacts.push_back(paw);
+        }
+        auto ticks = Round({&kicker}, {input});
+        ASSERT_EQ(ticks.size(), 1u);
+        ball = ticks[0].ball;
+    }
+    EXPECT_GT(ball.x, 100.0);
+    EXPECT_NEAR(ball.y, 0.0, 0.2 * ball.x);
+    const auto records = world.OnWorld([](auto& h) { return h.Records(); });
+    ASSERT_EQ(records.size(), 1u);
+    EXPECT_EQ(records[0].ball_touches, 1u);
+}
+
+TEST(WorldHost, PauseHoldsTheWorldAndStepOnceStepsOne) {
+    HostFixture world;
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b");
+    Round({&a, &b}, {Walk(0, 1.0), Walk(0, 1.0)});
+    world.OnWorld([](auto& h) { h.SetPaused(true); });
+    const uint64_t held = world.OnWorld([](auto& h) { return h.CurrentTick(); });
+    ASSERT_TRUE(a.client->Send(Walk(a.tick, 1.0)));
+    ASSERT_TRUE(b.client->Send(Walk(b.tick, 1.0)));
+    EXPECT_FALSE(a.client->ReceiveTick(300ms).has_value());
+    EXPECT_EQ(world.OnWorld([](auto& h) { return h.CurrentTick(); }), held);
+    EXPECT_TRUE(world.OnWorld([](auto& h) { return h.Paused(); }));
+    // One step while paused: both get that tick, and the world holds again.
+    world.OnWorld([](auto& h) { h.StepOnce(); });
+    for (FakeRobot* robot : {&a, &b}) {
+        auto tick = robot->client->ReceiveTick(WAIT);
+        ASSERT_TRUE(tick.has_value());
+        EXPECT_EQ(tick->tick, robot->tick);
+        robot->tick = tick->tick + 1;
+    }
+    ASSERT_TRUE(a.client->Send(Walk(a.tick, 1.0)));
+    ASSERT_TRUE(b.client->Send(Walk(b.tick, 1.0)));
+    EXPECT_FALSE(a.client->ReceiveTick(300ms).has_value());
+    world.OnWorld([](auto& h) { h.SetPaused(false); });
+    for (FakeRobot* robot : {&a, &b}) {
+        auto tick = robot->client->ReceiveTick(WAIT);
+        ASSERT_TRUE(tick.has_value()) << robot->client->Error();
+        EXPECT_EQ(tick->tick, robot->tick);
+        robot->tick = tick->tick + 1;
+    }
+    EXPECT_EQ(world.OnWorld([](auto& h) { return h.CurrentTick(); }), held + 2);
+}
+
+TEST(WorldHost, PlaceRobotAndBallMoveThemAndAPoseInAWallIsRefused) {
+    HostFixture world;
+    FakeRobot a = Join(world, "a");
+    const int id = static_cast<int>(a.welcome.robot_id);
+    EXPECT_TRUE(world.OnWorld([id](auto& h) { return h.PlaceRobot(id, 500.0, 400.0, 1.0); }));
+    EXPECT_FALSE(world.OnWorld([id](auto& h) { return h.PlaceRobot(id, 2500.0, 0.0, 0.0); }));
+    EXPECT_FALSE(world.OnWorld([id](auto& h) { return h.PlaceRobot(id + 99, 0.0, 0.0, 0.0); }));
+    EXPECT_TRUE(world.OnWorld([](auto& h) { return h.PlaceBall(-300.0, 200.0); }));
+    EXPECT_FALSE(world.OnWorld([](auto& h) { return h.PlaceBall(0.0, 1600.0); }));
+    auto ticks = Round({&a}, {world::RobotTick{}});
+    ASSERT_EQ(ticks.size(), 1u);
+    EXPECT_DOUBLE_EQ(ticks[0].pose.x, 500.0);
+    EXPECT_DOUBLE_EQ(ticks[0].pose.y, 400.0);
+    EXPECT_DOUBLE_EQ(ticks[0].pose.heading, 1.0);
+    EXPECT_DOUBLE_EQ(ticks[0].ball.x, -300.0);
+    EXPECT_DOUBLE_EQ(ticks[0].ball.y, 200.0);
+}
+
+TEST(WorldHost, ALeavingRobotIsTakenOff) {
+    HostFixture world;
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b");
+    Round({&a, &b}, {Walk(0, 1.0), Walk(0, 1.0)});
+    a.client->Close();
+    EXPECT_FALSE(world.FindLog({"robot 1 a left", "taken off"}).empty());
+    for (int i = 0; i < 5; ++i) {
+        auto ticks = Round({&b}, {Walk(0, 1.0)});
+        ASSERT_EQ(ticks.size(), 1u);
+        EXPECT_TRUE(ticks[0].others.empty());
+    }
+    const auto records = world.OnWorld([](auto& h) { return h.Records(); });
+    ASSERT_EQ(records.size(), 2u);
+    EXPECT_TRUE(records[0].left);
+    EXPECT_FALSE(records[1].left);
+}
+
+TEST(WorldHost, ALeavingRobotIsFrozenWithFreezeOnLeave) {
+    world::SimulationOptions options;
+    options.freeze_on_leave = true;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b");
+    Round({&a, &b}, {Walk(0, 2.0), Walk(0, 2.0)});
+    const world::Pose left_at = a.pose;
+    a.client->Close();
+    EXPECT_FALSE(world.FindLog({"robot 1 a left", "frozen"}).empty());
+    for (int i = 0; i < 5; ++i) {
+        auto ticks = Round({&b}, {Walk(0, 1.0)});
+        ASSERT_EQ(ticks.size(), 1u);
+        ASSERT_EQ(ticks[0].others.size(), 1u);
+        EXPECT_DOUBLE_EQ(ticks[0].others[0].pose.x, left_at.x);
+    }
+}
+
+TEST(WorldHost, ALateRobotIsDroppedAndTheOtherGoesOn) {
+    world::SimulationOptions options;
+    options.late_bound = 200ms;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    FakeRobot sleeper = Join(world, "sleeper");
+    Round({&a, &sleeper}, {Walk(0, 1.0), Walk(0, 1.0)});
+    // The sleeper sends nothing more: the world waits the bound, drops it, steps on.
+    ASSERT_TRUE(a.client->Send(Walk(a.tick, 1.0)));
+    auto tick = a.client->ReceiveTick(WAIT);
+    ASSERT_TRUE(tick.has_value()) << a.client->Error();
+    EXPECT_FALSE(world.FindLog({"dropping", "(sleeper)", "late"}).empty());
+    a.tick = tick->tick + 1;
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(Round({&a}, {Walk(0, 1.0)}).size(), 1u);
+    EXPECT_EQ(world.OnWorld([](auto& h) { return h.DroppedLate(); }), 1u);
+    EXPECT_FALSE(sleeper.client->ReceiveTick(WAIT).has_value());
+}
+
+// Two robots, one kicking the ball at every tick its paw reaches it, for 300 ticks; the
+// world's hash at the end.
+uint64_t ScriptedMatch(uint64_t seed, std::string* summary = nullptr) {
+    world::SimulationOptions options =
+        Placed({{"a", {-150.0, 0.0, 0.0}}, {"b", {600.0, 300.0, M_PI}}});
+    options.seed = seed;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b", world::Team::Blue);
+    world::WireBall ball{0.0, 0.0, 42.0, 42.0};
+    for (int i = 0; i < 300; ++i) {
+        world::RobotTick ia = Walk(0, 2.0);
+        world::WireContact paw;
+        const double c = std::cos(a.pose.heading);
+        const double s = std::sin(a.pose.heading);
+        paw.x = a.pose.x + 2.0 * c + 130.0 * c;
+        paw.y = a.pose.y + 2.0 * s + 130.0 * s;
+        paw.z = 20.0;
+        paw.vx = 800.0 * c;
+        paw.vy = 800.0 * s;
+        ia.contacts.push_back(paw);
+        world::RobotTick ib = Walk(0, 1.0);
+        ib.dtheta = 0.01;
+        auto ticks = Round({&a, &b}, {ia, ib});
+        if (ticks.size() != 2) return 0;
+        ball = ticks[0].ball;
+    }
+    if (summary) *summary = world.OnWorld([](auto& h) { return h.SummaryJson(); });
+    return world.OnWorld([](auto& h) { return world::HashWorldState(h.Snapshot()); });
+}
+
+TEST(WorldHost, SameSeedAndInputsGiveTheSameWorld) {
+    std::string summary;
+    const uint64_t first = ScriptedMatch(42, &summary);
+    EXPECT_EQ(ScriptedMatch(42), first);
+    // The kicks draw from the seeded generator, so another seed gives another world.
+    EXPECT_NE(ScriptedMatch(43), first);
+    EXPECT_NE(summary.find("\"name\": \"a\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"team\": \"blue\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"ticks\": 300"), std::string::npos) << summary;
+}
+
+TEST(WorldHost, RealTimeStepsWithoutWaitingAndReusesTheLastInput) {
+    world::SimulationOptions options = Placed({{"a", {0.0, 0.0, 0.0}}});
+    options.realtime = true;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    ASSERT_TRUE(a.client->Send(Walk(a.tick, 1.0)));
+    // It sends nothing more, yet the world ticks on and its input moves it every tick.
+    uint32_t last = 0;
+    world::Pose pose;
+    for (int i = 0; i < 20; ++i) {
+        auto tick = a.client->ReceiveTick(WAIT);
+        ASSERT_TRUE(tick.has_value()) << a.client->Error();
+        last = tick->tick;
+        pose = tick->pose;
+    }
+    EXPECT_GE(last, 19u);
+    // Ticks before its first input came moved it nothing; every one since, 1 mm.
+    EXPECT_GE(pose.x, 19.0);
+    EXPECT_LE(pose.x, static_cast<double>(last) + 1.0 + 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,164 @@
+// The world behind aibo-world: a WorldHost that runs the world library (Step over a
+// WorldState on a FieldSpec) for the robots the server connects, and the MonitorBackend the
+// web monitor drives.
+//
+// Joining. The protocol's Hello carries no start pose, so the host places each robot: at a
+// pose the host was told for its name (SimulationOptions::placements, aibo-world --place),
+// else at its team's next kick-off slot in join order (KickOffPose). The Welcome tells the
+// robot where it stands.
+//
+// Ticking. In lock-step (the default) tick t is stepped once every robot on the field and
+// not frozen has sent its RobotTick for t; a robot whose input is late_bound late is dropped
+// with a log line naming it and the world goes on without it. In real time the world steps
+// every tick period of the wall clock (divided by the speed), with the last input of a robot
+// that sent nothing new. After each step every robot gets its WorldTick: its true pose (a
+// wall or a robot may have stopped it), the ball, and the other robots with their joints.
+//
+// Inputs. A RobotTick's displacement is in the body frame at the start of the tick and goes
+// to Step as it is. Its contact points are in the field frame as the robot saw them after its
+// own move, with velocities over the field; the host turns them into the body frame of the
+// pose the input proposes, with velocities relative to the body, as Step wants them.
+//
+// Joint ids on the wire: 0 head tilt, 1 head pan, 2 head roll, then 3 + 3 * leg + k for the
+// legs (left fore, left hind, right fore, right hind; k: rotator, abductor, knee), the order
+// of the camera's JointAngles.
+//
+// Pause holds the world: no tick is stepped (in lock-step the robots wait for their
+// WorldTick), and late robots are not dropped while paused.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <boost/asio/steady_timer.hpp>
+
+#include "world/clock.h"
+#include "world/field.h"
+#include "world/monitor_backend.h"
+#include "world/rng.h"
+#include "world/server.h"
+#include "world/state.h"
+#include "world/step.h"
+
+namespace world {
+
+// Joint ids on the wire (see above).
+constexpr uint8_t JOINT_HEAD_TILT = 0;
+constexpr uint8_t JOINT_HEAD_PAN = 1;
+constexpr uint8_t JOINT_HEAD_ROLL = 2;
+constexpr uint8_t JointIdOfLeg(int leg, int k) { return static_cast<uint8_t>(3 + 3 * leg + k); }
+constexpr uint8_t JOINT_COUNT = 15;
+
+// Where the n-th robot (0-based) of a team stands at kick-off: in its own half, facing the
+// other goal, the first one a metre behind the centre spot, the next ones beside and behind.
+Pose KickOffPose(Team team, size_t n);
+
+struct SimulationOptions {
+    FieldSpec field = DefaultField2004();
+    // The world's random draws (kicks); also handed to each robot in its Welcome.
+    uint64_t seed = 0;
+    bool realtime = false;
+    // Lock-step: a robot this late with its input is dropped.
+    std::chrono::milliseconds late_bound{2000};
+    // A robot that leaves stays on the field, frozen, instead of being taken off.
+    bool freeze_on_leave = false;
+    size_t max_robots = 32;
+    // Start poses by robot name; robots not named here take their kick-off slot.
+    std::map<std::string, Pose> placements;
+    // Called after every step, with the state just stepped (the app stops after N ticks).
+    std::function<void(const WorldState&)> on_step;
+};
+
+// What the world remembers about a robot, on the field or gone, for the summary.
+struct RobotRecord {
+    int id = 0;
+    std::string name;
+    Team team = Team::Red;
+    uint32_t goals = 0;  // goals its team scored with it the last to touch the ball
+    uint32_t ball_touches = 0;
+    double distance_walked = 0.0;  // mm
+    bool left = false;             // it left (or was dropped) before the end
+    std::string leave_reason;
+    bool dropped_late = false;
+};
+
+class SimulationHost : public WorldHost, public MonitorBackend {
+public:
+    explicit SimulationHost(SimulationOptions options = {});
+    ~SimulationHost() override;
+
+    // WorldHost.
+    void Attach(Server& server) override;
+    JoinResult OnJoin(const Hello& hello, const std::string& peer) override;
+    void OnInput(uint32_t robot_id, const RobotTick& tick) override;
+    void OnLeave(uint32_t robot_id, const std::string& reason) override;
+    void OnStop() override;
+
+    // MonitorBackend.
+    WorldState Snapshot() const override { return m_state; }
+    std::vector<MonitorRobotInfo> RobotInfo() const override;
+    bool Paused() const override { return m_paused; }
+    double Speed() const override { return m_speed; }
+    void SetPaused(bool paused) override;
+    void StepOnce() override;
+    void SetSpeed(double factor) override;
+    bool PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) override;
+    bool PlaceBall(double x_mm, double y_mm) override;
+
+    // The world as it stands, and every robot that joined, in id order.
+    const WorldState& State() const { return m_state; }
+    std::vector<RobotRecord> Records() const;
+    uint64_t DroppedLate() const { return m_dropped_late; }
+    // The tick the world steps next.
+    uint64_t CurrentTick() const { return m_state.tick; }
+    // One line per robot and the score, as aibo-world prints them at the end.
+    std::string SummaryText() const;
+    // The same as a JSON object, for aibo-match.
+    std::string SummaryJson() const;
+
+private:
+    struct Member {
+        std::vector<JointAngle> joints;  // the last it sent
+    };
+
+    RobotInput ToInput(const Robot& robot, const RobotTick& tick) const;
+    // Steps one tick with these inputs and sends every robot its WorldTick.
+    void StepWith(const InputsById& inputs);
+    void MaybeStepLockstep();
+    void ArmLateCheck();
+    void CheckLate();
+    void ArmRealtime();
+    void OnRealtimeTimer();
+    void RestartRealtimeClock();
+    WorldTick TickFor(uint32_t robot_id, uint64_t tick) const;
+    Micros Now() const;
+    bool InsideWalls(double x, double y, double margin) const;
+    void Log(const std::string& line) const;
+
+    SimulationOptions m_options;
+    FieldGeometry m_geometry;
+    Rng m_rng;
+    WorldState m_state;
+    Server* m_server = nullptr;
+    std::unique_ptr<boost::asio::steady_timer> m_timer;
+    LockStepClock m_lockstep;
+    std::unique_ptr<RealTimeClock> m_realtime;
+    std::map<int, Member> m_members;
+    std::map<int, RobotRecord> m_records;
+    std::map<int, size_t> m_team_joined;  // robots joined per team, for kick-off slots
+    int m_next_id = 1;
+    bool m_paused = false;
+    bool m_step_once = false;
+    bool m_stopped = false;
+    double m_speed = 1.0;
+    uint64_t m_dropped_late = 0;
+    std::chrono::steady_clock::time_point m_epoch;
+};
+
+}  // namespace world

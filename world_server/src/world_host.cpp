@@ -1,0 +1,463 @@
+// The world host: the server's robots on the world library's field. The rules of joining,
+// ticking and pausing are in world_host.h.
+#include "world/world_host.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace world {
+
+namespace {
+
+const char* TeamName(Team team) { return team == Team::Red ? "red" : "blue"; }
+
+std::string JsonString(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(c));
+            out += buffer;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string Fixed(double value, int digits) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+    return buffer;
+}
+
+}  // namespace
+
+Pose KickOffPose(Team team, size_t n) {
+    // Slots for the red team (defending -x); blue's are mirrored through the centre spot. The
+    // slots are 400 mm apart or more, wider than a body, so no two robots start touching.
+    static constexpr double SLOTS[][2] = {{-1000.0, 0.0},   {-1000.0, -600.0}, {-1000.0, 600.0},
+                                          {-1700.0, 0.0},   {-1400.0, -900.0}, {-1400.0, 900.0},
+                                          {-600.0, -300.0}, {-600.0, 300.0}};
+    constexpr size_t SLOT_COUNT = sizeof(SLOTS) / sizeof(SLOTS[0]);
+    Pose pose;
+    const size_t slot = n % SLOT_COUNT;
+    // Past the eighth robot of a team the slots repeat, shifted towards the side line.
+    const double shift = 150.0 * static_cast<double>(n / SLOT_COUNT);
+    pose.x = SLOTS[slot][0];
+    pose.y = SLOTS[slot][1] + (SLOTS[slot][1] >= 0.0 ? shift : -shift);
+    pose.heading = 0.0;
+    if (team == Team::Blue) {
+        pose.x = -pose.x;
+        pose.y = -pose.y;
+        pose.heading = M_PI;
+    }
+    return pose;
+}
+
+SimulationHost::SimulationHost(SimulationOptions options)
+    : m_options(std::move(options)), m_geometry(BuildGeometry(m_options.field)),
+      m_rng(m_options.seed), m_lockstep(std::chrono::duration_cast<Micros>(m_options.late_bound)),
+      m_epoch(std::chrono::steady_clock::now()) {}
+
+SimulationHost::~SimulationHost() = default;
+
+Micros SimulationHost::Now() const {
+    return std::chrono::duration_cast<Micros>(std::chrono::steady_clock::now() - m_epoch);
+}
+
+void SimulationHost::Log(const std::string& line) const {
+    if (m_server) {
+        m_server->Log(line);
+    } else {
+        std::fprintf(stderr, "%s\n", line.c_str());
+    }
+}
+
+void SimulationHost::Attach(Server& server) {
+    m_server = &server;
+    m_timer = std::make_unique<boost::asio::steady_timer>(server.Context());
+    if (m_options.realtime) {
+        RestartRealtimeClock();
+    } else {
+        ArmLateCheck();
+    }
+}
+
+WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::string& peer) {
+    JoinResult result;
+    if (m_state.robots.size() >= m_options.max_robots) {
+        result.reject_reason =
+            "the field is full (" + std::to_string(m_options.max_robots) + " robots)";
+        return result;
+    }
+    const int id = m_next_id++;
+    Pose pose;
+    if (auto it = m_options.placements.find(hello.robot_name); it != m_options.placements.end()) {
+        pose = it->second;
+    } else {
+        pose = KickOffPose(hello.team, m_team_joined[static_cast<int>(hello.team)]++);
+    }
+    Robot robot;
+    robot.id = id;
+    robot.name = hello.robot_name;
+    robot.team = hello.team;
+    robot.x = pose.x;
+    robot.y = pose.y;
+    robot.heading = pose.heading;
+    m_state.robots.push_back(robot);
+    RobotRecord record;
+    record.id = id;
+    record.name = hello.robot_name;
+    record.team = hello.team;
+    m_records[id] = record;
+    m_members[id] = Member{};
+    if (m_realtime) {
+        m_realtime->AddRobot(id);
+    } else {
+        m_lockstep.AddRobot(id, Now());
+    }
+    Welcome welcome;
+    welcome.robot_id = static_cast<uint32_t>(id);
+    welcome.tick_us = static_cast<uint32_t>(std::lround(m_options.field.tick_s * 1e6));
+    welcome.first_tick = static_cast<uint32_t>(m_realtime ? m_state.tick : m_lockstep.Tick());
+    welcome.start = pose;
+    welcome.seed = m_options.seed;
+    result.welcome = welcome;
+    Log("world: robot " + std::to_string(id) + " " + hello.robot_name + " (" +
+        TeamName(hello.team) + ") from " + peer + " joins at " + Fixed(pose.x, 0) + ", " +
+        Fixed(pose.y, 0) + " mm, " + Fixed(pose.heading * 180.0 / M_PI, 0) + " deg");
+    return result;
+}
+
+RobotInput SimulationHost::ToInput(const Robot& robot, const RobotTick& tick) const {
+    RobotInput input;
+    input.dx = tick.dx;
+    input.dy = tick.dy;
+    input.dtheta = tick.dtheta;
+    // The pose this input proposes: where the robot computed its contacts from.
+    const double c0 = std::cos(robot.heading);
+    const double s0 = std::sin(robot.heading);
+    const double px = robot.x + c0 * tick.dx - s0 * tick.dy;
+    const double py = robot.y + s0 * tick.dx + c0 * tick.dy;
+    const double ph = robot.heading + tick.dtheta;
+    const double dt = m_options.field.tick_s;
+    const double body_vx = (px - robot.x) / dt;
+    const double body_vy = (py - robot.y) / dt;
+    const double c = std::cos(ph);
+    const double s = std::sin(ph);
+    for (const WireContact& w : tick.contacts) {
+        // A point above the ball's top cannot touch it.
+        if (w.z > 2.0 * m_options.field.ball_radius) continue;
+        ContactPoint point;
+        const double rx = w.x - px;
+        const double ry = w.y - py;
+        point.x = c * rx + s * ry;
+        point.y = -s * rx + c * ry;
+        const double vx = w.vx - body_vx;
+        const double vy = w.vy - body_vy;
+        point.vx = c * vx + s * vy;
+        point.vy = -s * vx + c * vy;
+        input.contacts.push_back(point);
+    }
+    return input;
+}
+
+void SimulationHost::OnInput(uint32_t robot_id, const RobotTick& tick) {
+    const int id = static_cast<int>(robot_id);
+    const Robot* robot = FindRobot(m_state, id);
+    if (robot == nullptr || robot->frozen || robot->off_field) return;
+    m_members[id].joints = tick.joints;
+    const RobotInput input = ToInput(*robot, tick);
+    if (m_realtime) {
+        m_realtime->Submit(id, input);
+        return;
+    }
+    const SubmitStatus status = m_lockstep.Submit(id, tick.tick, input);
+    if (status != SubmitStatus::Accepted) {
+        // In lock-step a robot can only answer the open tick; anything else means it lost
+        // count, and its inputs would be applied to the wrong moment.
+        m_server->Drop(robot_id, "tick " + std::to_string(tick.tick) + ": " + ToString(status) +
+                                     " (tick " + std::to_string(m_lockstep.Tick()) + " is open)");
+        return;
+    }
+    MaybeStepLockstep();
+}
+
+void SimulationHost::OnLeave(uint32_t robot_id, const std::string& reason) {
+    const int id = static_cast<int>(robot_id);
+    Robot* robot = FindRobot(m_state, id);
+    if (robot == nullptr) return;
+    if (m_realtime) {
+        m_realtime->RemoveRobot(id);
+    } else {
+        m_lockstep.RemoveRobot(id);
+    }
+    RobotRecord& record = m_records[id];
+    record.left = true;
+    record.leave_reason = reason;
+    record.ball_touches = robot->ball_touches;
+    record.distance_walked = robot->distance_walked;
+    if (m_options.freeze_on_leave) {
+        robot->frozen = true;
+        Log("world: robot " + std::to_string(id) + " " + robot->name + " left (" + reason +
+            "); frozen where it stands");
+    } else {
+        Log("world: robot " + std::to_string(id) + " " + robot->name + " left (" + reason +
+            "); taken off the field");
+        m_state.robots.erase(std::remove_if(m_state.robots.begin(), m_state.robots.end(),
+                                            [id](const Robot& r) { return r.id == id; }),
+                             m_state.robots.end());
+        m_members.erase(id);
+    }
+    // The others may have been waiting only for this one.
+    if (!m_realtime) MaybeStepLockstep();
+}
+
+void SimulationHost::OnStop() {
+    m_stopped = true;
+    if (m_timer) m_timer->cancel();
+}
+
+void SimulationHost::MaybeStepLockstep() {
+    if (m_stopped || (m_paused && !m_step_once)) return;
+    if (!m_lockstep.Ready()) return;
+    m_step_once = false;
+    StepWith(m_lockstep.Advance(Now()));
+}
+
+void SimulationHost::StepWith(const InputsById& inputs) {
+    const StepEvents events =
+        Step(m_options.field, m_geometry, m_state, InputsInOrder(m_state, inputs), m_rng);
+    for (const Robot& robot : m_state.robots) {
+        RobotRecord& record = m_records[robot.id];
+        record.ball_touches = robot.ball_touches;
+        record.distance_walked = robot.distance_walked;
+    }
+    if (events.goal) {
+        std::string by;
+        if (const Robot* scorer = FindRobot(m_state, m_state.last_touch_id)) {
+            if (scorer->team == events.scorer) ++m_records[scorer->id].goals;
+            by = ", last touched by " + scorer->name;
+        }
+        Log("world: goal for " + std::string(TeamName(events.scorer)) + " at tick " +
+            std::to_string(m_state.tick - 1) + by + "; red " + std::to_string(m_state.score[0]) +
+            " : blue " + std::to_string(m_state.score[1]));
+    }
+    const uint64_t stepped = m_state.tick - 1;
+    if (m_server) {
+        m_server->Broadcast([this, stepped](uint32_t robot_id) -> std::optional<WorldTick> {
+            const Robot* robot = FindRobot(m_state, static_cast<int>(robot_id));
+            if (robot == nullptr || robot->frozen) return std::nullopt;
+            return TickFor(robot_id, stepped);
+        });
+    }
+    if (m_options.on_step) m_options.on_step(m_state);
+}
+
+WorldTick SimulationHost::TickFor(uint32_t robot_id, uint64_t tick) const {
+    WorldTick out;
+    out.tick = static_cast<uint32_t>(tick);
+    const double r = m_options.field.ball_radius;
+    out.ball = WireBall{m_state.ball.x, m_state.ball.y, r, r};
+    for (const Robot& robot : m_state.robots) {
+        if (robot.id == static_cast<int>(robot_id)) {
+            out.pose = Pose{robot.x, robot.y, robot.heading};
+            continue;
+        }
+        if (robot.off_field) continue;
+        OtherRobot other;
+        other.robot_id = static_cast<uint32_t>(robot.id);
+        other.team = robot.team;
+        other.pose = Pose{robot.x, robot.y, robot.heading};
+        if (auto it = m_members.find(robot.id); it != m_members.end()) {
+            other.joints = it->second.joints;
+        }
+        out.others.push_back(std::move(other));
+    }
+    return out;
+}
+
+void SimulationHost::ArmLateCheck() {
+    if (m_stopped || !m_timer) return;
+    // Polled rather than armed per tick: a tick lasts microseconds when robots are quick, and
+    // rearming a timer for each would cost more than the step.
+    const auto every = std::max(std::chrono::milliseconds(1), m_options.late_bound / 4);
+    m_timer->expires_after(every);
+    m_timer->async_wait([this](const boost::system::error_code& ec) {
+        if (ec || m_stopped) return;
+        CheckLate();
+        ArmLateCheck();
+    });
+}
+
+void SimulationHost::CheckLate() {
+    // Paused, the robots wait for the world, not the other way round.
+    if (m_paused) return;
+    for (int id : m_lockstep.Late(Now())) {
+        ++m_dropped_late;
+        m_records[id].dropped_late = true;
+        const std::string why = "late: no input for tick " + std::to_string(m_lockstep.Tick()) +
+                                " within " + std::to_string(m_options.late_bound.count()) + " ms";
+        Log("world: dropping " + m_server->Describe(static_cast<uint32_t>(id)) + ": " + why);
+        m_server->Drop(static_cast<uint32_t>(id), why);
+        // A robot the server no longer knew would otherwise be waited for forever.
+        if (const Robot* robot = FindRobot(m_state, id); robot != nullptr && !robot->frozen) {
+            OnLeave(static_cast<uint32_t>(id), why);
+        }
+    }
+}
+
+void SimulationHost::RestartRealtimeClock() {
+    const double period_us = m_options.field.tick_s * 1e6 / m_speed;
+    m_realtime = std::make_unique<RealTimeClock>(
+        Now(), Micros(std::max<int64_t>(1, std::llround(period_us))));
+    for (const Robot& robot : m_state.robots) {
+        if (!robot.frozen && !robot.off_field) m_realtime->AddRobot(robot.id);
+    }
+    ArmRealtime();
+}
+
+void SimulationHost::ArmRealtime() {
+    if (m_stopped || !m_timer || !m_realtime) return;
+    m_timer->expires_at(m_epoch + m_realtime->NextDue());
+    m_timer->async_wait([this](const boost::system::error_code& ec) {
+        if (ec || m_stopped) return;
+        OnRealtimeTimer();
+    });
+}
+
+void SimulationHost::OnRealtimeTimer() {
+    const int due = m_realtime->TicksDue(Now());
+    for (int i = 0; i < due && !m_paused && !m_stopped; ++i) StepWith(m_realtime->Advance());
+    ArmRealtime();
+}
+
+std::vector<MonitorRobotInfo> SimulationHost::RobotInfo() const {
+    std::vector<MonitorRobotInfo> out;
+    for (const Robot& robot : m_state.robots) {
+        MonitorRobotInfo info;
+        info.id = robot.id;
+        info.name = robot.name;
+        if (auto it = m_members.find(robot.id); it != m_members.end()) {
+            for (const JointAngle& joint : it->second.joints) {
+                if (joint.id == JOINT_HEAD_PAN) info.head_pan_rad = joint.microrad * 1e-6;
+            }
+        }
+        out.push_back(info);
+    }
+    return out;
+}
+
+void SimulationHost::SetPaused(bool paused) {
+    if (paused == m_paused) return;
+    m_paused = paused;
+    Log(paused ? "world: paused" : "world: resumed");
+    if (paused) return;
+    if (m_realtime) {
+        // The wall clock went on while paused; the world does not catch up on it.
+        if (m_timer) m_timer->cancel();
+        RestartRealtimeClock();
+    } else {
+        MaybeStepLockstep();
+    }
+}
+
+void SimulationHost::StepOnce() {
+    if (!m_paused) return;
+    if (m_realtime) {
+        StepWith(m_realtime->Advance());
+        return;
+    }
+    // The step happens as soon as every robot's input for the open tick is in.
+    m_step_once = true;
+    MaybeStepLockstep();
+}
+
+void SimulationHost::SetSpeed(double factor) {
+    if (!std::isfinite(factor) || factor <= 0.0) return;
+    m_speed = std::clamp(factor, 0.01, 100.0);
+    if (m_realtime && !m_paused) {
+        if (m_timer) m_timer->cancel();
+        RestartRealtimeClock();
+    }
+}
+
+bool SimulationHost::InsideWalls(double x, double y, double margin) const {
+    const FieldSpec& f = m_options.field;
+    return std::isfinite(x) && std::isfinite(y) &&
+           std::fabs(x) <= f.HalfLength() + f.wall_margin - margin &&
+           std::fabs(y) <= f.HalfWidth() + f.wall_margin - margin;
+}
+
+bool SimulationHost::PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) {
+    Robot* robot = FindRobot(m_state, id);
+    if (robot == nullptr || !std::isfinite(heading_rad)) return false;
+    if (!InsideWalls(x_mm, y_mm, robot->width / 2.0)) return false;
+    robot->x = x_mm;
+    robot->y = y_mm;
+    robot->heading = std::remainder(heading_rad, 2.0 * M_PI);
+    robot->blocked = false;
+    return true;
+}
+
+bool SimulationHost::PlaceBall(double x_mm, double y_mm) {
+    if (!InsideWalls(x_mm, y_mm, m_options.field.ball_radius)) return false;
+    m_state.ball = world::Ball{x_mm, y_mm, 0.0, 0.0};
+    return true;
+}
+
+std::vector<RobotRecord> SimulationHost::Records() const {
+    std::vector<RobotRecord> out;
+    for (const auto& entry : m_records) out.push_back(entry.second);
+    return out;
+}
+
+std::string SimulationHost::SummaryText() const {
+    std::ostringstream out;
+    for (const auto& [id, r] : m_records) {
+        out << "robot " << id << " " << r.name << " (" << TeamName(r.team) << "): goals " << r.goals
+            << ", ball touches " << r.ball_touches << ", walked " << Fixed(r.distance_walked, 0)
+            << " mm";
+        if (r.left) out << ", left: " << r.leave_reason;
+        out << "\n";
+    }
+    out << "score red " << m_state.score[0] << " : blue " << m_state.score[1] << " after "
+        << m_state.tick << " ticks (" << Fixed(m_state.tick * m_options.field.tick_s, 3) << " s)\n";
+    return out.str();
+}
+
+std::string SimulationHost::SummaryJson() const {
+    std::ostringstream out;
+    out << "{\"ticks\": " << m_state.tick
+        << ", \"seconds\": " << Fixed(m_state.tick * m_options.field.tick_s, 3)
+        << ", \"score\": {\"red\": " << m_state.score[0] << ", \"blue\": " << m_state.score[1]
+        << "}, \"dropped_late\": " << m_dropped_late << ", \"robots\": [";
+    bool first = true;
+    for (const auto& [id, r] : m_records) {
+        const Robot* robot = FindRobot(m_state, id);
+        out << (first ? "" : ", ") << "{\"id\": " << id << ", \"name\": " << JsonString(r.name)
+            << ", \"team\": \"" << TeamName(r.team) << "\", \"goals\": " << r.goals
+            << ", \"ball_touches\": " << r.ball_touches
+            << ", \"distance_mm\": " << Fixed(r.distance_walked, 1);
+        if (robot) {
+            out << ", \"x\": " << Fixed(robot->x, 1) << ", \"y\": " << Fixed(robot->y, 1)
+                << ", \"heading\": " << Fixed(robot->heading, 4)
+                << ", \"frozen\": " << (robot->frozen ? "true" : "false");
+        }
+        out << ", \"left\": " << (r.left ? "true" : "false")
+            << ", \"dropped_late\": " << (r.dropped_late ? "true" : "false");
+        if (r.left) out << ", \"leave_reason\": " << JsonString(r.leave_reason);
+        out << "}";
+        first = false;
+    }
+    out << "]}\n";
+    return out.str();
+}
+
+}  // namespace world
