@@ -52,3 +52,7 @@ target_include_directories(locomotion_test PRIVATE ${CMAKE_SOURCE_DIR}/openr_emu
 add_dependencies(locomotion_test aibo-robot sample_robots Tumble_ms)
 aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_test.cpp)
 add_dependencies(touch_run_test aibo-robot TouchProbe_ms)
+
+# aibo-world with aibo-robot processes joined by --world: Crawl robots in lock-step, one killed.
+aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp)
+add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)

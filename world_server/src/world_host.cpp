@@ -131,7 +131,7 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     result.welcome = welcome;
     Log("world: robot " + std::to_string(id) + " " + hello.robot_name + " (" +
         TeamName(hello.team) + ") from " + peer + " joins at " + Fixed(pose.x, 0) + ", " +
-        Fixed(pose.y, 0) + " mm, " + Fixed(pose.heading * 180.0 / M_PI, 0) + " deg");
+        Fixed(pose.y + 0.0, 0) + " mm, " + Fixed(pose.heading * 180.0 / M_PI, 0) + " deg");
     return result;
 }
 

@@ -1,0 +1,205 @@
+// End-to-end tests of aibo-world with aibo-robot processes joined by --world: two robots
+// running the Crawl sample in lock-step both walk forward as their legs carry them, each to
+// where the same robot run alone gets; and when one robot process is killed with SIGKILL in
+// the middle of a match the world goes on and the other robot keeps ticking to the end.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "robot_run.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string BIN = AIBO_BIN_DIR;
+
+// A process started with /bin/sh -c, its output in files.
+class Process {
+public:
+    Process(const std::string& command, const std::filesystem::path& out,
+            const std::filesystem::path& err) {
+        m_pid = fork();
+        if (m_pid == 0) {
+            const std::string line =
+                "exec " + command + " >'" + out.string() + "' 2>'" + err.string() + "'";
+            execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+    }
+    ~Process() {
+        if (m_pid > 0 && !m_reaped) {
+            kill(m_pid, SIGKILL);
+            waitpid(m_pid, nullptr, 0);
+        }
+    }
+    // The exit status, or -1 if it did not end normally within the time.
+    int Wait(std::chrono::seconds limit = 120s) {
+        const auto deadline = std::chrono::steady_clock::now() + limit;
+        while (std::chrono::steady_clock::now() < deadline) {
+            int status = 0;
+            if (waitpid(m_pid, &status, WNOHANG) == m_pid) {
+                m_reaped = true;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+            }
+            std::this_thread::sleep_for(10ms);
+        }
+        return -1;
+    }
+    void Kill() { kill(m_pid, SIGKILL); }
+
+private:
+    pid_t m_pid = -1;
+    bool m_reaped = false;
+};
+
+// Waits until the file holds the pattern's first match and returns its first group.
+std::string WaitFor(const std::filesystem::path& file, const std::regex& pattern,
+                    std::chrono::seconds limit = 60s) {
+    const auto deadline = std::chrono::steady_clock::now() + limit;
+    std::smatch match;
+    while (std::chrono::steady_clock::now() < deadline) {
+        const std::string text = aibo_test::Slurp(file);
+        if (std::regex_search(text, match, pattern)) return match[1];
+        std::this_thread::sleep_for(10ms);
+    }
+    return {};
+}
+
+// One robot's entry in the summary JSON: its number field.
+double Field(const std::string& json, const std::string& name, const std::string& field) {
+    const size_t at = json.find("\"name\": \"" + name + "\"");
+    if (at == std::string::npos) return NAN;
+    const size_t key = json.find("\"" + field + "\": ", at);
+    if (key == std::string::npos) return NAN;
+    return std::stod(json.substr(key + field.size() + 4));
+}
+
+bool Flag(const std::string& json, const std::string& name, const std::string& field) {
+    const size_t at = json.find("\"name\": \"" + name + "\"");
+    const size_t key = json.find("\"" + field + "\": ", at);
+    return at != std::string::npos && key != std::string::npos &&
+           json.compare(key + field.size() + 4, 4, "true") == 0;
+}
+
+class WorldMatch : public ::testing::Test {
+protected:
+    void SetUp() override { m_dir = aibo_test::ScratchDir("world-match"); }
+    void TearDown() override { std::filesystem::remove_all(m_dir); }
+
+    std::unique_ptr<Process> StartWorld(const std::string& args, std::string* port) {
+        auto world = std::make_unique<Process>(BIN + "/aibo-world --port 0 " + args,
+                                               m_dir / "world.out", m_dir / "world.err");
+        *port = WaitFor(m_dir / "world.err", std::regex("listening on 127\\.0\\.0\\.1:(\\d+)"));
+        return world;
+    }
+    std::unique_ptr<Process> StartRobot(const std::string& name, const std::string& port,
+                                        const std::string& args,
+                                        const std::string& sample = "Crawl") {
+        const std::string ms = aibo_test::BuiltTree(sample).string();
+        return std::make_unique<Process>(BIN + "/aibo-robot '" + ms + "' --world 127.0.0.1:" +
+                                             port + " --name " + name + " " + args,
+                                         m_dir / (name + ".out"), m_dir / (name + ".err"));
+    }
+
+    std::filesystem::path m_dir;
+};
+
+TEST_F(WorldMatch, TwoCrawlRobotsWalkForwardInLockStep) {
+    std::string port;
+    auto world =
+        StartWorld("--ticks 500 --summary '" + (m_dir / "summary.json").string() + "'", &port);
+    ASSERT_FALSE(port.empty()) << aibo_test::Slurp(m_dir / "world.err");
+    auto red = StartRobot("red1", port, "--team red");
+    auto blue = StartRobot("blue1", port, "--team blue");
+    ASSERT_EQ(world->Wait(), 0) << aibo_test::Slurp(m_dir / "world.err");
+    EXPECT_EQ(red->Wait(), 0);
+    EXPECT_EQ(blue->Wait(), 0);
+    const std::string summary = aibo_test::Slurp(m_dir / "summary.json");
+    ASSERT_NE(summary.find("\"ticks\": 500"), std::string::npos) << summary;
+    // Kick-off slots: red at -1000 facing +x, blue at +1000 facing -x; Crawl walks forward.
+    const double red_x = Field(summary, "red1", "x");
+    const double blue_x = Field(summary, "blue1", "x");
+    EXPECT_GT(red_x, -1000.0 + 100.0) << summary;
+    EXPECT_LT(blue_x, 1000.0 - 100.0) << summary;
+    EXPECT_NEAR(red_x + blue_x, 0.0, 1.0) << summary;
+    EXPECT_GT(Field(summary, "red1", "distance_mm"), 150.0);
+    EXPECT_NE(aibo_test::Slurp(m_dir / "world.out").find(" red1 (red): goals 0"),
+              std::string::npos);
+    EXPECT_NE(aibo_test::Slurp(m_dir / "red1.err").find("joined the world"), std::string::npos);
+
+    // The same robot alone on the embedded field, from the same start, gets to the same place:
+    // the world passed the legs' moves through unchanged where nothing was in the way.
+    const auto alone = aibo_test::RunRobot(
+        aibo_test::BuiltTree("Crawl"),
+        "--start -1000,0,0 --duration 4 --trace body='" + (m_dir / "body.csv").string() + "'",
+        m_dir);
+    ASSERT_EQ(alone.exit_code, 0) << alone.err;
+    std::ifstream body(m_dir / "body.csv");
+    std::string line, last;
+    while (std::getline(body, line)) last = line;
+    const double alone_x = std::stod(last.substr(last.find(',') + 1));
+    EXPECT_NEAR(red_x, alone_x, 1.0) << last;
+}
+
+TEST_F(WorldMatch, AKilledRobotLeavesAndTheOtherKeepsTicking) {
+    std::string port;
+    auto world =
+        StartWorld("--ticks 375 --summary '" + (m_dir / "summary.json").string() + "'", &port);
+    ASSERT_FALSE(port.empty());
+    // Paced to the wall clock, so that the match lasts 3 s and the kill lands inside it.
+    auto victim = StartRobot("victim", port, "--realtime");
+    auto survivor = StartRobot("survivor", port, "--realtime");
+    ASSERT_FALSE(
+        WaitFor(m_dir / "world.err", std::regex("(\\(survivor\\) joined as robot)")).empty());
+    std::this_thread::sleep_for(1s);
+    victim->Kill();
+    EXPECT_EQ(victim->Wait(), -1);
+    ASSERT_EQ(world->Wait(), 0) << aibo_test::Slurp(m_dir / "world.err");
+    EXPECT_EQ(survivor->Wait(), 0);
+    const std::string log = aibo_test::Slurp(m_dir / "world.err");
+    EXPECT_NE(log.find("victim left"), std::string::npos) << log;
+    const std::string summary = aibo_test::Slurp(m_dir / "summary.json");
+    ASSERT_NE(summary.find("\"ticks\": 375"), std::string::npos) << summary;
+    EXPECT_TRUE(Flag(summary, "victim", "left")) << summary;
+    EXPECT_FALSE(Flag(summary, "survivor", "left")) << summary;
+    EXPECT_GT(Field(summary, "survivor", "distance_mm"),
+              Field(summary, "victim", "distance_mm") + 20.0)
+        << summary;
+    EXPECT_NE(aibo_test::Slurp(m_dir / "survivor.err").find("is gone after 375 ticks"),
+              std::string::npos);
+}
+
+TEST_F(WorldMatch, TheCameraDrawsTheWorldsBall) {
+    // The world's ball lies on the centre spot, 800 mm ahead of the robot and 300 mm to its
+    // left; nothing else tells the robot where it is. BallTrack finds it and turns its head
+    // as it does for the same ball on the embedded field (camera_field_test).
+    std::string port;
+    auto world = StartWorld("--ticks 400 --place tracker=-800,-300,0", &port);
+    ASSERT_FALSE(port.empty());
+    auto tracker = StartRobot(
+        "tracker", port, "--trace joints='" + (m_dir / "joints.csv").string() + "'", "BallTrack");
+    ASSERT_EQ(world->Wait(), 0) << aibo_test::Slurp(m_dir / "world.err");
+    EXPECT_EQ(tracker->Wait(), 0);
+    EXPECT_NE(aibo_test::Slurp(m_dir / "tracker.out").find("BallTrack: ball found"),
+              std::string::npos);
+    std::ifstream joints(m_dir / "joints.csv");
+    std::string line;
+    double pan_deg = 0.0;
+    while (std::getline(joints, line)) {
+        if (line.find("c2-Joint2:j2,") == std::string::npos) continue;
+        pan_deg = std::stod(line.substr(line.rfind(',') + 1)) / 1e6 * 180.0 / M_PI;
+    }
+    EXPECT_GT(pan_deg, 15.0);
+    EXPECT_LT(pan_deg, 60.0);
+}
+
+}  // namespace
