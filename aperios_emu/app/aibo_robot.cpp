@@ -61,7 +61,7 @@ void Usage(FILE* out) {
         "                       the camera draws its ball and robots (replacing --scenario's)\n"
         "  --name NAME          the robot's name in the world (default: MS_DIR's last part)\n"
         "  --team red|blue      its team (default red)\n"
-        "  --world-timeout S    a world silent this long is gone: stop (default 60)\n"
+        "  --world-timeout S    a world silent this long is gone: stop (default 600)\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",

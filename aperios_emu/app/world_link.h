@@ -22,8 +22,10 @@ struct WorldLinkOptions {
     uint16_t port = 5210;
     std::string name = "aibo";
     world::Team team = world::Team::Red;
-    // A world that has not answered a tick in this long is taken for gone.
-    std::chrono::milliseconds timeout{60000};
+    // A world that has not answered a tick in this long is taken for gone. Long, because a
+    // paused world (the monitor) holds its robots in lock-step; a world that dies closes
+    // the connection and is noticed at once.
+    std::chrono::milliseconds timeout{600000};
 };
 
 // "HOST:PORT" (or ":PORT", or "PORT") into options; false if malformed.

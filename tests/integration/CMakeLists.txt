@@ -54,5 +54,6 @@ aibo_add_test(NAME touch_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/touch_run_
 add_dependencies(touch_run_test aibo-robot TouchProbe_ms)
 
 # aibo-world with aibo-robot processes joined by --world: Crawl robots in lock-step, one killed.
-aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp)
+aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp
+              LIBS aibo::world_net)
 add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "robot_run.h"
+#include "world/client.h"
 
 namespace {
 
@@ -176,6 +177,31 @@ TEST_F(WorldMatch, AKilledRobotLeavesAndTheOtherKeepsTicking) {
         << summary;
     EXPECT_NE(aibo_test::Slurp(m_dir / "survivor.err").find("is gone after 375 ticks"),
               std::string::npos);
+}
+
+TEST_F(WorldMatch, ASilentWorldEndsTheRobotAndAFullOneRefusesIt) {
+    std::string port;
+    auto world = StartWorld("--late-ms 3600000 --max-robots 2", &port);
+    ASSERT_FALSE(port.empty());
+    // A robot that joins and never sends: the lock-step world waits for it (for an hour).
+    world::Client silent;
+    world::Hello hello;
+    hello.robot_name = "silent";
+    ASSERT_TRUE(silent.Connect("127.0.0.1", static_cast<uint16_t>(std::stoi(port)), hello, 10s))
+        << silent.Error();
+    auto waiting = StartRobot("waiting", port, "--world-timeout 1");
+    EXPECT_EQ(waiting->Wait(), 0);
+    const std::string err = aibo_test::Slurp(m_dir / "waiting.err");
+    EXPECT_NE(err.find("is gone after 0 ticks (timed out"), std::string::npos) << err;
+    // The waiting robot left; one more fills the field, and the next is refused.
+    world::Client filler;
+    hello.robot_name = "filler";
+    ASSERT_TRUE(filler.Connect("127.0.0.1", static_cast<uint16_t>(std::stoi(port)), hello, 10s));
+    auto refused = StartRobot("refused", port, "");
+    EXPECT_EQ(refused->Wait(), 2);
+    EXPECT_NE(aibo_test::Slurp(m_dir / "refused.err").find("refused: the field is full"),
+              std::string::npos)
+        << aibo_test::Slurp(m_dir / "refused.err");
 }
 
 TEST_F(WorldMatch, TheCameraDrawsTheWorldsBall) {
