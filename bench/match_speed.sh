@@ -3,7 +3,7 @@
 # with Crawl (walks; no camera observer, so nothing is rendered) and BallTrack (observes the
 # camera: every image is rendered and run through the CMOS model). Prints world ticks per
 # second of wall time and the real-time factor (virtual seconds per wall second), boot
-# included. Usage: bench/match_speed.sh [BUILD_DIR] [SECONDS] [N...]
+# included; the world steps nothing until all N have joined. Usage: bench/match_speed.sh [BUILD_DIR] [SECONDS] [N...]
 set -euo pipefail
 build=${1:-build}
 seconds=${2:-10}
@@ -16,11 +16,13 @@ trap 'rm -rf "$scratch"' EXIT
 
 run() {  # sample count -> "wall_s"
     local sample=$1 count=$2
-    "$build/bin/aibo-world" --port 0 --ticks "$ticks" >"$scratch/world.out" 2>"$scratch/world.err" &
+    rm -f "$scratch/world.err"
+    timeout 600 "$build/bin/aibo-world" --port 0 --ticks "$ticks" --wait-for "$count" \
+        >"$scratch/world.out" 2>"$scratch/world.err" &
     local world=$!
     local port=""
     for _ in $(seq 200); do
-        port=$(sed -n 's/.*listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$scratch/world.err")
+        port=$(sed -n 's/.*listening on 127\.0\.0\.1:\([0-9]*\).*/\1/p' "$scratch/world.err" 2>/dev/null || true)
         [ -n "$port" ] && break
         sleep 0.02
     done

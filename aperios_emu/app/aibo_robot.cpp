@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
         }
         start_given = true;
         start[0] = welcome->start.x;
-        start[1] = welcome->start.y;
+        start[1] = welcome->start.y + 0.0;  // no "-0 mm" in the line below
         start[2] = welcome->start.heading * 180.0 / 3.14159265358979;
         std::fprintf(stderr,
                      "aibo-robot: joined the world at %s:%u as robot %u (%s), at %.0f, %.0f mm, "

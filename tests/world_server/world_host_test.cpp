@@ -1,9 +1,10 @@
 // Tests of the world host (SimulationHost) behind the server, over loopback with fake robots:
 // two robots that walk into each other stop; a paw moving into the ball kicks it; pause holds
 // the world and a single step steps once; PlaceRobot and PlaceBall move things (and refuse a
-// pose in a wall); a robot that leaves is taken off or frozen; a late robot is dropped with a
-// log line naming it while the other goes on; the same seed and inputs give the same final
-// HashWorldState, another seed another; the summary names every robot.
+// pose in a wall); nothing steps before the robots waited for are in; a robot that leaves is
+// taken off or frozen; a late robot is dropped with a log line naming it while the other goes
+// on; the same seed and inputs give the same final HashWorldState, another seed another; the
+// summary names every robot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -242,6 +243,22 @@ TEST(WorldHost, PauseHoldsTheWorldAndStepOnceStepsOne) {
         robot->tick = tick->tick + 1;
     }
     EXPECT_EQ(world.OnWorld([](auto& h) { return h.CurrentTick(); }), held + 2);
+}
+
+TEST(WorldHost, NothingStepsUntilTheRobotsWaitedForHaveJoined) {
+    world::SimulationOptions options;
+    options.wait_for_robots = 2;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    ASSERT_TRUE(a.client->Send(Walk(a.tick, 1.0)));
+    EXPECT_FALSE(a.client->ReceiveTick(300ms).has_value());
+    FakeRobot b = Join(world, "b");
+    ASSERT_TRUE(b.client->Send(Walk(b.tick, 1.0)));
+    for (FakeRobot* robot : {&a, &b}) {
+        auto tick = robot->client->ReceiveTick(WAIT);
+        ASSERT_TRUE(tick.has_value()) << robot->client->Error();
+        EXPECT_EQ(tick->tick, 0u);
+    }
 }
 
 TEST(WorldHost, PlaceRobotAndBallMoveThemAndAPoseInAWallIsRefused) {

@@ -34,6 +34,7 @@ void Usage(std::ostream& out) {
            "  --place NAME=X,Y,DEG  start the robot called NAME there (mm, mm, degrees) instead\n"
            "                     of its team's kick-off slot; repeatable\n"
            "  --max-robots N     refuse robots beyond N on the field (default 32)\n"
+           "  --wait-for N       step nothing until N robots have joined\n"
            "  --ticks N          stop after N ticks of the world\n"
            "  --duration SECONDS stop after SECONDS of world time (ticks of 8 ms)\n"
            "  --summary FILE     write the summary (robots, goals, touches, distance) as JSON\n"
@@ -121,6 +122,12 @@ int main(int argc, char** argv) {
                 return 2;
             }
             host_options.max_robots = number;
+        } else if (arg == "--wait-for") {
+            if (!value(text) || !ParseNumber(text, 1000, number)) {
+                std::cerr << "aibo-world: --wait-for needs a number of robots\n";
+                return 2;
+            }
+            host_options.wait_for_robots = number;
         } else if (arg == "--ticks") {
             if (!value(text) || !ParseNumber(text, ~0ull, number) || number == 0) {
                 std::cerr << "aibo-world: --ticks needs a number from 1\n";

@@ -117,6 +117,7 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     record.team = hello.team;
     m_records[id] = record;
     m_members[id] = Member{};
+    ++m_joined;
     if (m_realtime) {
         m_realtime->AddRobot(id);
     } else {
@@ -225,7 +226,7 @@ void SimulationHost::OnStop() {
 }
 
 void SimulationHost::MaybeStepLockstep() {
-    if (m_stopped || (m_paused && !m_step_once)) return;
+    if (m_stopped || (m_paused && !m_step_once) || !Gathered()) return;
     if (!m_lockstep.Ready()) return;
     m_step_once = false;
     StepWith(m_lockstep.Advance(Now()));
@@ -297,8 +298,8 @@ void SimulationHost::ArmLateCheck() {
 }
 
 void SimulationHost::CheckLate() {
-    // Paused, the robots wait for the world, not the other way round.
-    if (m_paused) return;
+    // Paused or gathering, the robots wait for the world, not the other way round.
+    if (m_paused || !Gathered()) return;
     for (int id : m_lockstep.Late(Now())) {
         ++m_dropped_late;
         m_records[id].dropped_late = true;
@@ -333,6 +334,11 @@ void SimulationHost::ArmRealtime() {
 }
 
 void SimulationHost::OnRealtimeTimer() {
+    if (!Gathered()) {
+        // The wall clock starts when the last robot the match waits for is in.
+        RestartRealtimeClock();
+        return;
+    }
     const int due = m_realtime->TicksDue(Now());
     for (int i = 0; i < due && !m_paused && !m_stopped; ++i) StepWith(m_realtime->Advance());
     ArmRealtime();

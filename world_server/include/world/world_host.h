@@ -69,6 +69,9 @@ struct SimulationOptions {
     // A robot that leaves stays on the field, frozen, instead of being taken off.
     bool freeze_on_leave = false;
     size_t max_robots = 32;
+    // No tick is stepped before this many robots have joined (a match starts with its
+    // teams on the field); 0 or 1: the first robot starts the world.
+    size_t wait_for_robots = 0;
     // Start poses by robot name; robots not named here take their kick-off slot.
     std::map<std::string, Pose> placements;
     // Called after every step, with the state just stepped (the app stops after N ticks).
@@ -136,6 +139,7 @@ private:
     void ArmRealtime();
     void OnRealtimeTimer();
     void RestartRealtimeClock();
+    bool Gathered() const { return m_joined >= m_options.wait_for_robots; }
     WorldTick TickFor(uint32_t robot_id, uint64_t tick) const;
     Micros Now() const;
     bool InsideWalls(double x, double y, double margin) const;
@@ -153,6 +157,7 @@ private:
     std::map<int, RobotRecord> m_records;
     std::map<int, size_t> m_team_joined;  // robots joined per team, for kick-off slots
     int m_next_id = 1;
+    size_t m_joined = 0;
     bool m_paused = false;
     bool m_step_once = false;
     bool m_stopped = false;
