@@ -1,6 +1,7 @@
 // Tests of the aibo-world executable as a process: it listens on loopback on the port it
 // prints, steps two robots in lock-step, goes on when one of them vanishes or sends garbage,
-// refuses bad options with a message, and stops cleanly on SIGTERM.
+// refuses bad options and a bad field file with a message, stops cleanly on SIGTERM, and
+// stops after --ticks with the summary written.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -121,6 +122,56 @@ TEST(AiboWorld, RefusesBadOptions) {
     WorldProcess unbindable({"--bind", "not-an-address", "--port", "0"});
     EXPECT_NE(unbindable.Line().find("cannot listen on not-an-address"), std::string::npos);
     EXPECT_EQ(unbindable.Wait(), 1);
+    WorldProcess bad_place({"--place", "alpha=1,2"});
+    EXPECT_NE(bad_place.Line().find("--place needs NAME=X,Y,DEG"), std::string::npos);
+    EXPECT_EQ(bad_place.Wait(), 2);
+}
+
+TEST(AiboWorld, ABadFieldFileIsRefusedNamingItsLine) {
+    const std::string path = std::string(AIBO_BINARY_DIR) + "/aibo_world_test_bad.world";
+    {
+        std::FILE* file = std::fopen(path.c_str(), "w");
+        ASSERT_NE(file, nullptr);
+        std::fputs("field_length = 4200\nball_radius = big\n", file);
+        std::fclose(file);
+    }
+    WorldProcess world({"--field", path});
+    const std::string line = world.Line();
+    EXPECT_NE(line.find("aibo_world_test_bad.world:2:"), std::string::npos) << line;
+    EXPECT_EQ(world.Wait(), 2);
+    std::remove(path.c_str());
+}
+
+TEST(AiboWorld, StopsAfterItsTicksAndWritesTheSummary) {
+    const std::string summary = std::string(AIBO_BINARY_DIR) + "/aibo_world_test_summary.json";
+    WorldProcess world(
+        {"--port", "0", "--ticks", "3", "--summary", summary, "--place", "lone=100,200,90"});
+    std::string line = world.Line();
+    const std::string prefix = "aibo-world: listening on 127.0.0.1:";
+    ASSERT_EQ(line.rfind(prefix, 0), 0u) << line;
+    uint16_t port = static_cast<uint16_t>(std::stoi(line.substr(prefix.size())));
+    world::Client lone;
+    world::Hello hello;
+    hello.robot_name = "lone";
+    auto welcome = lone.Connect("127.0.0.1", port, hello, 10s);
+    ASSERT_TRUE(welcome.has_value()) << lone.Error();
+    EXPECT_DOUBLE_EQ(welcome->start.x, 100.0);
+    EXPECT_DOUBLE_EQ(welcome->start.y, 200.0);
+    for (uint32_t t = welcome->first_tick; t < welcome->first_tick + 3; ++t) {
+        ASSERT_TRUE(lone.Send(Input(t)));
+        ASSERT_TRUE(lone.ReceiveTick(10s).has_value()) << lone.Error();
+    }
+    EXPECT_EQ(world.Wait(), 0);
+    std::FILE* file = std::fopen(summary.c_str(), "r");
+    ASSERT_NE(file, nullptr);
+    char buffer[2048] = {};
+    const size_t n = std::fread(buffer, 1, sizeof(buffer) - 1, file);
+    std::fclose(file);
+    const std::string json(buffer, n);
+    EXPECT_NE(json.find("\"ticks\": 3,"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"name\": \"lone\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"x\": 100.0"), std::string::npos) << json;
+    std::remove(summary.c_str());
 }
 
 }  // namespace
