@@ -56,3 +56,7 @@ add_dependencies(touch_run_test aibo-robot TouchProbe_ms)
 # The sample team on the embedded field: the Chaser reaches the ball, the Goalie keeps its goal.
 aibo_add_test(NAME team_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/team_test.cpp)
 add_dependencies(team_test aibo-robot sample_robots)
+# aibo-world with aibo-robot processes joined by --world: Crawl robots in lock-step, one killed.
+aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp
+              LIBS aibo::world_net)
+add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)
