@@ -41,7 +41,7 @@ target_link_libraries(world_host PUBLIC world_net world_server)
 aibo_target_warnings(world_host)
 
 add_executable(aibo-world app/aibo_world.cpp)
-target_link_libraries(aibo-world PRIVATE world_host)
+target_link_libraries(aibo-world PRIVATE world_host world_match)
 aibo_target_warnings(aibo-world)
 # --- end protocol and network ---------------------------------------------------------------
 

@@ -141,20 +141,24 @@ TEST(MatchArgumentsTest, TheContractsCommandLines) {
     w.duration_s = 12.5;
     w.port = 0;
     w.record = "out/match.jsonl";
-    EXPECT_EQ(
-        world::WorldArguments(w, "s.txt"),
-        (std::vector<std::string>{"--port", "0", "--seed", "7", "--realtime", "--duration", "12.5",
-                                  "--summary", "s.txt", "--record", "out/match.jsonl"}));
     world::MatchRobot r;
     r.name = "red1";
     r.team = "red";
     r.ms = "MS";
     r.x_mm = -1000;
     r.heading_deg = 180;
+    world::MatchSpec spec;
+    spec.world = w;
+    spec.robots = {r};
+    EXPECT_EQ(world::WorldArguments(spec, "s.txt"),
+              (std::vector<std::string>{"--port", "0", "--seed", "7", "--realtime", "--duration",
+                                        "12.5", "--summary", "s.txt", "--record",
+                                        "out/match.jsonl", "--wait-for", "1", "--place",
+                                        "red1=-1000,0,180"}));
     EXPECT_EQ(
         world::RobotArguments(r, "127.0.0.1:4000", 20),
         (std::vector<std::string>{"MS", "--world", "127.0.0.1:4000", "--name", "red1", "--team",
-                                  "red", "--start", "-1000,0,180", "--duration", "20"}));
+                                  "red", "--duration", "20"}));
     EXPECT_EQ(world::ListeningAddress("aibo-world: listening on 127.0.0.1:40123"),
               "127.0.0.1:40123");
     EXPECT_EQ(world::ListeningAddress("listening on 127.0.0.1:"), "");
@@ -222,13 +226,12 @@ TEST_F(LauncherTest, StartsEveryoneGoesOnPastACrashAndPrintsTheSummary) {
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_EQ(Slurp(scratch / "args-world"),
               "--port 0 --seed 42 --duration 20 --summary out/summary.txt --record "
-              "rec/match.jsonl\n");
+              "rec/match.jsonl --wait-for 3 --place red1=-1000,0,0 --place crash=-1900,0,0 "
+              "--place blue1=1000,0,180\n");
     EXPECT_EQ(Slurp(scratch / "args-red1"),
-              "ms/red1 --world 127.0.0.1:45678 --name red1 --team red --start -1000,0,0 "
-              "--duration 20\n");
+              "ms/red1 --world 127.0.0.1:45678 --name red1 --team red --duration 20\n");
     EXPECT_EQ(Slurp(scratch / "args-blue1"),
-              "ms/blue1 --world 127.0.0.1:45678 --name blue1 --team blue --start 1000,0,180 "
-              "--duration 20\n");
+              "ms/blue1 --world 127.0.0.1:45678 --name blue1 --team blue --duration 20\n");
     EXPECT_TRUE(fs::exists(scratch / "args-crash"));
     EXPECT_NE(r.out.find("robot crash stopped: killed by signal 11"), std::string::npos) << r.out;
     // Progress after the crash: the world's latest tick, two robots left.

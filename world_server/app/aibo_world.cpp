@@ -12,6 +12,7 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 
+#include "world/match.h"
 #include "world/server.h"
 #include "world/world_host.h"
 
@@ -46,6 +47,27 @@ bool ParseNumber(const std::string& text, unsigned long long max, unsigned long 
     errno = 0;
     value = std::strtoull(text.c_str(), nullptr, 10);
     return errno == 0 && value <= max;
+}
+
+}  // namespace
+
+namespace {
+
+std::string MatchSummaryText(const world::SimulationHost& host) {
+    world::MatchSummary s;
+    const world::WorldState& state = host.State();
+    s.ticks = static_cast<long long>(state.tick);
+    s.virtual_s = static_cast<double>(state.tick) * 0.008;
+    s.red = static_cast<int>(state.score[0]);
+    s.blue = static_cast<int>(state.score[1]);
+    for (const world::RobotRecord& r : host.Records()) {
+        world::RobotSummary robot;
+        robot.name = r.name;
+        robot.touches = static_cast<int>(r.ball_touches);
+        robot.distance_mm = r.distance_walked;
+        s.robots.push_back(robot);
+    }
+    return world::WriteSummaryText(s);
 }
 
 }  // namespace
@@ -170,6 +192,12 @@ int main(int argc, char** argv) {
     world::Server* running = nullptr;
     bool stopping = false;
     host_options.on_step = [&](const world::WorldState& state) {
+        // Progress for a person or aibo-match: a line per second of world time.
+        if (state.tick % 125 == 0) {
+            std::cout << "tick " << state.tick << " score red " << state.score[0] << " blue "
+                      << state.score[1] << "\n"
+                      << std::flush;
+        }
         if (stop_after == 0 || stopping || state.tick < stop_after) return;
         stopping = true;
         std::cerr << "aibo-world: " << state.tick << " ticks done; stopping\n";
@@ -183,8 +211,10 @@ int main(int argc, char** argv) {
     try {
         world::Server server(io, server_options, host);
         running = &server;
-        std::cerr << "aibo-world: listening on " << server_options.bind_address << ":"
-                  << server.Port() << "\n";
+        // On stdout too, flushed: aibo-match reads the port from it.
+        std::cout << "aibo-world: listening on " << server_options.bind_address << ":"
+                  << server.Port() << "\n"
+                  << std::flush;
         boost::asio::signal_set signals(io, SIGINT, SIGTERM);
         signals.async_wait([&](const boost::system::error_code&, int) {
             std::cerr << "aibo-world: stopping\n";
@@ -200,8 +230,11 @@ int main(int argc, char** argv) {
     }
     std::cout << host.SummaryText() << std::flush;
     if (!summary_file.empty()) {
+        // JSON for a .json file, else the text aibo-match reads (world/match.h).
         std::ofstream out(summary_file);
-        out << host.SummaryJson();
+        const bool json = summary_file.size() > 5 &&
+                          summary_file.compare(summary_file.size() - 5, 5, ".json") == 0;
+        out << (json ? host.SummaryJson() : MatchSummaryText(host));
         if (!out) {
             std::cerr << "aibo-world: --summary: cannot write " << summary_file << "\n";
             return 1;

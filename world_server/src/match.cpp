@@ -309,13 +309,20 @@ std::string WriteSummaryText(const MatchSummary& s) {
     return out.str();
 }
 
-std::vector<std::string> WorldArguments(const MatchWorld& world, const std::string& summary_file) {
+std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string& summary_file) {
+    const MatchWorld& world = spec.world;
     std::vector<std::string> args = {"--port", std::to_string(world.port), "--seed",
                                      std::to_string(world.seed)};
     if (world.realtime) args.push_back("--realtime");
     args.insert(args.end(),
                 {"--duration", FormatNumber(world.duration_s), "--summary", summary_file});
     if (!world.record.empty()) args.insert(args.end(), {"--record", world.record});
+    args.insert(args.end(), {"--wait-for", std::to_string(spec.robots.size())});
+    for (const MatchRobot& r : spec.robots) {
+        args.insert(args.end(), {"--place", r.name + "=" + FormatNumber(r.x_mm) + "," +
+                                                FormatNumber(r.y_mm) + "," +
+                                                FormatNumber(r.heading_deg)});
+    }
     return args;
 }
 
@@ -328,9 +335,6 @@ std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::stri
             robot.name,
             "--team",
             robot.team,
-            "--start",
-            FormatNumber(robot.x_mm) + "," + FormatNumber(robot.y_mm) + "," +
-                FormatNumber(robot.heading_deg),
             "--duration",
             FormatNumber(duration_s)};
 }
@@ -505,7 +509,7 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
     const Clock::time_point start = Clock::now();
     std::string error;
     int world_out = -1;
-    std::vector<std::string> world_args = WorldArguments(spec.world, summary_file.string());
+    std::vector<std::string> world_args = WorldArguments(spec, summary_file.string());
     pid_t world_pid = Spawn(options.world_bin, world_args, 0, world_log, &world_out, &error);
     if (world_pid < 0) {
         err << "aibo-match: cannot start the world: " << error << "\n";
@@ -575,7 +579,7 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
         Child c;
         c.name = r.name;
         fs::path log = options.out_dir / (r.name + ".log");
-        c.pid = Spawn(options.robot_bin, RobotArguments(r, robot_address, spec.world.duration_s),
+        c.pid = Spawn(options.robot_bin, RobotArguments(r, robot_address, spec.world.duration_s + 2.0),
                       group, log, nullptr, &error);
         if (c.pid < 0) {
             out << "aibo-match: robot " << r.name << " did not start: " << error

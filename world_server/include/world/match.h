@@ -123,7 +123,9 @@ SummaryParse ParseSummary(const std::string& text, const std::string& file);
 std::string WriteSummaryText(const MatchSummary& summary);
 
 // The argument vectors (without the executable) the launcher passes.
-std::vector<std::string> WorldArguments(const MatchWorld& world, const std::string& summary_file);
+// The world places the robots (--place NAME=X,Y,DEG, from each robot's start)
+// and steps only when all of them have joined (--wait-for N).
+std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string& summary_file);
 std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::string& world_address,
                                         double duration_s);
 
