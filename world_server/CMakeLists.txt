@@ -38,3 +38,21 @@ add_executable(aibo-world app/aibo_world.cpp)
 target_link_libraries(aibo-world PRIVATE world_net)
 aibo_target_warnings(aibo-world)
 # --- end protocol and network ---------------------------------------------------------------
+
+# --- Web monitor (world_monitor, aibo-monitor-demo) -----------------------------------------
+# The monitor's HTTP and WebSocket server on Boost.Beast (header-only), talking to the world
+# through MonitorBackend; the page it serves lives in web/. aibo-monitor-demo runs it over a
+# world of its own (robots walking circles, the ball rolling) or replays a recording.
+add_library(world_monitor STATIC src/monitor.cpp src/monitor_json.cpp)
+add_library(aibo::world_monitor ALIAS world_monitor)
+target_include_directories(world_monitor PUBLIC include)
+target_link_libraries(world_monitor PUBLIC world_server Boost::boost Threads::Threads)
+target_compile_definitions(world_monitor PUBLIC BOOST_ASIO_NO_DEPRECATED)
+aibo_target_warnings(world_monitor)
+
+add_executable(aibo-monitor-demo app/aibo_monitor_demo.cpp)
+target_link_libraries(aibo-monitor-demo PRIVATE world_monitor)
+target_compile_definitions(aibo-monitor-demo PRIVATE
+  AIBO_MONITOR_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")
+aibo_target_warnings(aibo-monitor-demo)
+# --- end web monitor ------------------------------------------------------------------------

@@ -23,3 +23,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   aibo_target_warnings(world_codec_fuzz)
 endif()
 # --- end protocol and network ---------------------------------------------------------------
+
+# --- Web monitor ----------------------------------------------------------------------------
+# The monitor over loopback with a fake backend: HTTP routes, WebSocket snapshots and
+# commands, slow clients, the recording and its replay, the JSON reader and writer.
+aibo_add_test(NAME world_monitor_test SOURCES monitor_test.cpp LIBS aibo::world_monitor)
+# --- end web monitor ------------------------------------------------------------------------

@@ -1,0 +1,202 @@
+// The web monitor in a real browser: starts aibo-monitor-demo (paused, so the world holds
+// still) on a free port, loads the page in headless Chromium (Debian's, driven by
+// playwright-core), checks that every robot is drawn where the world's /state has it (its
+// team colour at that spot on the canvas), drags a robot and the ball with the mouse and
+// checks that /state shows them moved there, selects a robot, and saves a screenshot.
+//
+// usage: node monitor.spec.mjs --demo PATH/aibo-monitor-demo [--screenshot FILE.png]
+// Exit 0: passed; 1: failed; 77: skipped (no chromium or no node_modules), for CTest.
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+
+const SKIP = 77;
+const CHROMIUM = process.env.AIBO_CHROMIUM || '/usr/bin/chromium';
+// Within a few pixels: the canvas draws about 5 mm per pixel.
+const PLACE_TOLERANCE_MM = 30;
+const TEAM_RGB = { red: [0xe5, 0x39, 0x35], blue: [0x1e, 0x88, 0xe5] };
+
+function option(name, fallback) {
+  const i = process.argv.indexOf(name);
+  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+}
+
+function fail(message) {
+  throw new Error(message);
+}
+
+async function main() {
+  if (!fs.existsSync(CHROMIUM)) {
+    console.log(`SKIP: no chromium at ${CHROMIUM} (apt-get install chromium)`);
+    return SKIP;
+  }
+  let chromium;
+  try {
+    ({ chromium } = await import('playwright-core'));
+  } catch (e) {
+    console.log('SKIP: playwright-core is not installed (cd tests/browser && npm ci)');
+    return SKIP;
+  }
+  const demoPath = option('--demo', null);
+  if (!demoPath || !fs.existsSync(demoPath)) fail(`no aibo-monitor-demo at ${demoPath}`);
+  const screenshot = option('--screenshot', null);
+
+  const demo = spawn(demoPath, ['--port', '0', '--paused', '--seed', '1'], {
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  let browser = null;
+  try {
+    const base = await new Promise((resolve, reject) => {
+      let out = '';
+      const timer = setTimeout(() => reject(new Error('aibo-monitor-demo did not start')), 10000);
+      demo.stdout.on('data', (chunk) => {
+        out += chunk;
+        const match = out.match(/serving (http:\/\/[^/\s]+\/)/);
+        if (match) {
+          clearTimeout(timer);
+          resolve(match[1]);
+        }
+      });
+      demo.on('exit', (code) => reject(new Error(`aibo-monitor-demo exited with ${code}`)));
+    });
+    const state = async () => (await fetch(base + 'state')).json();
+
+    browser = await chromium.launch({
+      executablePath: CHROMIUM,
+      headless: true,
+      // Root in a container has no sandbox; the page is local, never through a proxy.
+      args: ['--no-sandbox', '--no-proxy-server'],
+    });
+    const page = await browser.newPage({ viewport: { width: 1360, height: 820 } });
+    page.on('pageerror', (e) => console.log('page error:', e.message));
+    await page.goto(base);
+    await page.waitForFunction(() => window.__monitor && window.__monitor.framesReceived() > 0);
+
+    // Every robot where the world has it, drawn in its team's colour.
+    const world = await state();
+    const shown = await page.evaluate(() => window.__monitor.robotsOnScreen());
+    if (world.robots.length === 0) fail('the demo world has no robots');
+    if (shown.length !== world.robots.length) {
+      fail(`page shows ${shown.length} robots, the world has ${world.robots.length}`);
+    }
+    for (const robot of world.robots) {
+      const s = shown.find((r) => r.id === robot.id);
+      if (!s) fail(`robot ${robot.id} is not on the page`);
+      if (Math.abs(s.wx - robot.x) > 1 || Math.abs(s.wy - robot.y) > 1) {
+        fail(`robot ${robot.id} is at (${s.wx}, ${s.wy}) on the page, (${robot.x}, ${robot.y})` +
+             ' in the world');
+      }
+      // A point on the body behind its centre (the arrow covers the centre itself).
+      const rx = robot.x - Math.cos(robot.heading) * robot.length / 4;
+      const ry = robot.y - Math.sin(robot.heading) * robot.length / 4;
+      const rgb = await page.evaluate(([x, y]) => {
+        const p = window.__monitor.clientFromWorld(x, y);
+        return window.__monitor.pixelAtClient(p.x, p.y);
+      }, [rx, ry]);
+      const want = TEAM_RGB[robot.team];
+      if (rgb.some((c, i) => Math.abs(c - want[i]) > 8)) {
+        fail(`robot ${robot.id} (${robot.team}): the canvas has rgb(${rgb}) where its body is`);
+      }
+    }
+    // The page's frame is the world's: x to the right, y up.
+    const byX = [...shown].sort((a, b) => a.wx - b.wx);
+    for (let i = 1; i < byX.length; ++i) {
+      if (byX[i].wx > byX[i - 1].wx + 1 && !(byX[i].x > byX[i - 1].x)) {
+        fail('robots further along +x are not further right on the page');
+      }
+    }
+    const byY = [...shown].sort((a, b) => a.wy - b.wy);
+    for (let i = 1; i < byY.length; ++i) {
+      if (byY[i].wy > byY[i - 1].wy + 1 && !(byY[i].y < byY[i - 1].y)) {
+        fail('robots further along +y are not higher on the page');
+      }
+    }
+
+    // Drag robot 1 to an empty spot and see the world move it there, heading kept.
+    const robot = world.robots[0];
+    const from = shown.find((r) => r.id === robot.id);
+    const target = { x: 250, y: -950 };
+    const to = await page.evaluate(([x, y]) => window.__monitor.clientFromWorld(x, y),
+                                   [target.x, target.y]);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 12 });
+    await page.mouse.up();
+    const placed = await waitFor(state, (s) => {
+      const r = s.robots.find((q) => q.id === robot.id);
+      return Math.hypot(r.x - target.x, r.y - target.y) <= PLACE_TOLERANCE_MM;
+    });
+    if (!placed) fail(`dragged robot ${robot.id} to (${target.x}, ${target.y}); the world did not move it`);
+    const moved = placed.robots.find((q) => q.id === robot.id);
+    if (Math.abs(moved.heading - robot.heading) > 1e-6) fail('placing the robot turned it');
+    const others = placed.robots.filter((q) => q.id !== robot.id);
+    for (const q of others) {
+      const before = world.robots.find((r) => r.id === q.id);
+      if (q.x !== before.x || q.y !== before.y) fail(`robot ${q.id} moved too`);
+    }
+
+    // Drag the ball too.
+    const ball = await page.evaluate(() => window.__monitor.ballOnScreen());
+    const ballTarget = { x: -300, y: 400 };
+    const ballTo = await page.evaluate(([x, y]) => window.__monitor.clientFromWorld(x, y),
+                                       [ballTarget.x, ballTarget.y]);
+    await page.mouse.move(ball.x, ball.y);
+    await page.mouse.down();
+    await page.mouse.move(ballTo.x, ballTo.y, { steps: 12 });
+    await page.mouse.up();
+    const ballPlaced = await waitFor(state, (s) =>
+      Math.hypot(s.ball.x - ballTarget.x, s.ball.y - ballTarget.y) <= PLACE_TOLERANCE_MM);
+    if (!ballPlaced) fail('dragged the ball; the world did not move it');
+
+    // The page follows: robot 1 is now drawn at its new place.
+    await page.waitForFunction(([id, x, y, tol]) => {
+      const r = window.__monitor.robotsOnScreen().find((q) => q.id === id);
+      return r && Math.hypot(r.wx - x, r.wy - y) <= tol;
+    }, [robot.id, target.x, target.y, PLACE_TOLERANCE_MM]);
+
+    // A click (no drag) selects a robot and opens its camera panel.
+    const second = (await page.evaluate(() => window.__monitor.robotsOnScreen()))[1];
+    await page.mouse.click(second.x, second.y);
+    const selected = await page.evaluate(() => window.__monitor.selected());
+    if (selected !== second.id) fail(`clicked robot ${second.id}; selected is ${selected}`);
+    const panelShown = await page.evaluate(() => !document.getElementById('camera').hidden);
+    if (!panelShown) fail('the camera panel did not open for the selected robot');
+
+    // Resume: the world runs again (its tick advances), as the page shows.
+    const tickBefore = (await state()).tick;
+    await page.click('#pause');
+    const running = await waitFor(state, (s) => !s.paused && s.tick > tickBefore);
+    if (!running) fail('clicking Resume did not set the world running');
+    await page.waitForTimeout(1500);
+    await page.click('#pause');
+    if (!(await waitFor(state, (s) => s.paused))) fail('clicking Pause did not pause the world');
+
+    if (screenshot) {
+      fs.mkdirSync(path.dirname(path.resolve(screenshot)), { recursive: true });
+      await page.waitForTimeout(300);  // the camera request answered, the note shown
+      await page.screenshot({ path: screenshot });
+      console.log(`screenshot: ${screenshot}`);
+    }
+    console.log(`PASS: ${world.robots.length} robots where the world has them; robot ` +
+                `${robot.id} and the ball dragged and placed`);
+    return 0;
+  } finally {
+    if (browser) await browser.close();
+    demo.kill('SIGTERM');
+  }
+}
+
+// Polls fn until pred holds (the value) or 5 s pass (null).
+async function waitFor(fn, pred) {
+  for (let i = 0; i < 50; ++i) {
+    const value = await fn();
+    if (pred(value)) return value;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  return null;
+}
+
+main().then((code) => process.exit(code), (e) => {
+  console.error('FAIL:', e.message);
+  process.exit(1);
+});

@@ -1,0 +1,137 @@
+// The web monitor: an HTTP and WebSocket server (Boost.Beast) on its own port that shows the
+// world from above in a browser and lets a person pause it, step it, change its speed and
+// place robots and the ball by dragging them.
+//
+// Routes:
+//   GET /, /<file>         the page and its scripts from MonitorOptions::web_root
+//   GET /state             the world now, as one snapshot (JSON, the format below)
+//   GET /info              {"mode":"live"|"replay","field":{...}}: what the page draws
+//   GET /camera/<id>.png   the robot's camera image from MonitorOptions::camera_png, or 404
+//   GET /recording.jsonl   the recording being replayed (replay mode only)
+//   GET /ws                WebSocket: snapshots pushed every push_interval; commands in
+//
+// A snapshot is one JSON object:
+//   {"type":"snapshot","t_ms":T,"tick":N,"paused":B,"speed":S,"score":[RED,BLUE],
+//    "last_touch":ID,"ball":{"x":X,"y":Y,"vx":VX,"vy":VY},
+//    "robots":[{"id":I,"name":"..","team":"red"|"blue","x":X,"y":Y,"heading":H,
+//               "head_pan":P,"length":L,"width":W,"frozen":B,"off_field":B}, ...]}
+// with millimetres and radians in the world's frame (field.h); t_ms counts wall-clock
+// milliseconds since the monitor started. The head looks along heading + head_pan.
+//
+// Commands, one JSON object per WebSocket text message:
+//   {"cmd":"pause"} {"cmd":"resume"} {"cmd":"step"} {"cmd":"speed","value":F}
+//   {"cmd":"place_robot","id":I,"x":X,"y":Y,"heading":H}   (heading optional: kept)
+//   {"cmd":"place_ball","x":X,"y":Y}
+// Each is answered {"type":"ok","cmd":".."} or {"type":"error","message":".."} and, when it
+// changed something, followed by a snapshot to every client. A bad message only earns the
+// error: the connection stays open.
+//
+// Every pushed snapshot is also one line of the recording (record_path), so a recording is
+// a JSON Lines file the page can replay: a Monitor built without a backend serves one.
+//
+// Everything runs on the io_context's thread, the backend's calls included.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <boost/asio/io_context.hpp>
+
+#include "world/field.h"
+#include "world/monitor_backend.h"
+#include "world/state.h"
+
+namespace world {
+
+struct MonitorOptions {
+    // Loopback unless told otherwise, as for the world server.
+    std::string bind_address = "127.0.0.1";
+    // 0 picks a free port; Monitor::Port() tells which.
+    uint16_t port = 0;
+    // The folder holding index.html, monitor.js and monitor.css (world_server/web).
+    std::filesystem::path web_root;
+    // When set, every pushed snapshot is appended there as one line (JSON Lines).
+    std::optional<std::filesystem::path> record_path;
+    // The camera image a robot sent on request, PNG bytes, or nullopt when there is none;
+    // unset: every /camera request is a 404.
+    std::function<std::optional<std::string>(int robot_id)> camera_png;
+    // The field the page draws (lines, walls, goals).
+    FieldSpec field = DefaultField2004();
+    // 25 Hz, the rate a person follows a match at.
+    std::chrono::milliseconds push_interval{40};
+    // A WebSocket client with this many messages still unsent is slow: snapshots for it are
+    // dropped (not queued) until it catches up, so it cannot make the monitor's memory grow.
+    size_t max_queued_messages = 4;
+    // Where log lines go (one line per call, no newline); stderr when empty.
+    std::function<void(const std::string&)> log;
+};
+
+// What the monitor has done, for tests.
+struct MonitorStats {
+    size_t clients = 0;             // WebSocket clients connected
+    uint64_t snapshots_pushed = 0;  // snapshots built and sent (and recorded)
+    uint64_t frames_dropped = 0;    // snapshots not sent to a slow client
+    uint64_t commands_ok = 0;
+    uint64_t commands_rejected = 0;
+};
+
+class Monitor {
+public:
+    // Live: shows the backend's world. Binds and listens at once (a bad address or a port in
+    // use throws boost::system::system_error; a record_path that cannot be opened throws
+    // std::runtime_error naming it); serves once the io_context runs.
+    Monitor(boost::asio::io_context& io, MonitorOptions options, MonitorBackend& backend);
+    // Replay: serves the recording at `recording` for the page to play back; nothing is
+    // pushed and commands are refused. Throws std::runtime_error when it cannot be read.
+    Monitor(boost::asio::io_context& io, MonitorOptions options,
+            const std::filesystem::path& recording);
+    ~Monitor();
+    Monitor(const Monitor&) = delete;
+    Monitor& operator=(const Monitor&) = delete;
+
+    uint16_t Port() const;
+    MonitorStats Stats() const;
+    // Closes the acceptor, the timer and every connection; the io_context can then return.
+    void Stop();
+
+    class Impl;
+
+private:
+    std::shared_ptr<Impl> m_impl;
+};
+
+// The monitor's JSON: a small reader and writer for its own messages, so that it needs no
+// JSON library. The reader takes standard JSON (RFC 8259) and keeps numbers as doubles.
+struct JsonValue {
+    enum class Kind { Null, Bool, Number, String, Array, Object };
+    Kind kind = Kind::Null;
+    bool boolean = false;
+    double number = 0.0;
+    std::string string;
+    std::vector<JsonValue> array;
+    std::map<std::string, JsonValue> object;
+
+    // The member `key` of an object, or nullptr (also when this is not an object).
+    const JsonValue* Find(const std::string& key) const;
+};
+
+// Parses one JSON text; nullopt with *error set ("at byte N: ...") when it is not JSON.
+std::optional<JsonValue> ParseJson(std::string_view text, std::string* error);
+
+// The string as a JSON string literal, quotes included.
+std::string JsonQuote(std::string_view text);
+
+// The snapshot format above for this world, t_ms given.
+std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobotInfo>& info,
+                         bool paused, double speed, uint64_t t_ms);
+
+}  // namespace world
