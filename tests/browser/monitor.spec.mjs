@@ -2,18 +2,22 @@
 // still) on a free port, loads the page in headless Chromium (Debian's, driven by
 // playwright-core), checks that every robot is drawn where the world's /state has it (its
 // team colour at that spot on the canvas), drags a robot and the ball with the mouse and
-// checks that /state shows them moved there, selects a robot, and saves a screenshot.
+// checks that /state shows them moved there, selects a robot, resumes and pauses the world,
+// saves a screenshot; then replays the recording the demo made and checks that the page
+// shows its first and last frames.
 //
 // usage: node monitor.spec.mjs --demo PATH/aibo-monitor-demo [--screenshot FILE.png]
 // Exit 0: passed; 1: failed; 77: skipped (no chromium or no node_modules), for CTest.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 
 const SKIP = 77;
 const CHROMIUM = process.env.AIBO_CHROMIUM || '/usr/bin/chromium';
 // Within a few pixels: the canvas draws about 5 mm per pixel.
 const PLACE_TOLERANCE_MM = 30;
+const CAMERA_FIXTURE = new URL('../../docs/images/camera_robot_view.png', import.meta.url);
 const TEAM_RGB = { red: [0xe5, 0x39, 0x35], blue: [0x1e, 0x88, 0xe5] };
 
 function option(name, fallback) {
@@ -41,24 +45,19 @@ async function main() {
   if (!demoPath || !fs.existsSync(demoPath)) fail(`no aibo-monitor-demo at ${demoPath}`);
   const screenshot = option('--screenshot', null);
 
-  const demo = spawn(demoPath, ['--port', '0', '--paused', '--seed', '1'], {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'aibo-monitor-'));
+  const recording = path.join(tmp, 'match.jsonl');
+  // Robot 2's camera image: any PNG will do (the demo has no robot to ask).
+  const cameraDir = path.join(tmp, 'camera');
+  fs.mkdirSync(cameraDir);
+  fs.copyFileSync(CAMERA_FIXTURE, path.join(cameraDir, '2.png'));
+  let demo = spawn(demoPath, ['--port', '0', '--paused', '--seed', '1', '--record', recording,
+                              '--camera-dir', cameraDir], {
     stdio: ['ignore', 'pipe', 'inherit'],
   });
   let browser = null;
   try {
-    const base = await new Promise((resolve, reject) => {
-      let out = '';
-      const timer = setTimeout(() => reject(new Error('aibo-monitor-demo did not start')), 10000);
-      demo.stdout.on('data', (chunk) => {
-        out += chunk;
-        const match = out.match(/serving (http:\/\/[^/\s]+\/)/);
-        if (match) {
-          clearTimeout(timer);
-          resolve(match[1]);
-        }
-      });
-      demo.on('exit', (code) => reject(new Error(`aibo-monitor-demo exited with ${code}`)));
-    });
+    let base = await served(demo);
     const state = async () => (await fetch(base + 'state')).json();
 
     browser = await chromium.launch({
@@ -67,7 +66,7 @@ async function main() {
       // Root in a container has no sandbox; the page is local, never through a proxy.
       args: ['--no-sandbox', '--no-proxy-server'],
     });
-    const page = await browser.newPage({ viewport: { width: 1360, height: 820 } });
+    const page = await browser.newPage({ viewport: { width: 1360, height: 740 } });
     page.on('pageerror', (e) => console.log('page error:', e.message));
     await page.goto(base);
     await page.waitForFunction(() => window.__monitor && window.__monitor.framesReceived() > 0);
@@ -154,13 +153,23 @@ async function main() {
       return r && Math.hypot(r.wx - x, r.wy - y) <= tol;
     }, [robot.id, target.x, target.y, PLACE_TOLERANCE_MM]);
 
-    // A click (no drag) selects a robot and opens its camera panel.
-    const second = (await page.evaluate(() => window.__monitor.robotsOnScreen()))[1];
+    // A click (no drag) selects a robot and opens its camera panel with the image the
+    // monitor serves for it; a robot without one gets a note instead.
+    const onScreen = await page.evaluate(() => window.__monitor.robotsOnScreen());
+    const second = onScreen.find((r) => r.id === 2);
     await page.mouse.click(second.x, second.y);
     const selected = await page.evaluate(() => window.__monitor.selected());
-    if (selected !== second.id) fail(`clicked robot ${second.id}; selected is ${selected}`);
-    const panelShown = await page.evaluate(() => !document.getElementById('camera').hidden);
-    if (!panelShown) fail('the camera panel did not open for the selected robot');
+    if (selected !== 2) fail(`clicked robot 2; selected is ${selected}`);
+    await page.waitForFunction(() => {
+      const img = document.getElementById('camera-image');
+      return !document.getElementById('camera').hidden && !img.hidden && img.naturalWidth > 0;
+    });
+    const robot1Now = await page.evaluate(() =>
+      window.__monitor.robotsOnScreen().find((r) => r.id === 1));
+    await page.mouse.click(robot1Now.x, robot1Now.y);
+    if ((await page.evaluate(() => window.__monitor.selected())) !== 1) fail('robot 1 not selected');
+    await page.waitForFunction(() => document.getElementById('camera-image').hidden &&
+      /No camera image/.test(document.getElementById('camera-note').textContent));
 
     // Resume: the world runs again (its tick advances), as the page shows.
     const tickBefore = (await state()).tick;
@@ -177,13 +186,82 @@ async function main() {
       await page.screenshot({ path: screenshot });
       console.log(`screenshot: ${screenshot}`);
     }
+    // The match was recorded; replayed, the page shows its frames and the slider moves
+    // through them.
+    await stopped(demo);
+    const lines = fs.readFileSync(recording, 'utf8').split('\n').filter((l) => l.trim());
+    if (lines.length < 10) fail(`the recording has ${lines.length} lines`);
+    const first = JSON.parse(lines[0]);
+    const last = JSON.parse(lines[lines.length - 1]);
+    demo = spawn(demoPath, ['--port', '0', '--replay', recording], {
+      stdio: ['ignore', 'pipe', 'inherit'],
+    });
+    base = await served(demo);
+    await page.goto(base);
+    await page.waitForFunction(() => window.__monitor && window.__monitor.replayFrames() > 0);
+    if ((await page.evaluate(() => window.__monitor.mode())) !== 'replay') fail('not in replay');
+    const frames = await page.evaluate(() => window.__monitor.replayFrames());
+    if (frames !== lines.length) fail(`replay has ${frames} frames, the file ${lines.length}`);
+    const atFrame = async (frame) => {
+      const r = await page.evaluate(() => window.__monitor.robotsOnScreen());
+      for (const want of frame.robots) {
+        const got = r.find((q) => q.id === want.id);
+        if (!got || Math.abs(got.wx - want.x) > 1e-6 || Math.abs(got.wy - want.y) > 1e-6) {
+          return false;
+        }
+      }
+      return true;
+    };
+    if (!(await atFrame(first))) fail('replay does not start at the first frame');
+    await page.evaluate((n) => {
+      const slider = document.getElementById('replay-slider');
+      slider.value = String(n - 1);
+      slider.dispatchEvent(new Event('input'));
+    }, lines.length);
+    if (!(await atFrame(last))) fail('the slider at its end does not show the last frame');
+    await page.click('#replay-play');  // at the end: plays from the start again
+    await page.waitForFunction(() => window.__monitor.snapshot().tick > 0 &&
+                                     window.__monitor.snapshot().t_ms > 0);
+
     console.log(`PASS: ${world.robots.length} robots where the world has them; robot ` +
-                `${robot.id} and the ball dragged and placed`);
+                `${robot.id} and the ball dragged and placed; ${lines.length} frames ` +
+                'recorded and replayed');
     return 0;
   } finally {
     if (browser) await browser.close();
     demo.kill('SIGTERM');
+    fs.rmSync(tmp, { recursive: true, force: true });
   }
+}
+
+// The base URL a started aibo-monitor-demo prints.
+function served(demo) {
+  return new Promise((resolve, reject) => {
+    let out = '';
+    const timer = setTimeout(() => reject(new Error('aibo-monitor-demo did not start')), 10000);
+    demo.stdout.on('data', (chunk) => {
+      out += chunk;
+      const match = out.match(/serving (http:\/\/[^/\s]+\/)/);
+      if (match) {
+        clearTimeout(timer);
+        resolve(match[1]);
+      }
+    });
+    demo.on('exit', (code) => reject(new Error(`aibo-monitor-demo exited with ${code}`)));
+  });
+}
+
+// Stops a demo and waits until it has gone (its recording closed).
+function stopped(demo) {
+  return new Promise((resolve) => {
+    if (demo.exitCode !== null) {
+      resolve();
+      return;
+    }
+    demo.removeAllListeners('exit');
+    demo.on('exit', () => resolve());
+    demo.kill('SIGTERM');
+  });
 }
 
 // Polls fn until pred holds (the value) or 5 s pass (null).

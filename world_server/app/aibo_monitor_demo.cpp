@@ -7,7 +7,11 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
+#include <sstream>
 #include <optional>
 #include <string>
 
@@ -162,6 +166,8 @@ void Usage(std::ostream& out) {
            "  --seed N         seed of the ball's pushes (default 0)\n"
            "  --paused         start paused\n"
            "  --record FILE    record every snapshot to FILE (JSON Lines)\n"
+           "  --camera-dir DIR robot N's camera image is DIR/N.png (a frame that\n"
+           "                   aibo-robot --dump-frames wrote, say)\n"
            "  --replay FILE    serve the recording FILE for the page to play back\n"
            "  --help           this text\n"
            "Prints \"aibo-monitor-demo: serving http://ADDRESS:PORT/\" once it listens.\n";
@@ -172,6 +178,21 @@ bool ParseNumber(const std::string& text, unsigned long long max, unsigned long 
     errno = 0;
     value = std::strtoull(text.c_str(), nullptr, 10);
     return errno == 0 && value <= max;
+}
+
+std::optional<std::string> ReadFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Camera images from files, for a demo without robots to ask: robot N's is DIR/N.png.
+std::function<std::optional<std::string>(int)> CameraFromDir(const std::filesystem::path& dir) {
+    return [dir](int id) -> std::optional<std::string> {
+        return ReadFile(dir / (std::to_string(id) + ".png"));
+    };
 }
 
 }  // namespace
@@ -228,6 +249,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--record") {
             if (!value()) return 2;
             options.record_path = text;
+        } else if (arg == "--camera-dir") {
+            if (!value()) return 2;
+            options.camera_png = CameraFromDir(text);
         } else if (arg == "--replay") {
             if (!value()) return 2;
             replay = text;

@@ -262,8 +262,8 @@
   }
   el('camera-image').addEventListener('load', () => {
     el('camera-image').hidden = false;
-    el('camera-note').textContent = 'Plain render, CMOS image and colour classes, as the ' +
-      'robot sent them.';
+    el('camera-note').textContent = 'The camera image the robot sent on request (render, ' +
+      'CMOS image, colour classes).';
   });
   el('camera-image').addEventListener('error', () => {
     el('camera-image').hidden = true;
