@@ -223,10 +223,14 @@ public:
         beast::get_lowest_layer(m_ws).expires_never();
         m_ws.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
         m_ws.read_message_max(MAX_COMMAND_BYTES);
+        // Known from the handshake on, so that Stop() closes a client still shaking hands.
+        m_impl->AddClient(shared_from_this());
         m_ws.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
-            if (ec || self->m_impl->Stopped()) return;
+            if (ec || self->m_impl->Stopped() || self->m_closed) {
+                self->Close();
+                return;
+            }
             self->m_open = true;
-            self->m_impl->AddClient(self);
             // A new page draws the world at once, not after the next push.
             std::string snapshot = self->m_impl->CurrentSnapshot();
             if (!snapshot.empty()) {
@@ -254,10 +258,11 @@ public:
     }
 
     void Close() {
-        if (!m_open && m_closed) return;
+        if (m_closed) return;
         m_open = false;
         m_closed = true;
-        m_queue.clear();
+        // The queue stays: a write in flight still reads its front; the write's handler,
+        // aborted by the close below, lets go of it.
         m_impl->RemoveClient(shared_from_this());
         boost::system::error_code ignored;
         beast::get_lowest_layer(m_ws).socket().shutdown(tcp::socket::shutdown_both, ignored);
@@ -288,9 +293,9 @@ private:
         m_ws.text(true);
         m_ws.async_write(asio::buffer(*m_queue.front()),
                          [self = shared_from_this()](beast::error_code ec, size_t) {
-                             if (self->m_queue.empty()) return;  // closed meanwhile
                              self->m_queue.pop_front();
-                             if (ec) {
+                             if (ec || self->m_closed) {
+                                 self->m_queue.clear();
                                  self->Close();
                                  return;
                              }
