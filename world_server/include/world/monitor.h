@@ -5,7 +5,8 @@
 // Routes:
 //   GET /, /<file>         the page and its scripts from MonitorOptions::web_root
 //   GET /state             the world now, as one snapshot (JSON, the format below)
-//   GET /info              {"mode":"live"|"replay","field":{...}}: what the page draws
+//   GET /info              {"mode":"live"|"replay","frames":N (replay only),
+//                          "push_interval_ms":MS,"field":{FieldSpec's lengths}}
 //   GET /camera/<id>.png   the robot's camera image from MonitorOptions::camera_png, or 404
 //   GET /recording.jsonl   the recording being replayed (replay mode only)
 //   GET /ws                WebSocket: snapshots pushed every push_interval; commands in
