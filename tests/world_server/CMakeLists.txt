@@ -29,3 +29,8 @@ endif()
 # Match and summary files, and aibo-match run with fake world and robot scripts.
 aibo_add_test(NAME match_test SOURCES match_test.cpp LIBS aibo::world_match)
 add_dependencies(match_test aibo-match)
+# --- Web monitor ----------------------------------------------------------------------------
+# The monitor over loopback with a fake backend: HTTP routes, WebSocket snapshots and
+# commands, slow clients, the recording and its replay, the JSON reader and writer.
+aibo_add_test(NAME world_monitor_test SOURCES monitor_test.cpp LIBS aibo::world_monitor)
+# --- end web monitor ------------------------------------------------------------------------

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <iostream>
 #include <string>
 
@@ -13,6 +15,7 @@
 #include <boost/asio/signal_set.hpp>
 
 #include "world/match.h"
+#include "world/monitor.h"
 #include "world/server.h"
 #include "world/world_host.h"
 
@@ -38,7 +41,11 @@ void Usage(std::ostream& out) {
            "  --wait-for N       step nothing until N robots have joined\n"
            "  --ticks N          stop after N ticks of the world\n"
            "  --duration SECONDS stop after SECONDS of world time (ticks of 8 ms)\n"
-           "  --summary FILE     write the summary (robots, goals, touches, distance) as JSON\n"
+           "  --summary FILE     write the summary (robots, goals, touches, distance): JSON\n"
+           "                     for a .json file, else the text aibo-match reads\n"
+           "  --monitor PORT     serve the web monitor on PORT (0 picks one; printed)\n"
+           "  --record FILE      record the match for the monitor (JSON lines)\n"
+           "  --replay FILE      serve a recording in the monitor and nothing else\n"
            "  --help             this text\n";
 }
 
@@ -78,6 +85,9 @@ int main(int argc, char** argv) {
     unsigned long long stop_after = 0;
     double duration_s = 0;
     std::string summary_file;
+    int monitor_port = -1;  // none
+    std::string record_file;
+    std::string replay_file;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](std::string& out) {
@@ -165,6 +175,19 @@ int main(int argc, char** argv) {
                 return 2;
             }
             duration_s = seconds;
+        } else if (arg == "--monitor") {
+            std::string port_text;
+            if (!value(port_text)) return 2;
+            unsigned long long port = 0;
+            if (!ParseNumber(port_text, 65535, port)) {
+                std::cerr << "aibo-world: --monitor: not a port: " << port_text << "\n";
+                return 2;
+            }
+            monitor_port = static_cast<int>(port);
+        } else if (arg == "--record") {
+            if (!value(record_file)) return 2;
+        } else if (arg == "--replay") {
+            if (!value(replay_file)) return 2;
         } else if (arg == "--summary") {
             if (!value(summary_file)) return 2;
         } else {
@@ -189,6 +212,27 @@ int main(int argc, char** argv) {
     }
 
     boost::asio::io_context io;
+    world::MonitorOptions monitor_options;
+    monitor_options.web_root = AIBO_MONITOR_WEB_ROOT;
+    monitor_options.field = host_options.field;
+    if (!record_file.empty()) monitor_options.record_path = record_file;
+    if (!replay_file.empty()) {
+        // Replay only: no world, no robots.
+        try {
+            monitor_options.port = static_cast<uint16_t>(monitor_port < 0 ? 5280 : monitor_port);
+            world::Monitor monitor(io, monitor_options, std::filesystem::path(replay_file));
+            std::cout << "aibo-world: replaying " << replay_file << " at http://"
+                      << monitor_options.bind_address << ":" << monitor.Port() << "/\n"
+                      << std::flush;
+            boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+            signals.async_wait([&](const boost::system::error_code&, int) { io.stop(); });
+            io.run();
+        } catch (const std::exception& e) {
+            std::cerr << "aibo-world: --replay: " << e.what() << "\n";
+            return 2;
+        }
+        return 0;
+    }
     world::Server* running = nullptr;
     bool stopping = false;
     host_options.on_step = [&](const world::WorldState& state) {
@@ -211,7 +255,26 @@ int main(int argc, char** argv) {
     try {
         world::Server server(io, server_options, host);
         running = &server;
-        // On stdout too, flushed: aibo-match reads the port from it.
+        // The monitor (and the recording) on the same thread as the world.
+        std::unique_ptr<world::Monitor> monitor;
+        if (monitor_port >= 0 || !record_file.empty()) {
+            monitor_options.port = static_cast<uint16_t>(monitor_port < 0 ? 0 : monitor_port);
+            try {
+                monitor = std::make_unique<world::Monitor>(io, monitor_options, host);
+            } catch (const std::runtime_error& e) {
+                std::cerr << "aibo-world: " << e.what() << "\n";
+                return 2;
+            }
+            if (monitor_port >= 0) {
+                std::cout << "aibo-world: monitor at http://" << monitor_options.bind_address << ":"
+                          << monitor->Port() << "/\n"
+                          << std::flush;
+            }
+        }
+        // On stderr with the other log lines, and on stdout, flushed, where
+        // aibo-match reads the port.
+        std::cerr << "aibo-world: listening on " << server_options.bind_address << ":"
+                  << server.Port() << "\n";
         std::cout << "aibo-world: listening on " << server_options.bind_address << ":"
                   << server.Port() << "\n"
                   << std::flush;

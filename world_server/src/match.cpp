@@ -319,24 +319,17 @@ std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string
     if (!world.record.empty()) args.insert(args.end(), {"--record", world.record});
     args.insert(args.end(), {"--wait-for", std::to_string(spec.robots.size())});
     for (const MatchRobot& r : spec.robots) {
-        args.insert(args.end(), {"--place", r.name + "=" + FormatNumber(r.x_mm) + "," +
-                                                FormatNumber(r.y_mm) + "," +
-                                                FormatNumber(r.heading_deg)});
+        args.insert(args.end(),
+                    {"--place", r.name + "=" + FormatNumber(r.x_mm) + "," + FormatNumber(r.y_mm) +
+                                    "," + FormatNumber(r.heading_deg)});
     }
     return args;
 }
 
 std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::string& world_address,
                                         double duration_s) {
-    return {robot.ms,
-            "--world",
-            world_address,
-            "--name",
-            robot.name,
-            "--team",
-            robot.team,
-            "--duration",
-            FormatNumber(duration_s)};
+    return {robot.ms,   "--world",    world_address,           "--name", robot.name, "--team",
+            robot.team, "--duration", FormatNumber(duration_s)};
 }
 
 std::string ListeningAddress(const std::string& line) {
@@ -579,8 +572,11 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
         Child c;
         c.name = r.name;
         fs::path log = options.out_dir / (r.name + ".log");
-        c.pid = Spawn(options.robot_bin, RobotArguments(r, robot_address, spec.world.duration_s + 2.0),
-                      group, log, nullptr, &error);
+        c.pid = Spawn(
+            options.robot_bin,  // Robots outlast the world by 2 s: the world ends the match, and
+            // each robot then ends on its goodbye rather than racing it.
+            RobotArguments(r, robot_address, spec.world.duration_s + 2.0), group, log, nullptr,
+            &error);
         if (c.pid < 0) {
             out << "aibo-match: robot " << r.name << " did not start: " << error
                 << "; the match goes on\n";
