@@ -480,6 +480,31 @@ TEST(MonitorRecording, OneParseableLinePerSnapshot) {
     std::filesystem::remove(path);
 }
 
+TEST(MonitorRecording, EveryNthWorldTickStampedWithWorldTime) {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("aibo_monitor_ticks_" + std::to_string(::getpid()) + ".jsonl");
+    world::MonitorOptions options = TestOptions();
+    options.record_path = path;
+    options.record_every_ticks = 5;
+    {
+        Harness harness(options);
+        std::promise<void> done;
+        asio::post(harness.io, [&] {
+            for (uint64_t tick = 1; tick <= 20; ++tick) harness.monitor->OnWorldStep(tick);
+            done.set_value();
+        });
+        done.get_future().wait();
+        harness.Stop();
+    }
+    std::ifstream in(path);
+    std::string line;
+    std::vector<double> stamps;
+    while (std::getline(in, line)) stamps.push_back(Number(Parse(line), "t_ms"));
+    // Ticks 5, 10, 15, 20 and nothing from the push timer.
+    EXPECT_EQ(stamps, (std::vector<double>{40, 80, 120, 160}));
+    std::filesystem::remove(path);
+}
+
 TEST(MonitorRecording, AnUnwritableRecordingIsAnErrorNamingIt) {
     world::MonitorOptions options = TestOptions();
     options.record_path = "/nonexistent-dir/match.jsonl";

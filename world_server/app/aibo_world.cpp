@@ -216,6 +216,9 @@ int main(int argc, char** argv) {
     monitor_options.web_root = AIBO_MONITOR_WEB_ROOT;
     monitor_options.field = host_options.field;
     if (!record_file.empty()) monitor_options.record_path = record_file;
+    // A frame every 40 ms of world time, however fast the match runs.
+    monitor_options.record_every_ticks = 5;
+    world::Monitor* live_monitor = nullptr;
     if (!replay_file.empty()) {
         // Replay only: no world, no robots.
         try {
@@ -236,6 +239,7 @@ int main(int argc, char** argv) {
     world::Server* running = nullptr;
     bool stopping = false;
     host_options.on_step = [&](const world::WorldState& state) {
+        if (live_monitor) live_monitor->OnWorldStep(state.tick);
         // Progress for a person or aibo-match: a line per second of world time.
         if (state.tick % 125 == 0) {
             std::cout << "tick " << state.tick << " score red " << state.score[0] << " blue "
@@ -261,6 +265,7 @@ int main(int argc, char** argv) {
             monitor_options.port = static_cast<uint16_t>(monitor_port < 0 ? 0 : monitor_port);
             try {
                 monitor = std::make_unique<world::Monitor>(io, monitor_options, host);
+                live_monitor = monitor.get();
             } catch (const std::runtime_error& e) {
                 std::cerr << "aibo-world: " << e.what() << "\n";
                 return 2;

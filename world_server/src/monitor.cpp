@@ -178,6 +178,8 @@ public:
     // A command from a WebSocket client: the answer for it, and whether the world changed.
     std::string Command(const std::string& text, bool& changed);
     void Broadcast();
+    void RecordTick(uint64_t tick);
+    void WriteRecord(const std::string& line);
 
     void AddClient(const std::shared_ptr<WsSession>& session) { m_clients.insert(session); }
     void RemoveClient(const std::shared_ptr<WsSession>& session) { m_clients.erase(session); }
@@ -413,16 +415,27 @@ void Monitor::Impl::Broadcast() {
     if (!m_backend || m_stopped) return;
     auto snapshot = std::make_shared<const std::string>(CurrentSnapshot());
     ++m_stats.snapshots_pushed;
-    if (m_record.is_open()) {
-        // Flushed per line, so that a recording cut short by a crash is still readable.
-        m_record << *snapshot << '\n' << std::flush;
-        if (!m_record) {
-            Log(m_options.record_path->string() + ": write failed; recording stopped");
-            m_record.close();
-        }
-    }
+    if (m_options.record_every_ticks == 0) WriteRecord(*snapshot);
     std::set<std::shared_ptr<WsSession>> clients = m_clients;
     for (const auto& client : clients) client->Send(snapshot, true);
+}
+
+void Monitor::Impl::WriteRecord(const std::string& line) {
+    if (!m_record.is_open()) return;
+    // Flushed per line, so that a recording cut short by a crash is still readable.
+    m_record << line << '\n' << std::flush;
+    if (!m_record) {
+        Log(m_options.record_path->string() + ": write failed; recording stopped");
+        m_record.close();
+    }
+}
+
+void Monitor::Impl::RecordTick(uint64_t tick) {
+    if (!m_backend || m_stopped || m_options.record_every_ticks == 0) return;
+    if (tick % m_options.record_every_ticks != 0) return;
+    const uint64_t world_ms = tick * 8;
+    WriteRecord(SnapshotJson(m_backend->Snapshot(), m_backend->RobotInfo(), m_backend->Paused(),
+                             m_backend->Speed(), world_ms));
 }
 
 std::string Monitor::Impl::InfoJson() const {
@@ -581,6 +594,8 @@ Monitor::Monitor(asio::io_context& io, MonitorOptions options,
 Monitor::~Monitor() { m_impl->Stop(); }
 
 uint16_t Monitor::Port() const { return m_impl->Port(); }
+
+void Monitor::OnWorldStep(uint64_t tick) { m_impl->RecordTick(tick); }
 MonitorStats Monitor::Stats() const { return m_impl->Stats(); }
 void Monitor::Stop() { m_impl->Stop(); }
 

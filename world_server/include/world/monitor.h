@@ -62,6 +62,10 @@ struct MonitorOptions {
     std::filesystem::path web_root;
     // When set, every pushed snapshot is appended there as one line (JSON Lines).
     std::optional<std::filesystem::path> record_path;
+    // 0: record what is pushed, stamped with the wall clock. N: record every Nth world tick
+    // instead, as OnWorldStep reports them, stamped with world time (8 ms a tick), so that a
+    // match played faster than real time is recorded as finely as one played in real time.
+    uint32_t record_every_ticks = 0;
     // The camera image a robot sent on request, PNG bytes, or nullopt when there is none;
     // unset: every /camera request is a 404.
     std::function<std::optional<std::string>(int robot_id)> camera_png;
@@ -101,6 +105,9 @@ public:
 
     uint16_t Port() const;
     MonitorStats Stats() const;
+    // The world stepped to `tick` (call from the io_context's thread): records a snapshot
+    // when record_every_ticks asks for one.
+    void OnWorldStep(uint64_t tick);
     // Closes the acceptor, the timer and every connection; the io_context can then return.
     void Stop();
 
