@@ -456,7 +456,9 @@ TEST(MonitorRecording, OneParseableLinePerSnapshot) {
         for (int i = 0; i < 5; ++i) client.Read();
         client.Send(R"({"cmd":"place_ball","x":1,"y":2})");
         client.ReadAnswer();
-        client.Read();
+        // The snapshots sent at connect and right after a command are the client's own;
+        // three more come from the push timer, which records them.
+        for (int i = 0; i < 3; ++i) client.Read();
         harness.Stop();
         pushed = harness.Stats().snapshots_pushed;
     }
