@@ -332,6 +332,7 @@ int main(int argc, char** argv) {
         camera_source = std::make_unique<openr::image::CameraImageSource>(
             camera, [f] { return f->CameraNow(); },
             [f](aperios::Micros at, camera::WorldState& out) { f->StateAt(at, out); });
+        if (world_link) world_link->SetCamera(camera_source.get());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "aibo-robot: %s\n", e.what());
         return aperios::EXIT_BAD_INPUT;

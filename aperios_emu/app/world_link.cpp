@@ -136,6 +136,7 @@ void WorldLink::OnFrame() {
         _exit(0);
     }
     Apply(*answer);
+    AnswerCamera(answer->tick);
     // The world's answer moved the body to the world's pose; the paws follow it.
     const openr::body::BodyPose placed = openr::body::ProcessBody().Pose();
     const double pc = std::cos(placed.heading_rad);
@@ -169,6 +170,20 @@ void WorldLink::Apply(const world::WorldTick& tick) {
         view.robots.push_back(robot);
     }
     m_field->SetWorld(view);
+}
+
+void WorldLink::AnswerCamera(uint32_t tick) {
+    if (m_camera == nullptr) return;
+    if (std::optional<world::CameraRequest> request = m_client.TakeCameraRequest()) {
+        m_camera_request = request->request_id;
+        m_camera->RequestPanel();
+    }
+    if (!m_camera_request) return;
+    std::optional<std::string> png = m_camera->TakePanel();
+    if (!png) return;
+    // A failed send shows up as the world gone at the next tick.
+    m_client.Send(world::CameraImage{*m_camera_request, tick, std::move(*png)});
+    m_camera_request.reset();
 }
 
 void WorldLink::Leave(const std::string& reason) {

@@ -3,7 +3,11 @@
 // virtual robot's frame hook), sends the body's move, attitude, joints and paw contacts for
 // the tick and waits for the world's answer; the answer puts the body where the world says it
 // is and gives the camera the ball and the other robots to draw. Robot code learns nothing of
-// the world but through the camera's images and the body's sensors.
+// the world but through the camera's images and the body's sensors. A CameraRequest from the
+// world (the monitor's click on this robot) is answered, a frame or more later, with a
+// CameraImage: the Fig. 5 panel of the next image the camera captures. A robot whose programs
+// never observe the image sensor captures none and does not answer; the world then has no
+// image to show for it.
 #pragma once
 
 #include <chrono>
@@ -37,6 +41,8 @@ public:
     std::optional<world::Welcome> Connect(const WorldLinkOptions& options, std::string* error);
     // The camera's field, which the world's answers update (may stay unset: no camera).
     void SetField(openr::image::EmbeddedField* field) { m_field = field; }
+    // The camera that answers the world's CameraRequests (may stay unset: none answered).
+    void SetCamera(openr::image::CameraImageSource* camera) { m_camera = camera; }
     // One motion frame: send this tick, wait for the world, apply its answer. A world that is
     // gone ends the process with a message on stderr and exit status 0.
     void OnFrame();
@@ -46,6 +52,7 @@ public:
 
 private:
     void Apply(const world::WorldTick& tick);
+    void AnswerCamera(uint32_t tick);
 
     WorldLinkOptions m_options;
     world::Client m_client;
@@ -53,6 +60,8 @@ private:
     uint64_t m_ticks = 0;
     double m_tick_s = 0.008;
     openr::image::EmbeddedField* m_field = nullptr;
+    openr::image::CameraImageSource* m_camera = nullptr;
+    std::optional<uint32_t> m_camera_request;  // the request id the panel will answer
     // The paws over the field at the last frame, for their velocities.
     openr::body::Vec3 m_last_paws[4];
     bool m_has_last_paws = false;

@@ -32,8 +32,8 @@ void PutChunk(std::vector<std::uint8_t>& out, const char* type,
 
 }  // namespace
 
-void WritePng(const std::string& path, const RgbImage& image) {
-    if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path + ": empty image");
+std::string EncodePng(const RgbImage& image) {
+    if (image.width <= 0 || image.height <= 0) throw std::runtime_error("PNG: empty image");
     std::vector<std::uint8_t> raw;
     raw.reserve(static_cast<std::size_t>(image.width * 3 + 1) * image.height);
     for (int y = 0; y < image.height; ++y) {
@@ -44,7 +44,7 @@ void WritePng(const std::string& path, const RgbImage& image) {
     std::vector<std::uint8_t> packed(packed_size);
     if (compress2(packed.data(), &packed_size, raw.data(), static_cast<uLong>(raw.size()), 6) !=
         Z_OK) {
-        throw std::runtime_error(path + ": zlib failed");
+        throw std::runtime_error("PNG: zlib failed");
     }
     packed.resize(packed_size);
 
@@ -56,7 +56,12 @@ void WritePng(const std::string& path, const RgbImage& image) {
     PutChunk(file, "IHDR", header);
     PutChunk(file, "IDAT", packed);
     PutChunk(file, "IEND", {});
+    return std::string(file.begin(), file.end());
+}
 
+void WritePng(const std::string& path, const RgbImage& image) {
+    if (image.width <= 0 || image.height <= 0) throw std::runtime_error(path + ": empty image");
+    const std::string file = EncodePng(image);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), std::fclose);
     if (!f || std::fwrite(file.data(), 1, file.size(), f.get()) != file.size()) {
         throw std::runtime_error(path + ": cannot write");

@@ -1,5 +1,6 @@
 // Tests the PNG writer: the file has PNG's signature and header, and its
-// image data inflates back to the pixels written, row by row.
+// image data inflates back to the pixels written, row by row; the in-memory
+// encoder gives the file's bytes.
 #include <gtest/gtest.h>
 
 #include <zlib.h>
@@ -50,6 +51,25 @@ TEST(Png, WritesTheImageItWasGiven) {
         EXPECT_EQ(raw[y * 10], 0);  // filter: none
         for (int x = 0; x < 9; ++x) EXPECT_EQ(raw[y * 10 + 1 + x], image.Row(y)[x]);
     }
+}
+
+TEST(Png, EncodeGivesTheBytesOfTheFile) {
+    camera::RgbImage image(4, 3);
+    for (std::size_t i = 0; i < image.rgb.size(); ++i)
+        image.rgb[i] = static_cast<std::uint8_t>(i * 7 + 1);
+    const std::string path = std::string(AIBO_BINARY_DIR) + "/png_encode_test.png";
+    camera::WritePng(path, image);
+    std::ifstream in(path, std::ios::binary);
+    const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string encoded = camera::EncodePng(image);
+    EXPECT_EQ(encoded, file);
+    ASSERT_GT(encoded.size(), 8u);
+    EXPECT_EQ(encoded.substr(1, 3), "PNG");
+}
+
+TEST(Png, EmptyImageIsAnError) {
+    camera::RgbImage image(0, 0);
+    EXPECT_THROW(camera::EncodePng(image), std::runtime_error);
 }
 
 TEST(Png, UnwritablePathIsAnError) {

@@ -1,7 +1,8 @@
 // End-to-end tests of aibo-world with aibo-robot processes joined by --world: two robots
 // running the Crawl sample in lock-step both walk forward as their legs carry them, each to
 // where the same robot run alone gets; and when one robot process is killed with SIGKILL in
-// the middle of a match the world goes on and the other robot keeps ticking to the end.
+// the middle of a match the world goes on and the other robot keeps ticking to the end; and the
+// monitor's GET /camera/<id>.png gets the camera panel a BallTrack robot sends on request.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,9 @@
 #include <string>
 #include <thread>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -89,6 +93,30 @@ bool Flag(const std::string& json, const std::string& name, const std::string& f
     const size_t key = json.find("\"" + field + "\": ", at);
     return at != std::string::npos && key != std::string::npos &&
            json.compare(key + field.size() + 4, 4, "true") == 0;
+}
+
+// GET path from 127.0.0.1:port over HTTP/1.0: the whole answer, head and body; empty if the
+// connection fails.
+std::string HttpGet(uint16_t port, const std::string& path) {
+    int fd = socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) return {};
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(port);
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    std::string answer;
+    if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) {
+        const std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+        if (send(fd, request.data(), request.size(), 0) == static_cast<ssize_t>(request.size())) {
+            char buffer[65536];
+            ssize_t n = 0;
+            while ((n = recv(fd, buffer, sizeof buffer, 0)) > 0) {
+                answer.append(buffer, static_cast<size_t>(n));
+            }
+        }
+    }
+    close(fd);
+    return answer;
 }
 
 class WorldMatch : public ::testing::Test {
@@ -226,6 +254,42 @@ TEST_F(WorldMatch, TheCameraDrawsTheWorldsBall) {
     }
     EXPECT_GT(pan_deg, 15.0);
     EXPECT_LT(pan_deg, 60.0);
+}
+
+TEST_F(WorldMatch, TheMonitorShowsTheCameraARobotSendsOnRequest) {
+    std::string port;
+    auto world = StartWorld("--monitor 0", &port);
+    ASSERT_FALSE(port.empty()) << aibo_test::Slurp(m_dir / "world.err");
+    const std::string monitor =
+        WaitFor(m_dir / "world.out", std::regex("monitor at http://127\\.0\\.0\\.1:(\\d+)/"));
+    ASSERT_FALSE(monitor.empty()) << aibo_test::Slurp(m_dir / "world.out");
+    auto tracker = StartRobot("tracker", port, "", "BallTrack");
+    ASSERT_FALSE(
+        WaitFor(m_dir / "world.err", std::regex("(\\(tracker\\) joined as robot)")).empty());
+    // The first GET asks the robot; the image arrives a frame or more later, as the page polls.
+    const uint16_t monitor_port = static_cast<uint16_t>(std::stoi(monitor));
+    std::string answer;
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < deadline) {
+        answer = HttpGet(monitor_port, "/camera/1.png?t=1");
+        if (answer.find(" 200 ") != std::string::npos) break;
+        std::this_thread::sleep_for(50ms);
+    }
+    ASSERT_NE(answer.find(" 200 "), std::string::npos) << answer.substr(0, 200);
+    const size_t body = answer.find("\r\n\r\n");
+    ASSERT_NE(body, std::string::npos);
+    const std::string png = answer.substr(body + 4);
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    // IHDR: the three Fig. 5 images side by side at sensor size, 3 x 352 by 288.
+    auto u32 = [&](size_t at) {
+        return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+               (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+    };
+    EXPECT_EQ(u32(16), 3u * 352u);
+    EXPECT_EQ(u32(20), 288u);
+    // An id with no robot has no image.
+    EXPECT_NE(HttpGet(monitor_port, "/camera/9.png").find(" 404 "), std::string::npos);
 }
 
 }  // namespace

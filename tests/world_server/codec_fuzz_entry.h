@@ -38,7 +38,7 @@ inline FuzzOutcome FuzzCodecOnce(const uint8_t* data, size_t size) {
         while (std::optional<world::Message> message = decoder.Next()) {
             ++outcome.messages;
             std::vector<uint8_t> frame = world::EncodeFrame(*message);
-            FuzzCheck(frame.size() <= world::FRAME_HEADER_SIZE + world::MAX_PAYLOAD_SIZE,
+            FuzzCheck(frame.size() <= world::FRAME_HEADER_SIZE + world::MaxPayloadSize(frame[4]),
                       "re-encoded frame over the limit");
             auto again = world::DecodePayload(frame[4], frame.data() + world::FRAME_HEADER_SIZE,
                                               frame.size() - world::FRAME_HEADER_SIZE);

@@ -23,7 +23,8 @@ std::vector<std::vector<uint8_t>> SeedFrames() {
     for (const world::Message& message :
          {world::Message{hello}, world::Message{world::Welcome{}}, world::Message{tick},
           world::Message{world_tick}, world::Message{world::Bye{"x"}},
-          world::Message{world::Reject{"no"}}}) {
+          world::Message{world::Reject{"no"}}, world::Message{world::CameraRequest{9}},
+          world::Message{world::CameraImage{1, 2, "png"}}}) {
         seeds.push_back(world::EncodeFrame(message));
     }
     return seeds;

@@ -1,6 +1,7 @@
 // Tests of the world protocol's codec: every message survives a round trip byte for byte,
 // the encoding is the documented little-endian layout, the decoder copes with frames split
-// anywhere, and each kind of bad frame is refused with its own error and a reason.
+// anywhere, and each kind of bad frame is refused with its own error and a reason; a
+// CameraImage alone may exceed 64 KiB, up to its own limit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,7 +60,10 @@ std::vector<Message> SampleMessages() {
             SampleWorldTick(),
             world::Bye{""},
             world::RobotTick{},
-            world::WorldTick{}};
+            world::WorldTick{},
+            world::CameraRequest{42},
+            world::CameraImage{3, 900, std::string("\x89PNG\r\n\x1a\n\0\0x", 11)},
+            world::CameraImage{}};
 }
 
 // Decodes one whole frame; the test fails unless it yields exactly one message.
@@ -275,6 +279,77 @@ TEST(WorldProtocol, EncodingOverLimitsThrows) {
     EXPECT_THROW(world::AppendFrame(tick, out), std::length_error);
     // What was there before stays; nothing half-written is left behind.
     EXPECT_EQ(out.size(), 3u);
+}
+
+TEST(WorldProtocol, CameraImageLayoutIsIdTickAndLengthPrefixedBytes) {
+    std::vector<uint8_t> frame = world::EncodeFrame(world::CameraImage{0x0201, 7, "abc"});
+    ASSERT_EQ(frame.size(), world::FRAME_HEADER_SIZE + 4 + 4 + 4 + 3);
+    EXPECT_EQ(frame[4], static_cast<uint8_t>(world::MessageType::CAMERA_IMAGE));
+    EXPECT_EQ(frame[5], 0x01);
+    EXPECT_EQ(frame[6], 0x02);
+    EXPECT_EQ(frame[9], 7);
+    EXPECT_EQ(frame[13], 3);
+    EXPECT_EQ(frame[14], 0);
+    EXPECT_EQ(frame[17], 'a');
+    EXPECT_EQ(frame.back(), 'c');
+    EXPECT_STREQ(world::TypeName(frame[4]), "CameraImage");
+    EXPECT_STREQ(world::TypeName(static_cast<uint8_t>(world::MessageType::CAMERA_REQUEST)),
+                 "CameraRequest");
+}
+
+TEST(WorldProtocol, CameraImageAloneMayExceedTheFrameLimit) {
+    world::CameraImage image;
+    image.request_id = 5;
+    image.tick = 1000;
+    image.png.assign(200 * 1024, '\0');
+    for (size_t i = 0; i < image.png.size(); ++i) image.png[i] = static_cast<char>(i * 31);
+    std::vector<uint8_t> frame = world::EncodeFrame(image);
+    EXPECT_GT(frame.size(), world::FRAME_HEADER_SIZE + world::MAX_PAYLOAD_SIZE);
+    Message decoded = DecodeOne(frame);
+    EXPECT_TRUE(decoded == Message{image});
+
+    EXPECT_EQ(world::MaxPayloadSize(static_cast<uint8_t>(world::MessageType::CAMERA_IMAGE)),
+              world::MAX_CAMERA_PAYLOAD_SIZE);
+    for (world::MessageType type : {world::MessageType::CAMERA_REQUEST,
+                                    world::MessageType::WORLD_TICK, world::MessageType::HELLO}) {
+        EXPECT_EQ(world::MaxPayloadSize(static_cast<uint8_t>(type)), world::MAX_PAYLOAD_SIZE);
+    }
+    // Any other type of that size is refused from its header.
+    std::vector<uint8_t> header(frame.begin(), frame.begin() + world::FRAME_HEADER_SIZE);
+    header[4] = static_cast<uint8_t>(world::MessageType::CAMERA_REQUEST);
+    EXPECT_EQ(DecodeFails(header).kind, DecodeErrorKind::OVERSIZED);
+}
+
+TEST(WorldProtocol, CameraImageOverItsOwnLimitFails) {
+    // 1 MiB + 1 bytes announced: refused from the header alone.
+    std::vector<uint8_t> header = {0x01, 0x00, 0x10, 0x00,
+                                   static_cast<uint8_t>(world::MessageType::CAMERA_IMAGE)};
+    world::DecodeError error = DecodeFails(header);
+    EXPECT_EQ(error.kind, DecodeErrorKind::OVERSIZED);
+    EXPECT_NE(error.reason.find("CameraImage"), std::string::npos) << error.reason;
+    EXPECT_NE(error.reason.find("1048577"), std::string::npos) << error.reason;
+
+    // A decoder given a smaller camera limit keeps to it.
+    std::vector<uint8_t> frame =
+        world::EncodeFrame(world::CameraImage{1, 2, std::string(500, 'x')});
+    world::Decoder small(world::MAX_PAYLOAD_SIZE, 100);
+    small.Feed(frame.data(), frame.size());
+    EXPECT_FALSE(small.Next().has_value());
+    ASSERT_TRUE(small.Failed());
+    EXPECT_EQ(small.Error()->kind, DecodeErrorKind::OVERSIZED);
+
+    world::CameraImage huge;
+    huge.png.assign(world::MAX_CAMERA_PAYLOAD_SIZE, 'x');
+    EXPECT_THROW(world::EncodeFrame(huge), std::length_error);
+}
+
+TEST(WorldProtocol, CameraImageLengthPastThePayloadIsTruncated) {
+    // Request id, tick, then a blob that claims 1000 bytes and holds 2.
+    world::DecodeError error =
+        DecodeFails(RawFrame(static_cast<uint8_t>(world::MessageType::CAMERA_IMAGE),
+                             {1, 0, 0, 0, 2, 0, 0, 0, 0xE8, 0x03, 0, 0, 'a', 'b'}));
+    EXPECT_EQ(error.kind, DecodeErrorKind::TRUNCATED);
+    EXPECT_NE(error.reason.find("png"), std::string::npos) << error.reason;
 }
 
 }  // namespace

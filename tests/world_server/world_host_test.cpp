@@ -4,7 +4,9 @@
 // pose in a wall); nothing steps before the robots waited for are in; a robot that leaves is
 // taken off or frozen; a late robot is dropped with a log line naming it while the other goes
 // on; the same seed and inputs give the same final HashWorldState, another seed another; the
-// summary names every robot.
+// summary names every robot; the monitor's camera view asks a robot once until it answers,
+// keeps its latest image and serves those bytes, ignores stale or empty answers, and forgets
+// a robot that left.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -394,6 +396,77 @@ TEST(WorldHost, RealTimeStepsWithoutWaitingAndReusesTheLastInput) {
     // Ticks before its first input came moved it nothing; every one since, 1 mm.
     EXPECT_GE(pose.x, 19.0);
     EXPECT_LE(pose.x, static_cast<double>(last) + 1.0 + 1e-9);
+}
+
+// Sends the robot's tick and reads every message up to its WorldTick; returns the
+// CameraRequests met on the way.
+std::vector<world::CameraRequest> RoundCountingRequests(FakeRobot& robot) {
+    EXPECT_TRUE(robot.client->Send(Walk(robot.tick, 0.0))) << robot.client->Error();
+    std::vector<world::CameraRequest> requests;
+    while (std::optional<world::Message> message = robot.client->Receive(WAIT)) {
+        if (auto* request = std::get_if<world::CameraRequest>(&*message)) {
+            requests.push_back(*request);
+            continue;
+        }
+        auto* tick = std::get_if<world::WorldTick>(&*message);
+        EXPECT_NE(tick, nullptr) << world::TypeName(static_cast<uint8_t>(world::TypeOf(*message)));
+        if (tick) robot.tick = tick->tick + 1;
+        break;
+    }
+    return requests;
+}
+
+std::optional<std::string> WaitForCamera(HostFixture& world, int id, const std::string& want) {
+    auto deadline = std::chrono::steady_clock::now() + WAIT;
+    std::optional<std::string> png;
+    do {
+        png = world.OnWorld([id](world::SimulationHost& host) { return host.CameraPng(id); });
+        if (png == want) return png;
+        std::this_thread::sleep_for(5ms);
+    } while (std::chrono::steady_clock::now() < deadline);
+    return png;
+}
+
+TEST(WorldHost, CameraPngAsksTheRobotOnceAndServesItsAnswer) {
+    HostFixture world;
+    FakeRobot robot = Join(world, "watcher");
+    const int id = static_cast<int>(robot.welcome.robot_id);
+    auto ask = [&] {
+        return world.OnWorld([id](world::SimulationHost& h) { return h.CameraPng(id); });
+    };
+    EXPECT_FALSE(ask().has_value());
+    // Asked again before an answer: still one request on the wire.
+    EXPECT_FALSE(ask().has_value());
+    std::vector<world::CameraRequest> requests = RoundCountingRequests(robot);
+    ASSERT_EQ(requests.size(), 1u);
+
+    // A stale answer and an empty one are not kept.
+    ASSERT_TRUE(robot.client->Send(world::CameraImage{requests[0].request_id + 100, 1, "stale"}));
+    ASSERT_TRUE(robot.client->Send(world::CameraImage{requests[0].request_id, 1, ""}));
+    EXPECT_TRUE(RoundCountingRequests(robot).empty());
+    EXPECT_FALSE(ask().has_value());
+
+    // The empty answer closed the request, so that call asked again; ReceiveTick keeps the
+    // request aside and the lock-step goes on.
+    world::RobotTick input = Walk(robot.tick, 0.0);
+    ASSERT_TRUE(robot.client->Send(input));
+    std::optional<world::WorldTick> tick = robot.client->ReceiveTick(WAIT);
+    ASSERT_TRUE(tick.has_value()) << robot.client->Error();
+    EXPECT_EQ(tick->tick, robot.tick);
+    robot.tick = tick->tick + 1;
+    std::optional<world::CameraRequest> request = robot.client->TakeCameraRequest();
+    ASSERT_TRUE(request.has_value());
+    EXPECT_NE(request->request_id, requests[0].request_id);
+    EXPECT_FALSE(robot.client->TakeCameraRequest().has_value());
+
+    const std::string png("\x89PNG\r\n\x1a\n-the-panel", 18);
+    ASSERT_TRUE(robot.client->Send(world::CameraImage{request->request_id, tick->tick, png}));
+    EXPECT_EQ(WaitForCamera(world, id, png), png);
+
+    // Gone: nothing is served for it once the world saw it leave.
+    robot.client->Leave("done");
+    ASSERT_FALSE(world.FindLog({"watcher", "left"}).empty());
+    EXPECT_FALSE(ask().has_value());
 }
 
 }  // namespace

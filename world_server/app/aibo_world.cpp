@@ -259,6 +259,9 @@ int main(int argc, char** argv) {
         std::unique_ptr<world::Monitor> monitor;
         if (monitor_port >= 0 || !record_file.empty()) {
             monitor_options.port = static_cast<uint16_t>(monitor_port < 0 ? 0 : monitor_port);
+            // A click on a robot: the host asks the robot for its camera and serves the last
+            // image it sent; 404 until the first arrives (the page polls).
+            monitor_options.camera_png = [&host](int robot_id) { return host.CameraPng(robot_id); };
             try {
                 monitor = std::make_unique<world::Monitor>(io, monitor_options, host);
             } catch (const std::runtime_error& e) {

@@ -3,6 +3,7 @@
 // Asio's synchronous calls have no timeout, and a robot must not hang on a silent world.
 #include "world/client.h"
 
+#include <algorithm>
 #include <array>
 
 #include <boost/asio/connect.hpp>
@@ -168,7 +169,14 @@ std::optional<Message> Client::Receive(std::chrono::milliseconds timeout) {
 }
 
 std::optional<WorldTick> Client::ReceiveTick(std::chrono::milliseconds timeout) {
+    auto deadline = std::chrono::steady_clock::now() + timeout;
     std::optional<Message> message = Receive(timeout);
+    while (message && std::holds_alternative<CameraRequest>(*message)) {
+        m_camera_request = std::get<CameraRequest>(*message);
+        auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        message = Receive(std::max(left, std::chrono::milliseconds(0)));
+    }
     if (!message) return std::nullopt;
     if (auto* tick = std::get_if<WorldTick>(&*message)) return std::move(*tick);
     if (auto* bye = std::get_if<Bye>(&*message)) {
@@ -191,5 +199,11 @@ void Client::Leave(const std::string& reason) {
 void Client::Close() { m_impl->Abort(); }
 
 bool Client::IsConnected() const { return m_impl->connected; }
+
+std::optional<CameraRequest> Client::TakeCameraRequest() {
+    std::optional<CameraRequest> request = m_camera_request;
+    m_camera_request.reset();
+    return request;
+}
 
 }  // namespace world

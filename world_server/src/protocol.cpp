@@ -44,6 +44,12 @@ bool operator==(const WorldTick& a, const WorldTick& b) {
     return a.tick == b.tick && a.pose == b.pose && a.ball == b.ball && a.others == b.others;
 }
 bool operator==(const Bye& a, const Bye& b) { return a.reason == b.reason; }
+bool operator==(const CameraRequest& a, const CameraRequest& b) {
+    return a.request_id == b.request_id;
+}
+bool operator==(const CameraImage& a, const CameraImage& b) {
+    return a.request_id == b.request_id && a.tick == b.tick && a.png == b.png;
+}
 
 MessageType TypeOf(const Message& message) {
     struct Visitor {
@@ -53,6 +59,8 @@ MessageType TypeOf(const Message& message) {
         MessageType operator()(const RobotTick&) const { return MessageType::ROBOT_TICK; }
         MessageType operator()(const WorldTick&) const { return MessageType::WORLD_TICK; }
         MessageType operator()(const Bye&) const { return MessageType::BYE; }
+        MessageType operator()(const CameraRequest&) const { return MessageType::CAMERA_REQUEST; }
+        MessageType operator()(const CameraImage&) const { return MessageType::CAMERA_IMAGE; }
     };
     return std::visit(Visitor{}, message);
 }
@@ -71,8 +79,17 @@ const char* TypeName(uint8_t type) {
             return "WorldTick";
         case MessageType::BYE:
             return "Bye";
+        case MessageType::CAMERA_REQUEST:
+            return "CameraRequest";
+        case MessageType::CAMERA_IMAGE:
+            return "CameraImage";
     }
     return "unknown";
+}
+
+size_t MaxPayloadSize(uint8_t type) {
+    return static_cast<MessageType>(type) == MessageType::CAMERA_IMAGE ? MAX_CAMERA_PAYLOAD_SIZE
+                                                                       : MAX_PAYLOAD_SIZE;
 }
 
 const char* DecodeErrorKindName(DecodeErrorKind kind) {
@@ -124,6 +141,11 @@ public:
                                     std::to_string(limit));
         }
         U16(static_cast<uint16_t>(value.size()));
+        m_out.insert(m_out.end(), value.begin(), value.end());
+    }
+    // A blob: a u32 length and that many bytes; the frame's limit bounds it.
+    void Blob(const std::string& value) {
+        U32(static_cast<uint32_t>(value.size()));
         m_out.insert(m_out.end(), value.begin(), value.end());
     }
     void Count(size_t count, const char* field) {
@@ -185,6 +207,19 @@ public:
             Fail(DecodeErrorKind::BAD_STRING, std::string(field) + " length " +
                                                   std::to_string(length) +
                                                   " runs past the payload");
+            return {};
+        }
+        std::string value(reinterpret_cast<const char*>(m_data + m_pos), length);
+        m_pos += length;
+        return value;
+    }
+    // A blob's bytes, its length checked against what is left before anything is copied.
+    std::string Blob(const char* field) {
+        size_t length = U32(field);
+        if (Failed()) return {};
+        if (length > Remaining()) {
+            Fail(DecodeErrorKind::TRUNCATED, std::string("truncated in ") + field + " (" +
+                                                 std::to_string(length) + " bytes announced)");
             return {};
         }
         std::string value(reinterpret_cast<const char*>(m_data + m_pos), length);
@@ -321,6 +356,12 @@ struct PayloadWriter {
         }
     }
     void operator()(const Bye& m) const { w.Str(m.reason, MAX_REASON_LENGTH, "reason"); }
+    void operator()(const CameraRequest& m) const { w.U32(m.request_id); }
+    void operator()(const CameraImage& m) const {
+        w.U32(m.request_id);
+        w.U32(m.tick);
+        w.Blob(m.png);
+    }
 };
 
 std::variant<Message, DecodeError> DecodeHello(Reader& r) {
@@ -399,7 +440,7 @@ void AppendFrame(const Message& message, std::vector<uint8_t>& out) {
     w.U8(static_cast<uint8_t>(TypeOf(message)));
     std::visit(PayloadWriter{w}, message);
     size_t payload = out.size() - start - FRAME_HEADER_SIZE;
-    if (payload > MAX_PAYLOAD_SIZE) {
+    if (payload > MaxPayloadSize(static_cast<uint8_t>(TypeOf(message)))) {
         out.resize(start);
         throw std::length_error(
             "world protocol: " + std::string(TypeName(static_cast<uint8_t>(TypeOf(message)))) +
@@ -433,12 +474,24 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
             Bye m{r.Str(MAX_REASON_LENGTH, "reason")};
             return r.Finish(std::move(m));
         }
+        case MessageType::CAMERA_REQUEST: {
+            CameraRequest m{r.U32("request id")};
+            return r.Finish(std::move(m));
+        }
+        case MessageType::CAMERA_IMAGE: {
+            CameraImage m;
+            m.request_id = r.U32("request id");
+            m.tick = r.U32("tick");
+            m.png = r.Blob("png");
+            return r.Finish(std::move(m));
+        }
     }
     return DecodeError{DecodeErrorKind::UNKNOWN_TYPE,
                        "type byte " + std::to_string(type) + " names no message"};
 }
 
-Decoder::Decoder(size_t max_payload) : m_max_payload(max_payload) {}
+Decoder::Decoder(size_t max_payload, size_t max_camera_payload)
+    : m_max_payload(max_payload), m_max_camera_payload(max_camera_payload) {}
 
 void Decoder::Feed(const void* data, size_t size) {
     if (m_error || size == 0) return;
@@ -461,10 +514,13 @@ std::optional<Message> Decoder::Next() {
                     size_t{header[3]} << 24;
     uint8_t type = header[4];
     // Refuse an oversized frame from its header, before waiting for bytes that may never come.
-    if (length > m_max_payload) {
+    size_t limit = static_cast<MessageType>(type) == MessageType::CAMERA_IMAGE
+                       ? m_max_camera_payload
+                       : m_max_payload;
+    if (length > limit) {
         m_error = DecodeError{DecodeErrorKind::OVERSIZED,
                               std::string(TypeName(type)) + ": frame of " + std::to_string(length) +
-                                  " bytes, over the limit of " + std::to_string(m_max_payload)};
+                                  " bytes, over the limit of " + std::to_string(limit)};
         return std::nullopt;
     }
     if (available < FRAME_HEADER_SIZE + length) return std::nullopt;

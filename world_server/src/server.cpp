@@ -161,6 +161,8 @@ private:
         }
         if (auto* tick = std::get_if<RobotTick>(&message)) {
             m_server.m_host.OnInput(m_robot_id, *tick);
+        } else if (auto* image = std::get_if<CameraImage>(&message)) {
+            m_server.m_host.OnCameraImage(m_robot_id, *image);
         } else if (auto* bye = std::get_if<Bye>(&message)) {
             Close("said Bye: " + bye->reason, false);
         } else {

@@ -117,6 +117,7 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     record.team = hello.team;
     m_records[id] = record;
     m_members[id] = Member{};
+    m_cameras[id] = Camera{};
     ++m_joined;
     if (m_realtime) {
         m_realtime->AddRobot(id);
@@ -192,6 +193,7 @@ void SimulationHost::OnInput(uint32_t robot_id, const RobotTick& tick) {
 
 void SimulationHost::OnLeave(uint32_t robot_id, const std::string& reason) {
     const int id = static_cast<int>(robot_id);
+    m_cameras.erase(id);
     Robot* robot = FindRobot(m_state, id);
     if (robot == nullptr) return;
     if (m_realtime) {
@@ -218,6 +220,31 @@ void SimulationHost::OnLeave(uint32_t robot_id, const std::string& reason) {
     }
     // The others may have been waiting only for this one.
     if (!m_realtime) MaybeStepLockstep();
+}
+
+void SimulationHost::OnCameraImage(uint32_t robot_id, const CameraImage& image) {
+    auto it = m_cameras.find(static_cast<int>(robot_id));
+    if (it == m_cameras.end()) return;
+    Camera& camera = it->second;
+    // An answer to an older request (or to none) is stale or unasked: it is not kept.
+    if (!camera.outstanding || image.request_id != camera.request_id) return;
+    camera.outstanding = false;
+    // An empty image means the robot's program does not run the camera: keep what was there.
+    if (!image.png.empty()) camera.png = image.png;
+}
+
+std::optional<std::string> SimulationHost::CameraPng(int robot_id) {
+    auto it = m_cameras.find(robot_id);
+    if (it == m_cameras.end()) return std::nullopt;
+    Camera& camera = it->second;
+    if (!camera.outstanding && m_server != nullptr) {
+        camera.request_id = m_next_camera_request++;
+        if (m_server->Send(static_cast<uint32_t>(robot_id), CameraRequest{camera.request_id})) {
+            camera.outstanding = true;
+        }
+    }
+    if (camera.png.empty()) return std::nullopt;
+    return camera.png;
 }
 
 void SimulationHost::OnStop() {

@@ -249,7 +249,32 @@ void CameraImageSource::Capture(aperios::Micros now, longword frame, OFbkImageVe
         m_images % static_cast<std::uint64_t>(m_options.dump_every) == 0) {
         Dump(frame, vector);
     }
+    bool wanted = false;
+    {
+        std::lock_guard<std::mutex> lock(m_panel_mutex);
+        wanted = m_panel_wanted;
+    }
+    if (wanted) {
+        ::camera::RgbImage panel(3 * ::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT);
+        DrawFig5(vector, panel);
+        std::string png = ::camera::EncodePng(panel);
+        std::lock_guard<std::mutex> lock(m_panel_mutex);
+        m_panel_wanted = false;
+        m_panel_png = std::move(png);
+    }
     ++m_images;
+}
+
+void CameraImageSource::RequestPanel() {
+    std::lock_guard<std::mutex> lock(m_panel_mutex);
+    m_panel_wanted = true;
+}
+
+std::optional<std::string> CameraImageSource::TakePanel() {
+    std::lock_guard<std::mutex> lock(m_panel_mutex);
+    std::optional<std::string> png = std::move(m_panel_png);
+    m_panel_png.reset();
+    return png;
 }
 
 // Fig. 5 of the paper, and the layers: the plain render, the CMOS image (the
@@ -258,6 +283,24 @@ void CameraImageSource::Capture(aperios::Micros now, longword frame, OFbkImageVe
 void CameraImageSource::Dump(longword frame, const OFbkImageVectorData* vector) {
     const int W = ::camera::SENSOR_WIDTH, H = ::camera::SENSOR_HEIGHT;
     ::camera::RgbImage panel(3 * W, 2 * H);
+    DrawFig5(vector, panel);
+    auto* v = const_cast<OFbkImageVectorData*>(vector);
+    const OFbkImageLayer layers[3] = {ofbkimageLAYER_H, ofbkimageLAYER_M, ofbkimageLAYER_L};
+    for (int i = 0; i < 3; ++i) {
+        OFbkImageInfo* info = v->GetInfo(layers[i]);
+        byte* data = v->GetData(layers[i]);
+        OFbkImage y(info, data, ofbkimageBAND_Y), cr(info, data, ofbkimageBAND_Cr),
+            cb(info, data, ofbkimageBAND_Cb);
+        PutYCrCb(y, cr, cb, i * W, H, W / y.Width(), panel);
+    }
+    char path[512];
+    std::snprintf(path, sizeof(path), "%s/frame_%06u.png", m_options.dump_dir.c_str(),
+                  static_cast<unsigned>(frame));
+    ::camera::WritePng(path, panel);
+}
+
+void CameraImageSource::DrawFig5(const OFbkImageVectorData* vector, ::camera::RgbImage& panel) {
+    const int W = ::camera::SENSOR_WIDTH, H = ::camera::SENSOR_HEIGHT;
     ::camera::CameraPose pose = m_last_pose;
     ::camera::RgbImage plain(W, H);
     m_renderer->Render(pose, m_world, plain, 0);
@@ -301,18 +344,6 @@ void CameraImageSource::Dump(longword frame, const OFbkImageVectorData* vector) 
             }
         }
     }
-    const OFbkImageLayer layers[3] = {ofbkimageLAYER_H, ofbkimageLAYER_M, ofbkimageLAYER_L};
-    for (int i = 0; i < 3; ++i) {
-        OFbkImageInfo* info = v->GetInfo(layers[i]);
-        byte* data = v->GetData(layers[i]);
-        OFbkImage y(info, data, ofbkimageBAND_Y), cr(info, data, ofbkimageBAND_Cr),
-            cb(info, data, ofbkimageBAND_Cb);
-        PutYCrCb(y, cr, cb, i * W, H, W / y.Width(), panel);
-    }
-    char path[512];
-    std::snprintf(path, sizeof(path), "%s/frame_%06u.png", m_options.dump_dir.c_str(),
-                  static_cast<unsigned>(frame));
-    ::camera::WritePng(path, panel);
 }
 
 }  // namespace image

@@ -19,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,8 +92,18 @@ public:
 
     const ::camera::FieldScene& Scene() const { return m_scene; }
 
+    // Asks for the paper's Fig. 5 panel (plain render, CMOS image, colour classes side by
+    // side, 3 x 352 x 288) of the next image captured; any thread may call it.
+    void RequestPanel();
+    // That panel as PNG bytes once an image was captured after the request, once; nothing
+    // before. A robot whose programs never observe the image sensor captures no image, so
+    // its request stays unanswered.
+    std::optional<std::string> TakePanel();
+
 private:
     void Dump(longword frame, const OFbkImageVectorData* vector);
+    // The three Fig. 5 images into the top 288 rows of `panel` (at least 3 x 352 wide).
+    void DrawFig5(const OFbkImageVectorData* vector, ::camera::RgbImage& panel);
 
     CameraSourceOptions m_options;
     PoseNow m_pose_now;
@@ -109,6 +120,9 @@ private:
     aperios::Micros m_last_at = -1;
     word m_field_counter = 0;
     std::uint64_t m_images = 0;
+    std::mutex m_panel_mutex;
+    bool m_panel_wanted = false;
+    std::optional<std::string> m_panel_png;
 };
 
 }  // namespace image

@@ -34,8 +34,12 @@ public:
     // Waits for the next message from the world.
     std::optional<Message> Receive(std::chrono::milliseconds timeout);
     // Waits for the next WorldTick; a Bye, a Reject, a closed connection or a timeout yields
-    // nothing, with Error() saying which.
+    // nothing, with Error() saying which. A CameraRequest that arrives meanwhile does not
+    // break the lock-step: it is kept for TakeCameraRequest.
     std::optional<WorldTick> ReceiveTick(std::chrono::milliseconds timeout);
+    // The latest CameraRequest ReceiveTick met and nobody took yet, once. The world asks at
+    // most once per robot until answered, so keeping only the latest loses nothing.
+    std::optional<CameraRequest> TakeCameraRequest();
 
     // Says Bye (if connected) and closes.
     void Leave(const std::string& reason);
@@ -49,6 +53,7 @@ private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
     std::string m_error;
+    std::optional<CameraRequest> m_camera_request;
 };
 
 }  // namespace world

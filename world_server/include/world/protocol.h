@@ -11,6 +11,12 @@
 // lock-step, the robot sends RobotTick for the tick named in Welcome, the world answers
 // WorldTick for that tick once every robot's input is in, the robot sends the next tick, and
 // so on. Either side may send Bye before it closes.
+//
+// Outside the lock-step, the world may send CameraRequest between two WorldTicks; the robot
+// answers with one CameraImage (a PNG of its next camera frame, or an empty one when its
+// program does not run the camera) before its next RobotTick. These two types were added
+// without a version change: they are new type bytes, so no frame of version 1 changes meaning,
+// and a peer that never sends a CameraRequest never receives a CameraImage.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +37,8 @@ constexpr size_t FRAME_HEADER_SIZE = 5;
 // The largest payload either side accepts. A WorldTick for 32 robots with 20 joints each is
 // under 6 KiB, so this leaves room without letting a garbled length claim gigabytes.
 constexpr size_t MAX_PAYLOAD_SIZE = 64 * 1024;
+// A CameraImage carries a PNG and may be larger: it alone may reach this size.
+constexpr size_t MAX_CAMERA_PAYLOAD_SIZE = 1024 * 1024;
 // Limits on strings, so a name cannot fill a log line or a frame.
 constexpr size_t MAX_NAME_LENGTH = 64;
 constexpr size_t MAX_REASON_LENGTH = 512;
@@ -44,6 +52,8 @@ enum class MessageType : uint8_t {
     ROBOT_TICK = 4,
     WORLD_TICK = 5,
     BYE = 6,
+    CAMERA_REQUEST = 7,
+    CAMERA_IMAGE = 8,
 };
 
 // Team is the world's (state.h): red defends the goal at -x. It travels as one byte.
@@ -141,7 +151,21 @@ struct Bye {
     std::string reason;
 };
 
-using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye>;
+// World to robot, between two WorldTicks: send a CameraImage of the next camera frame.
+struct CameraRequest {
+    uint32_t request_id = 0;
+};
+
+// Robot to world, the answer to one CameraRequest: the tick of the frame and the PNG's bytes
+// (a u32 length and the bytes on the wire); empty when the robot's camera does not run.
+struct CameraImage {
+    uint32_t request_id = 0;
+    uint32_t tick = 0;
+    std::string png;
+};
+
+using Message =
+    std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye, CameraRequest, CameraImage>;
 
 bool operator==(const Pose& a, const Pose& b);
 bool operator==(const JointAngle& a, const JointAngle& b);
@@ -155,14 +179,20 @@ bool operator==(const RobotTick& a, const RobotTick& b);
 bool operator==(const OtherRobot& a, const OtherRobot& b);
 bool operator==(const WorldTick& a, const WorldTick& b);
 bool operator==(const Bye& a, const Bye& b);
+bool operator==(const CameraRequest& a, const CameraRequest& b);
+bool operator==(const CameraImage& a, const CameraImage& b);
 
 // The type byte a message travels with.
 MessageType TypeOf(const Message& message);
 // "Hello", "WorldTick", ...; "unknown" for a byte that names no type.
 const char* TypeName(uint8_t type);
 
+// The largest payload a frame of this type may carry: MAX_CAMERA_PAYLOAD_SIZE for a
+// CameraImage, MAX_PAYLOAD_SIZE for every other type byte.
+size_t MaxPayloadSize(uint8_t type);
+
 // Appends one complete frame (header and payload) to out. A message whose payload would
-// exceed MAX_PAYLOAD_SIZE, or whose strings or lists exceed their limits, is our own bug:
+// exceed its type's MaxPayloadSize, or whose strings or lists exceed their limits, is our own bug:
 // it throws std::length_error rather than send a frame the peer must refuse.
 void AppendFrame(const Message& message, std::vector<uint8_t>& out);
 std::vector<uint8_t> EncodeFrame(const Message& message);
@@ -193,7 +223,9 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
 // again, so the connection must be closed.
 class Decoder {
 public:
-    explicit Decoder(size_t max_payload = MAX_PAYLOAD_SIZE);
+    // max_payload bounds every frame but a CameraImage, which max_camera_payload bounds.
+    explicit Decoder(size_t max_payload = MAX_PAYLOAD_SIZE,
+                     size_t max_camera_payload = MAX_CAMERA_PAYLOAD_SIZE);
 
     void Feed(const void* data, size_t size);
 
@@ -207,6 +239,7 @@ public:
 
 private:
     size_t m_max_payload;
+    size_t m_max_camera_payload;
     std::vector<uint8_t> m_buffer;
     size_t m_read = 0;
     std::optional<DecodeError> m_error;

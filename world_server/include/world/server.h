@@ -42,6 +42,8 @@ public:
     virtual JoinResult OnJoin(const Hello& hello, const std::string& peer) = 0;
     // A joined robot sent its input for a tick.
     virtual void OnInput(uint32_t robot_id, const RobotTick& tick) = 0;
+    // A joined robot answered a CameraRequest. A host that never asks ignores it.
+    virtual void OnCameraImage(uint32_t robot_id, const CameraImage& image) {}
     // A joined robot is gone: it closed, its frames were garbled, or the server dropped it.
     // Its id is no longer valid for Send. Not called for a robot that never joined.
     virtual void OnLeave(uint32_t robot_id, const std::string& reason) = 0;

@@ -101,6 +101,7 @@ public:
     JoinResult OnJoin(const Hello& hello, const std::string& peer) override;
     void OnInput(uint32_t robot_id, const RobotTick& tick) override;
     void OnLeave(uint32_t robot_id, const std::string& reason) override;
+    void OnCameraImage(uint32_t robot_id, const CameraImage& image) override;
     void OnStop() override;
 
     // MonitorBackend.
@@ -114,6 +115,12 @@ public:
     bool PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) override;
     bool PlaceBall(double x_mm, double y_mm) override;
 
+    // The latest camera PNG the robot sent (plain render, CMOS image and colour classes side
+    // by side), or nothing before the first arrives or for a robot not connected. Each call
+    // asks the robot for a fresher one unless a request to it is still unanswered, so a page
+    // that polls sees the image follow the robot. One image per robot is kept.
+    std::optional<std::string> CameraPng(int robot_id);
+
     // The world as it stands, and every robot that joined, in id order.
     const WorldState& State() const { return m_state; }
     std::vector<RobotRecord> Records() const;
@@ -126,6 +133,11 @@ public:
     std::string SummaryJson() const;
 
 private:
+    struct Camera {
+        std::string png;  // the latest non-empty answer
+        bool outstanding = false;
+        uint32_t request_id = 0;
+    };
     struct Member {
         std::vector<JointAngle> joints;  // the last it sent
     };
@@ -154,6 +166,8 @@ private:
     LockStepClock m_lockstep;
     std::unique_ptr<RealTimeClock> m_realtime;
     std::map<int, Member> m_members;
+    std::map<int, Camera> m_cameras;  // connected robots only
+    uint32_t m_next_camera_request = 1;
     std::map<int, RobotRecord> m_records;
     std::map<int, size_t> m_team_joined;  // robots joined per team, for kick-off slots
     int m_next_id = 1;
