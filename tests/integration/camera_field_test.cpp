@@ -67,13 +67,17 @@ TEST_F(CameraFieldTest, BallTrackTurnsItsHeadToTheBallAndFollowsIt) {
     // The ball 500 mm ahead and 150 mm to the right: atan2(-150, 500) is
     // -16.7 degrees from the body's centre; the neck sits ahead of it, so
     // the head turns a little further.
+    // Within 5 degrees short of that and 10 beyond it: the head stops where
+    // the ball is near the image centre, past the body's bearing.
+    const double right = std::atan2(-150.0, 500.0) * DEG;
     ASSERT_TRUE(pan.count(6));
-    EXPECT_LT(pan[6], -12.0);
-    EXPECT_GT(pan[6], -26.0);
-    // Moved to 200 mm on the left (21.8 degrees), the head follows.
+    EXPECT_LT(pan[6], right + 5.0);
+    EXPECT_GT(pan[6], right - 10.0);
+    // Moved to 200 mm on the left, the head follows.
+    const double left = std::atan2(200.0, 500.0) * DEG;
     ASSERT_TRUE(pan.count(13));
-    EXPECT_GT(pan[13], 16.0);
-    EXPECT_LT(pan[13], 34.0);
+    EXPECT_GT(pan[13], left - 5.0);
+    EXPECT_LT(pan[13], left + 10.0);
     // Every 50th image dumped: 175 images, so frames at images 0, 50, 100, 150.
     int pngs = 0;
     for (const auto& entry : fs::directory_iterator(scratch / "frames")) {

@@ -9,6 +9,7 @@
 
 #include <OPENR/OFbkImage.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -104,30 +105,48 @@ void PutYCrCb(const OFbkImage& y, const OFbkImage& cr, const OFbkImage& cb, int 
     }
 }
 
-// A joint's measured angle, radians; 0 for a locator the table lacks.
-double Measured(const char* locator) {
-    static const body::PrimitiveTable table = body::Ers210Primitives();
-    int index = body::FindPrimitive(table, locator);
-    if (index < 0) return 0.0;
+// The 15 joints a camera::JointAngles holds, in its order: head tilt, pan,
+// roll, then each leg's J1, J2, J3 (left fore, left hind, right fore, right
+// hind). Looked up in the primitive table once: the camera reads them for
+// every band of every image.
+const std::array<OPrimitiveID, 15>& PoseJointIDs() {
+    static const std::array<OPrimitiveID, 15> ids = [] {
+        static const char* const LEGS[4] = {"r2", "r3", "r4", "r5"};
+        std::vector<std::string> locators = {"PRM:/r1/c1-Joint2:j1", "PRM:/r1/c1/c2-Joint2:j2",
+                                             "PRM:/r1/c1/c2/c3-Joint2:j3"};
+        for (const char* leg : LEGS) {
+            std::string base = std::string("PRM:/") + leg + "/c1";
+            locators.push_back(base + "-Joint2:j1");
+            locators.push_back(base + "/c2-Joint2:j2");
+            locators.push_back(base + "/c2/c3-Joint2:j3");
+        }
+        const body::PrimitiveTable table = body::Ers210Primitives();
+        std::array<OPrimitiveID, 15> found{};
+        for (std::size_t i = 0; i < found.size(); ++i) {
+            int index = body::FindPrimitive(table, locators[i].c_str());
+            found[i] = index < 0 ? oprimitiveID_UNDEF
+                                 : body::PrimitiveIDOfIndex(static_cast<std::size_t>(index));
+        }
+        return found;
+    }();
+    return ids;
+}
+
+// A joint's measured angle, radians; 0 for one the table lacks.
+double Measured(OPrimitiveID id) {
     OJointValue v;
-    if (body::ProcessJoints().Value(body::PrimitiveIDOfIndex(static_cast<std::size_t>(index)),
-                                    &v) != oSUCCESS) {
-        return 0.0;
-    }
+    if (id == oprimitiveID_UNDEF || body::ProcessJoints().Value(id, &v) != oSUCCESS) return 0.0;
     return v.value / 1e6;
 }
 
 ::camera::JointAngles MeasuredJoints() {
-    static const char* const LEGS[4] = {"r2", "r3", "r4", "r5"};  // lf, lh, rf, rh
+    const std::array<OPrimitiveID, 15>& ids = PoseJointIDs();
     ::camera::JointAngles j;
-    j.tilt = Measured("PRM:/r1/c1-Joint2:j1");
-    j.pan = Measured("PRM:/r1/c1/c2-Joint2:j2");
-    j.roll = Measured("PRM:/r1/c1/c2/c3-Joint2:j3");
+    j.tilt = Measured(ids[0]);
+    j.pan = Measured(ids[1]);
+    j.roll = Measured(ids[2]);
     for (int leg = 0; leg < 4; ++leg) {
-        std::string base = std::string("PRM:/") + LEGS[leg] + "/c1";
-        j.legs[leg][0] = Measured((base + "-Joint2:j1").c_str());
-        j.legs[leg][1] = Measured((base + "/c2-Joint2:j2").c_str());
-        j.legs[leg][2] = Measured((base + "/c2/c3-Joint2:j3").c_str());
+        for (int k = 0; k < 3; ++k) j.legs[leg][k] = Measured(ids[3 + 3 * leg + k]);
     }
     return j;
 }
