@@ -76,6 +76,13 @@ std::vector<OID> Kernel::Objects() const {
     return oids;
 }
 
+std::optional<OID> Kernel::FindObject(std::string_view name) const {
+    for (const auto& info : m_objects) {
+        if (info->name == name) return info->oid;
+    }
+    return std::nullopt;
+}
+
 Kernel::Message* Kernel::NewMessage(OID dest, Selector selector, const void* msg, size_t size,
                                     Micros due) {
     Message* m;

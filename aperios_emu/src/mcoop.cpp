@@ -139,7 +139,17 @@ sError WhoAmI(OID* object) {
     return sSUCCESS;
 }
 
-sError Find(char*, OID*) { return Unsupported("Find"); }
+// Objects are found by the name the kernel knows them by (the .ocf name, or a
+// system object's, such as "IPStack").
+sError Find(char* name, OID* object) {
+    auto* k = ActiveKernel();
+    if (name == nullptr || object == nullptr) return sINVALIDARG;
+    if (k == nullptr) return sFAIL;
+    std::optional<OID> found = k->FindObject(name);
+    if (!found) return sFAIL;
+    *object = *found;
+    return sSUCCESS;
+}
 sError FindSelector(char*, Selector*) { return Unsupported("FindSelector"); }
 sError Register(OID, char*) { return Unsupported("Register"); }
 sError Unregister(char*) { return Unsupported("Unregister"); }

@@ -181,7 +181,15 @@ TEST_F(KernelTest, SharedMemoryRegionsCanBeAttached) {
 }
 
 TEST_F(KernelTest, UnsupportedCallsReturnNotSupported) {
-    EXPECT_EQ(Find(const_cast<char*>("x"), static_cast<OID*>(nullptr)), sNOTSUPPORTED);
+    EXPECT_EQ(FindSelector(const_cast<char*>("x"), static_cast<Selector*>(nullptr)), sNOTSUPPORTED);
+}
+
+TEST_F(KernelTest, FindLooksObjectsUpByName) {
+    OID found;
+    ASSERT_EQ(Find(const_cast<char*>("b"), &found), sSUCCESS);
+    EXPECT_EQ(found, b);
+    EXPECT_EQ(Find(const_cast<char*>("nobody"), &found), sFAIL);
+    EXPECT_EQ(Find(const_cast<char*>("b"), static_cast<OID*>(nullptr)), sINVALIDARG);
 }
 
 std::uint64_t RunScript(Kernel& k, OID a, OID b, const char* text) {

@@ -73,6 +73,8 @@ public:
     ObjectInfo* Object(OID oid);
     const ObjectInfo* Object(OID oid) const;
     std::vector<OID> Objects() const;
+    // The first object of that name (what mCOOP's Find looks up, e.g. "IPStack").
+    std::optional<OID> FindObject(std::string_view name) const;
 
     // --- messages. Send queues; Call runs the callee's entry at once and
     // returns what it passed to Reply().
