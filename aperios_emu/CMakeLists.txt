@@ -23,7 +23,7 @@ aibo_target_warnings(aperios)
 add_subdirectory(stubgen)
 
 add_executable(aibo-robot app/aibo_robot.cpp app/world_link.cpp)
-target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm aibo::body
+target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm aibo::body aibo::net
                                          aibo::openr_camera world_host)
 target_compile_definitions(aibo-robot PRIVATE AIBO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 aibo_target_warnings(aibo-robot)

@@ -53,8 +53,17 @@ target_include_directories(openr_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(openr_body PUBLIC aibo::openr aibo::objectcomm aibo::aperios)
 aibo_target_warnings(openr_body)
 
-# libantMCOOP.so: the ANT IPStack API (networking is not emulated yet).
+# libantMCOOP.so: the program's side of ANT, the network stack.
 add_subdirectory(src/ant)
+
+# The IPStack system object over the host's sockets (Boost.Asio, header-only),
+# linked into the runner.
+find_package(Boost 1.74 REQUIRED)
+add_library(openr_net STATIC src/net/net_config.cpp src/net/ip_stack.cpp)
+add_library(aibo::net ALIAS openr_net)
+target_include_directories(openr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(openr_net PUBLIC aibo::openr aibo::aperios Boost::boost)
+aibo_target_warnings(openr_net)
 
 # The SDK root: headers, tool wrappers, mkbin, stubgen2.
 add_subdirectory(sdk)

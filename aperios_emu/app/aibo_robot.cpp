@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "aperios/crash.h"
+#include "aperios/ms_path.h"
 #include "aperios/runner.h"
 #include "body/body_state.h"
 #include "body/power.h"
@@ -20,6 +21,7 @@
 #include "body/touch.h"
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
+#include "net/ip_stack.h"
 #include "sound/audio_robot.h"
 #include "world_link.h"
 
@@ -62,6 +64,14 @@ void Usage(FILE* out) {
         "  --name NAME          the robot's name in the world (default: MS_DIR's last part)\n"
         "  --team red|blue      its team (default red)\n"
         "  --world-timeout S    a world silent this long is gone: stop (default 600)\n"
+        "network (the IPStack object, over the host's sockets):\n"
+        "  --net-port-offset K  the robot's port P is served on host port P + K (default 0)\n"
+        "  --net-bind ADDR      host address the robot's ports are served on (default\n"
+        "                       127.0.0.1)\n"
+        "  --net-route A=HOST   the robot's packets to address A go to HOST (default: every\n"
+        "                       address but the robot's own and 127.x goes to 127.0.0.1)\n"
+        "                       (the robot's own addresses: MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT,\n"
+        "                       its host table: MS/OPEN-R/SYSTEM/CONF/HOSTS)\n"
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
@@ -96,6 +106,7 @@ int main(int argc, char** argv) {
     bool world_given = false;
     aibo_robot::WorldLinkOptions world_options;
     world_options.name.clear();
+    openr::net::NetConfig net;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -242,6 +253,38 @@ int main(int argc, char** argv) {
                 return 1;
             }
             world_options.timeout = std::chrono::milliseconds(static_cast<long long>(number * 1e3));
+        } else if (arg == "--net-port-offset") {
+            const char* text = value("--net-port-offset");
+            char* end = nullptr;
+            long offset = std::strtol(text, &end, 10);
+            if (end == text || *end != 0 || offset < -65535 || offset > 65535) {
+                std::fprintf(stderr,
+                             "aibo-robot: --net-port-offset: an integer from -65535 to 65535, "
+                             "not %s\n",
+                             text);
+                return 1;
+            }
+            net.port_offset = static_cast<int>(offset);
+        } else if (arg == "--net-bind") {
+            net.bind_address = value("--net-bind");
+            openr::net::Ip4 ignored = 0;
+            if (!openr::net::ParseIp4(net.bind_address, &ignored)) {
+                std::fprintf(stderr, "aibo-robot: --net-bind: not an IPv4 address: %s\n",
+                             net.bind_address.c_str());
+                return 1;
+            }
+        } else if (arg == "--net-route") {
+            std::string text = value("--net-route");
+            size_t eq = text.find('=');
+            openr::net::Ip4 from = 0;
+            openr::net::Ip4 to = 0;
+            if (eq == std::string::npos || !openr::net::ParseIp4(text.substr(0, eq), &from) ||
+                !openr::net::ParseIp4(text.substr(eq + 1), &to)) {
+                std::fprintf(stderr, "aibo-robot: --net-route: expected A.B.C.D=E.F.G.H: %s\n",
+                             text.c_str());
+                return 1;
+            }
+            net.routes[from] = text.substr(eq + 1);
         } else if (arg == "--trace-hash") {
             print_hash = true;
         } else if (!arg.empty() && arg[0] == '-') {
@@ -362,9 +405,10 @@ int main(int argc, char** argv) {
         open_csv(outputs_file, openr::body::EFFECTOR_CSV_HEADER);
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
+    std::unique_ptr<openr::net::IpStack> ip_stack;
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &camera_source, &world_link, pause_at, lifted,
-                                      start](aperios::Kernel& kernel) {
+                                      &body, &camera_source, &world_link, &ip_stack, &net,
+                                      pause_at, lifted, start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(camera_source));
         if (lifted) openr::body::ProcessBody().SetLifted(true);
@@ -400,7 +444,33 @@ int main(int argc, char** argv) {
             std::exit(1);
         }
         audio->SetMicSamples(std::move(mic_samples));
-        return std::vector<OID>{oid, audio->Install()};
+        OID audio_oid = audio->Install();
+        // The network: the tree's WLAN settings and host table, mapped onto the host.
+        std::vector<std::string> net_errors;
+        openr::net::NetConfig loaded = openr::net::LoadNetConfig(
+            aperios::ProcessMsRoot() ? aperios::ProcessMsRoot()->Root() : ".", &net_errors);
+        for (const std::string& e : net_errors) std::fprintf(stderr, "%s\n", e.c_str());
+        if (!net_errors.empty()) {
+            std::fprintf(stderr, "aibo-robot: %zu error(s); no object was started\n",
+                         net_errors.size());
+            std::exit(aperios::EXIT_BAD_INPUT);
+        }
+        loaded.port_offset = net.port_offset;
+        loaded.bind_address = net.bind_address;
+        loaded.routes = net.routes;
+        ip_stack = std::make_unique<openr::net::IpStack>(kernel, std::move(loaded));
+        ip_stack->SetInterruptCheck([] { return aperios::Runner::Interrupted(); });
+        ip_stack->Install();
+        // The stack gets no lifecycle hooks: it is up before any object's DoInit
+        // and goes with the process.
+        return std::vector<OID>{oid, audio_oid};
+    };
+    options.poll_io = [&ip_stack](aperios::Micros max_wait) {
+        if (ip_stack) {
+            ip_stack->Poll(max_wait);
+        } else if (max_wait > 0) {
+            usleep(static_cast<useconds_t>(max_wait));
+        }
     };
     aperios::Runner runner(options);
     if (int status = runner.Boot(); status != 0) return status;

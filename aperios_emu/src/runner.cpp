@@ -45,6 +45,7 @@ const char* HookName(Selector hook) {
 }  // namespace
 
 void Runner::Interrupt() { g_interrupted = 1; }
+bool Runner::Interrupted() { return g_interrupted != 0; }
 
 Runner::Runner(RunnerOptions options)
     : m_options(std::move(options)), m_kernel(KernelOptions{m_options.message_cost}) {
@@ -226,7 +227,22 @@ int Runner::Run() {
     const Micros end = m_options.duration_s ? static_cast<Micros>(*m_options.duration_s * 1e6)
                                             : std::numeric_limits<Micros>::max();
     const auto wall_start = std::chrono::steady_clock::now();
+    // Waits up to dt of wall time: for host I/O if there is a poll, else asleep.
+    auto wait = [this](Micros dt) {
+        if (m_options.poll_io) {
+            m_options.poll_io(dt);
+        } else {
+            std::this_thread::sleep_for(std::chrono::microseconds(dt));
+        }
+    };
+    // Between messages, host I/O is looked at once per virtual millisecond.
+    const Micros POLL_INTERVAL = 1000;
+    Micros last_poll = m_kernel.Now();
     while (!g_interrupted && !m_kernel.StopRequested()) {
+        if (m_options.poll_io && m_kernel.Now() - last_poll >= POLL_INTERVAL) {
+            m_options.poll_io(0);
+            last_poll = m_kernel.Now();
+        }
         std::optional<Micros> next = m_kernel.NextDue();
         if (!next || *next > end) {
             if (m_options.duration_s) {
@@ -234,7 +250,7 @@ int Runner::Run() {
                 break;
             }
             // Nothing will ever happen again: idle, as the robot would, until told to stop.
-            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            wait(20000);
             continue;
         }
         if (m_options.realtime) {
@@ -242,8 +258,7 @@ int Runner::Run() {
             Micros ahead =
                 *next - std::chrono::duration_cast<std::chrono::microseconds>(wall).count();
             if (ahead > 0) {
-                std::this_thread::sleep_for(
-                    std::chrono::microseconds(ahead < 20000 ? ahead : 20000));
+                wait(ahead < 20000 ? ahead : 20000);
                 continue;
             }
         }

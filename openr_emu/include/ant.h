@@ -1,9 +1,9 @@
 // ant.h: everything a program needs to talk to ANT, the AIBO's network stack
 // (the IPStack object).
 //
-// Networking is not emulated yet: every message a program sends to the stack
-// fails with the stack's own failure code (ANT_FAIL, TCP_FAIL, ...), and the
-// first use of each call logs one warning.
+// The stack is the system object "IPStack"; every request is a message to it
+// (antEnvMsg::Call or Send), answered with the codes of TCPEndpointMsg.h,
+// UDPEndpointMsg.h, DNSEndpointErr.h and antTypes.h.
 #ifndef _ant_H_
 #define _ant_H_
 

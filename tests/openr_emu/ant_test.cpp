@@ -1,6 +1,7 @@
 // Tests libantMCOOP, the program's side of the ANT network stack: the sizes and
-// values robot code relies on, and that with the stack not emulated every
+// values robot code relies on, and that where no stack object runs every
 // request fails with the stack's own failure code, logs once and does not crash.
+// (The stack itself is tested in ip_stack_test.cpp.)
 #include <DNSEndpointMsg.h>
 #include <EndpointTypes.h>
 #include <OPENR/OSyslog.h>
@@ -97,6 +98,21 @@ protected:
     std::string console;
 };
 
+// Each call names itself once, however often it fails. (The first test of
+// the stack: the log's memory of what it said is the process's.)
+TEST_F(AntStackTest, ARequestWithoutAStackLogsOncePerCall) {
+    antStackRef stack;
+    antEnvCreateEndpointMsg create(EndpointType_UDP);
+    EXPECT_EQ(create.Call(stack, sizeof(create)), ANT_FAIL);
+    EXPECT_EQ(create.Call(stack, sizeof(create)), ANT_FAIL);
+    const std::string line = "antEnvMsg::Call: no network stack (IPStack) is running\n";
+    size_t first = console.find(line);
+    ASSERT_NE(first, std::string::npos) << console;
+    EXPECT_EQ(console.find(line, first + 1), std::string::npos) << console;
+    antSharedBuffer buffer = antSharedBuffer();
+    EXPECT_EQ(buffer.UnMap(), ANT_FAIL);
+}
+
 TEST_F(AntStackTest, CreatingAnEndpointFails) {
     antStackRef stack(const_cast<char*>("IPStack"));
     EXPECT_FALSE(stack.IsValid());
@@ -114,7 +130,7 @@ TEST_F(AntStackTest, SharedBufferFailsAndIsEmpty) {
     EXPECT_EQ(create.error, ANT_FAIL);
     EXPECT_EQ(create.buffer.GetAddress(), static_cast<void*>(0));
     EXPECT_EQ(create.buffer.GetSize(), 0u);
-    EXPECT_EQ(create.buffer.Map(), ANT_FAIL);
+    EXPECT_EQ(create.buffer.Map(), ANT_INVALIDPTR);
 }
 
 TEST_F(AntStackTest, EndpointMessagesFailWithTheirOwnCode) {
@@ -146,14 +162,6 @@ TEST_F(AntStackTest, AMessageShorterThanItsHeaderIsLeftAlone) {
     close.error = TCP_SUCCESS;
     EXPECT_EQ(close.Call(stack, 4), ANT_FAIL);
     EXPECT_EQ(close.error, TCP_SUCCESS);
-}
-
-// No other test unmaps, so the warning is this test's to see.
-TEST_F(AntStackTest, AnUnemulatedCallLogsOnce) {
-    antSharedBuffer buffer = antSharedBuffer();
-    EXPECT_EQ(buffer.UnMap(), ANT_FAIL);
-    EXPECT_EQ(buffer.UnMap(), ANT_FAIL);
-    EXPECT_EQ(console, "[oid:80000040,prio:2] antSharedBuffer::UnMap is not emulated yet\n");
 }
 
 }  // namespace

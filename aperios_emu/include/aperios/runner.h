@@ -35,6 +35,9 @@ struct RunnerOptions {
     // once the tree's objects are loaded; they get the lifecycle hooks after
     // the tree's objects, and their services can be connected to.
     std::function<std::vector<OID>(Kernel&)> install_system_objects;
+    // Host I/O (the network stack's sockets): called between messages with 0,
+    // and, where the runner would sleep, with the wall time it may wait.
+    std::function<void(Micros max_wait)> poll_io;
 };
 
 class Runner {
@@ -56,6 +59,8 @@ public:
 
     // Makes Run end cleanly, as SIGINT does; safe to call from a signal handler.
     static void Interrupt();
+    // Whether SIGINT, SIGTERM or Interrupt() asked the run to end.
+    static bool Interrupted();
 
 private:
     void Error(const std::string& message);

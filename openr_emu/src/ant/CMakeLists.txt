@@ -1,5 +1,5 @@
 # libantMCOOP.so: the program's side of ANT, the network stack, for robot objects
-# that link -lantMCOOP. The stack is not emulated yet; every request fails cleanly.
+# that link -lantMCOOP: requests are mCOOP messages to the IPStack object (src/net).
 add_library(antMCOOP SHARED ant.cpp)
 add_library(aibo::antmcoop ALIAS antMCOOP)
 target_include_directories(antMCOOP PUBLIC ${CMAKE_SOURCE_DIR}/openr_emu/include)

@@ -1,12 +1,18 @@
 // libantMCOOP: the program's side of ANT, the AIBO's network stack, for
 // objects in the mCOOP metaspace.
 //
-// The stack itself (the IPStack object) is not emulated yet. So that networked
-// programs still boot, every message to it fails the way the robot reports a
-// failed request: the call returns ANT_FAIL and the message's error field
-// reads the stack's failure code. ANT_FAIL, TCP_FAIL, UDP_FAIL and DNS_FAIL are
-// all 1, so one value serves every message. Each call logs one warning the
-// first time. Receive, the address and name helpers need no stack and work.
+// As on the robot, the stack is an object ("IPStack", the emulator's system
+// object in openr_emu/src/net) and every request is an mCOOP message to it:
+// Call runs the stack's entry at once and the reply overwrites the message;
+// Send queues the message, and the stack later sends it back, with its
+// results filled in, to the sender's selector, through the scheduler.
+//
+// Without a stack object (a kernel that installed none) every message fails
+// the way the robot reports a failed request: the call returns ANT_FAIL and
+// the message's error field reads the stack's failure code. ANT_FAIL,
+// TCP_FAIL, UDP_FAIL and DNS_FAIL are all 1, so one value serves every
+// message. Each such call logs one warning the first time.
+#include <MCOOP.h>
 #include <OPENR/OSyslog.h>
 #include <TCPEndpointMsg.h>
 #include <ant.h>
@@ -20,9 +26,9 @@
 namespace ant_emu {
 namespace {
 
-// The one path for calls the emulator does not provide: a warning the first
-// time each call is made, then ANT_FAIL.
-antError NotEmulated(const char* call) {
+// The one path for requests that find no stack: a warning the first time
+// each call is made, then ANT_FAIL.
+antError NoStack(const char* call) {
     static std::mutex mutex;
     static std::set<std::string> reported;
     bool first = false;
@@ -31,7 +37,7 @@ antError NotEmulated(const char* call) {
         first = reported.insert(call).second;
     }
     if (first) {
-        osyslog(osyslogWARNING, "%s is not emulated yet", call);
+        osyslog(osyslogWARNING, "%s: no network stack (IPStack) is running", call);
     }
     return ANT_FAIL;
 }
@@ -69,17 +75,31 @@ void FailMessage(antEnvMsg& msg, int msg_size) {
     }
 }
 
+// Messages of more than this are not requests any program builds; the stack
+// would refuse them, so they are refused here before they are copied.
+const int MAX_MESSAGE = 64 * 1024;
+
+bool SizeOk(int msg_size) {
+    return msg_size >= static_cast<int>(sizeof(antEnvMsg)) && msg_size <= MAX_MESSAGE;
+}
+
 }  // namespace
 }  // namespace ant_emu
 
 using ant_emu::FailMessage;
-using ant_emu::NotEmulated;
+using ant_emu::NoStack;
+using ant_emu::SizeOk;
 
 // --- antStackRef ----------------------------------------------------------------------
 
 antStackRef::antStackRef(char* name_) : disp(0) {
     oid.MakeInvalid();
-    NotEmulated("antStackRef(name)");
+    OID found;
+    if (name_ != 0 && Find(name_, &found) == sSUCCESS) {
+        oid = found;
+    } else {
+        NoStack("antStackRef(name)");
+    }
 }
 
 antStackRef::~antStackRef() {}
@@ -89,31 +109,71 @@ antStackRef::~antStackRef() {}
 boolean antEnvMsg::myOIDValid = 0;
 OID antEnvMsg::myOID;
 
-antError antEnvMsg::Reply() { return NotEmulated("antEnvMsg::Reply"); }
+// The stack's side: a called message is answered in place, a sent one goes
+// back to the selector its sender named.
+antError antEnvMsg::Reply() {
+    if (!SizeOk(msgSize)) return ANT_INVALIDPTR;
+    sError status = invocationType == ANTENVMSG_CALL
+                        ? ::Reply(this, static_cast<size_t>(msgSize))
+                        : ::Send(contInfo.GetOID(), contInfo.GetSelector(), this,
+                                 static_cast<size_t>(msgSize));
+    return status == sSUCCESS ? ANT_SUCCESS : ANT_FAIL;
+}
 
 antError antEnvMsg::Send(antStackRef _target, OID& _sender, int32 _selector, int _msgSize) {
     sender = _sender;
     msgSize = _msgSize;
     invocationType = ANTENVMSG_SEND;
     contInfo = antEnvMsgContInfo(_sender, static_cast<uint32>(_selector));
-    FailMessage(*this, _msgSize);
-    return NotEmulated("antEnvMsg::Send");
+    if (!_target.IsValid() || !SizeOk(_msgSize)) {
+        FailMessage(*this, _msgSize);
+        return _target.IsValid() ? ANT_INVALIDPTR : NoStack("antEnvMsg::Send");
+    }
+    sError status = ::Send(_target.get_oid(), dstSelector, this, static_cast<size_t>(_msgSize));
+    return status == sSUCCESS ? ANT_SUCCESS : ANT_FAIL;
 }
 
 antError antEnvMsg::Call(antStackRef _dest, int _msgSize) {
     msgSize = _msgSize;
     invocationType = ANTENVMSG_CALL;
-    FailMessage(*this, _msgSize);
-    return NotEmulated("antEnvMsg::Call");
+    WhoAmI(&sender);
+    if (!_dest.IsValid() || !SizeOk(_msgSize)) {
+        FailMessage(*this, _msgSize);
+        return _dest.IsValid() ? ANT_INVALIDPTR : NoStack("antEnvMsg::Call");
+    }
+    sError status = ::Call(_dest.get_oid(), dstSelector, this, static_cast<size_t>(_msgSize), this,
+                           static_cast<size_t>(_msgSize));
+    return status == sSUCCESS ? ANT_SUCCESS : ANT_FAIL;
 }
 
 antEnvMsg* antEnvMsg::Receive(ANTENVMSG _msg) { return static_cast<antEnvMsg*>(_msg); }
 
 // --- antSharedBuffer ------------------------------------------------------------------
 
-antError antSharedBuffer::Map() { return NotEmulated("antSharedBuffer::Map"); }
+// Every object shares the emulator's address space, so mapping a buffer is
+// finding its region's base. A copy of the descriptor already mapped maps
+// to the same place; mapping it again is the program's mistake and says so.
+antError antSharedBuffer::Map() {
+    void* address = 0;
+    if (AttachMemoryRegion(region, MEMPROTINFO_RW, &address) != sSUCCESS || address == 0) {
+        osyslog(osyslogERROR, "antSharedBuffer::Map: no such buffer (region %lu)",
+                static_cast<unsigned long>(region));
+        return ANT_INVALIDPTR;
+    }
+    if (base == address) {
+        osyslog(osyslogWARNING, "antSharedBuffer::Map: buffer (region %lu) is already mapped",
+                static_cast<unsigned long>(region));
+        return ANT_FAIL;
+    }
+    base = address;
+    return ANT_SUCCESS;
+}
 
-antError antSharedBuffer::UnMap() { return NotEmulated("antSharedBuffer::UnMap"); }
+antError antSharedBuffer::UnMap() {
+    if (base == 0) return ANT_FAIL;
+    base = 0;
+    return ANT_SUCCESS;
+}
 
 // --- printing -------------------------------------------------------------------------
 
