@@ -96,4 +96,10 @@ openr_add_memory_stick(TARGET Goalie_ms DIR Goalie/MS CONF_DIR Goalie/MS/OPEN-R/
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
                                             PowerWatch_ms Crawl_ms Turn_ms Poses_ms BallTrack_ms
                                             MasterSlave_ms SensorPrint_ms Beep_ms
-                                            Chaser_ms Goalie_ms)
+                                            Chaser_ms Goalie_ms NetEcho_ms)
+
+openr_add_object(TARGET NetEcho STUB_CFG NetEcho/NetEcho/stub.cfg OCF NetEcho/NetEcho/netEcho.ocf
+                 SOURCES NetEcho/NetEcho/NetEcho.cc INCLUDE_DIRS NetEcho/NetEcho
+                 LIBS antMCOOP BIN_NAME NETECHO.BIN)
+openr_add_memory_stick(TARGET NetEcho_ms DIR NetEcho/MS CONF_DIR NetEcho/MS/OPEN-R/MW/CONF
+                       OBJECTS NetEcho)

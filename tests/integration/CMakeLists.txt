@@ -60,3 +60,6 @@ add_dependencies(team_test aibo-robot sample_robots)
 aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp
               LIBS aibo::world_net)
 add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)
+
+aibo_add_test(NAME net_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/net_test.cpp)
+add_dependencies(net_test aibo-robot NetEcho_ms)

@@ -1,0 +1,262 @@
+// Tests the robot's network end to end: aibo-robot boots the NetEcho sample
+// (an OPEN-R program talking to the IPStack), prints the port map line on
+// stderr, and host clients on loopback get their bytes back over TCP and UDP;
+// two robots listening on one robot port are each reached on their own host
+// port; clients that misbehave (flood, half-close, reset, never read) end
+// their own connection and the robot runs on.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <random>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include "robot_run.h"
+
+namespace {
+
+using aibo_test::BuiltTree;
+using aibo_test::ScratchDir;
+using aibo_test::Slurp;
+
+// aibo-robot in the background, its stderr and stdout in files.
+class RobotProcess {
+public:
+    RobotProcess(const std::filesystem::path& ms, const std::string& args,
+                 const std::filesystem::path& scratch, const std::string& tag)
+        : m_err(scratch / (tag + ".err")), m_out(scratch / (tag + ".out")) {
+        std::string command = "exec " + std::string(AIBO_BIN_DIR) + "/aibo-robot '" +
+                              ms.string() + "' " + args + " >'" + m_out.string() + "' 2>'" +
+                              m_err.string() + "'";
+        m_pid = fork();
+        if (m_pid == 0) {
+            execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+    }
+    ~RobotProcess() { Stop(); }
+
+    // The host port a robot port is served on, from the runner's line
+    // "aibo-robot: net: tcp 7007 -> 127.0.0.1:27007"; -1 if it never came.
+    int HostPort(const std::string& protocol, int robot_port) {
+        std::regex line("aibo-robot: net: " + protocol + " " + std::to_string(robot_port) +
+                        " -> 127\\.0\\.0\\.1:([0-9]+)\n");
+        auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        while (std::chrono::steady_clock::now() < until) {
+            std::smatch m;
+            std::string err = Slurp(m_err);
+            if (std::regex_search(err, m, line)) return std::stoi(m[1]);
+            if (waitpid(m_pid, nullptr, WNOHANG) == m_pid) {
+                m_pid = -1;
+                ADD_FAILURE() << "aibo-robot ended early:\n" << err;
+                return -1;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        ADD_FAILURE() << "no port line in:\n" << Slurp(m_err);
+        return -1;
+    }
+
+    bool Running() { return m_pid > 0 && waitpid(m_pid, nullptr, WNOHANG) == 0; }
+
+    // SIGINT, as a user ends a run; the exit status.
+    int Stop() {
+        if (m_pid <= 0) return m_status;
+        kill(m_pid, SIGINT);
+        int status = 0;
+        for (int i = 0; i < 100 && waitpid(m_pid, &status, WNOHANG) == 0; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        if (waitpid(m_pid, &status, WNOHANG) == 0) {
+            kill(m_pid, SIGKILL);
+            waitpid(m_pid, &status, 0);
+        }
+        m_pid = -1;
+        m_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        return m_status;
+    }
+
+    std::string Err() const { return Slurp(m_err); }
+    std::string Out() const { return Slurp(m_out); }
+
+private:
+    std::filesystem::path m_err, m_out;
+    pid_t m_pid = -1;
+    int m_status = -1;
+};
+
+int Connect(int port) {
+    int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) != 0) {
+        close(fd);
+        return -1;
+    }
+    timeval tv{10, 0};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+    return fd;
+}
+
+std::string ReadExactly(int fd, size_t n) {
+    std::string out(n, '\0');
+    size_t got = 0;
+    while (got < n) {
+        ssize_t r = recv(fd, &out[got], n - got, 0);
+        if (r <= 0) break;
+        got += static_cast<size_t>(r);
+    }
+    out.resize(got);
+    return out;
+}
+
+std::string Echo(int port, const std::string& text) {
+    int fd = Connect(port);
+    if (fd < 0) return "<refused>";
+    send(fd, text.data(), text.size(), 0);
+    std::string back = ReadExactly(fd, text.size());
+    close(fd);
+    return back;
+}
+
+int RandomOffset() {
+    std::random_device rd;
+    return 20000 + static_cast<int>(rd() % 30000);
+}
+
+class NetTest : public ::testing::Test {
+protected:
+    void SetUp() override { scratch = ScratchDir("net"); }
+    void TearDown() override { std::filesystem::remove_all(scratch); }
+    std::filesystem::path scratch;
+};
+
+TEST_F(NetTest, NetEchoEchoesTcpAndUdpOnTheMappedPort) {
+    int offset = RandomOffset();
+    RobotProcess robot(BuiltTree("NetEcho"),
+                       "--realtime --net-port-offset " + std::to_string(offset), scratch, "robot");
+    int tcp_port = robot.HostPort("tcp", 7007);
+    ASSERT_EQ(tcp_port, 7007 + offset);
+    int udp_port = robot.HostPort("udp", 7007);
+    ASSERT_EQ(udp_port, 7007 + offset);
+
+    EXPECT_EQ(Echo(tcp_port, "hello, robot\n"), "hello, robot\n");
+    // Several clients at once, each its own connection.
+    int a = Connect(tcp_port);
+    int b = Connect(tcp_port);
+    ASSERT_GE(a, 0);
+    ASSERT_GE(b, 0);
+    send(a, "first", 5, 0);
+    send(b, "second", 6, 0);
+    EXPECT_EQ(ReadExactly(b, 6), "second");
+    EXPECT_EQ(ReadExactly(a, 5), "first");
+    close(a);
+    close(b);
+    // A megabyte through one connection, in and out at once.
+    int big = Connect(tcp_port);
+    ASSERT_GE(big, 0);
+    std::string payload(1 << 20, 'x');
+    for (size_t i = 0; i < payload.size(); ++i) payload[i] = static_cast<char>('a' + i % 26);
+    std::string back;
+    std::thread writer([&] { send(big, payload.data(), payload.size(), MSG_NOSIGNAL); });
+    back = ReadExactly(big, payload.size());
+    writer.join();
+    EXPECT_TRUE(back == payload) << back.size() << " bytes came back";
+    close(big);
+
+    int udp = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(static_cast<uint16_t>(udp_port));
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    timeval tv{10, 0};
+    setsockopt(udp, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
+    sendto(udp, "datagram", 8, 0, reinterpret_cast<sockaddr*>(&to), sizeof(to));
+    char buffer[64] = {};
+    EXPECT_EQ(recv(udp, buffer, sizeof(buffer), 0), 8);
+    EXPECT_STREQ(buffer, "datagram");
+    close(udp);
+
+    EXPECT_EQ(robot.Stop(), 0) << robot.Err();
+    EXPECT_NE(robot.Out().find("NetEcho: echoing on TCP and UDP port 7007"), std::string::npos);
+}
+
+TEST_F(NetTest, TwoRobotsOnOnePortEachHaveTheirOwnHostPort) {
+    int offset = RandomOffset();
+    RobotProcess one(BuiltTree("NetEcho"), "--realtime --net-port-offset " + std::to_string(offset),
+                     scratch, "one");
+    RobotProcess two(BuiltTree("NetEcho"),
+                     "--realtime --net-port-offset " + std::to_string(offset + 100), scratch, "two");
+    int p1 = one.HostPort("tcp", 7007);
+    int p2 = two.HostPort("tcp", 7007);
+    ASSERT_EQ(p1, 7007 + offset);
+    ASSERT_EQ(p2, 7007 + offset + 100);
+    EXPECT_EQ(Echo(p1, "to one"), "to one");
+    EXPECT_EQ(Echo(p2, "to two"), "to two");
+    EXPECT_NE(one.Out().find("connection 0 from 127.0.0.1"), std::string::npos) << one.Out();
+    EXPECT_NE(two.Out().find("connection 0 from 127.0.0.1"), std::string::npos) << two.Out();
+}
+
+TEST_F(NetTest, ClientsThatMisbehaveEndOnlyTheirOwnConnection) {
+    int offset = RandomOffset();
+    RobotProcess robot(BuiltTree("NetEcho"),
+                       "--realtime --net-port-offset " + std::to_string(offset), scratch, "robot");
+    int port = robot.HostPort("tcp", 7007);
+    ASSERT_GT(port, 0);
+
+    // A client that half-closes still gets its echo, then the close.
+    int half = Connect(port);
+    ASSERT_GE(half, 0);
+    send(half, "bye", 3, 0);
+    shutdown(half, SHUT_WR);
+    EXPECT_EQ(ReadExactly(half, 3), "bye");
+    char c;
+    EXPECT_EQ(recv(half, &c, 1, 0), 0);
+    close(half);
+
+    // A client that resets mid-stream.
+    int reset = Connect(port);
+    ASSERT_GE(reset, 0);
+    send(reset, "abc", 3, 0);
+    linger hard{1, 0};
+    setsockopt(reset, SOL_SOCKET, SO_LINGER, &hard, sizeof(hard));
+    close(reset);
+
+    // A client that floods and never reads: the robot's echo backs up, TCP
+    // holds the client back, and nothing else waits on it.
+    int flood = Connect(port);
+    ASSERT_GE(flood, 0);
+    std::string chunk(64 * 1024, 'f');
+    const size_t CAP = 64u << 20;
+    size_t sent = 0;
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    while (sent < CAP && std::chrono::steady_clock::now() < until) {
+        ssize_t n = send(flood, chunk.data(), chunk.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+        if (n > 0) {
+            sent += static_cast<size_t>(n);
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+    }
+    EXPECT_LT(sent, CAP) << "the robot read without end";
+
+    // Meanwhile another client is served, and the robot is still there.
+    EXPECT_EQ(Echo(port, "still here"), "still here");
+    close(flood);
+    EXPECT_EQ(Echo(port, "and again"), "and again");
+    EXPECT_TRUE(robot.Running());
+    EXPECT_EQ(robot.Stop(), 0) << robot.Err();
+}
+
+}  // namespace
