@@ -22,6 +22,7 @@
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
 #include "net/ip_stack.h"
+#include "net/tcp_gateway.h"
 #include "sound/audio_robot.h"
 #include "world_link.h"
 
@@ -406,9 +407,11 @@ int main(int argc, char** argv) {
     std::unique_ptr<std::ofstream> joints = open_csv(joints_file, openr::body::JOINTS_CSV_HEADER);
     std::unique_ptr<std::ofstream> body = open_csv(body_file, openr::body::BODY_CSV_HEADER);
     std::unique_ptr<openr::net::IpStack> ip_stack;
+    std::unique_ptr<openr::net::TcpGateway> gateway;
+    options.system_files = {"/MS/OPEN-R/SYSTEM/OBJS/TCPGW.BIN"};
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &camera_source, &world_link, &ip_stack, &net,
-                                      pause_at, lifted, start](aperios::Kernel& kernel) {
+                                      &body, &camera_source, &world_link, &ip_stack, &gateway,
+                                      &net, pause_at, lifted, start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(camera_source));
         if (lifted) openr::body::ProcessBody().SetLifted(true);
@@ -447,8 +450,25 @@ int main(int argc, char** argv) {
         OID audio_oid = audio->Install();
         // The network: the tree's WLAN settings and host table, mapped onto the host.
         std::vector<std::string> net_errors;
-        openr::net::NetConfig loaded = openr::net::LoadNetConfig(
-            aperios::ProcessMsRoot() ? aperios::ProcessMsRoot()->Root() : ".", &net_errors);
+        const std::filesystem::path ms_root =
+            aperios::ProcessMsRoot() ? aperios::ProcessMsRoot()->Root() : ".";
+        openr::net::NetConfig loaded = openr::net::LoadNetConfig(ms_root, &net_errors);
+        // Remote Processing: the TCPGateway's links, the robot's side or the PC's.
+        std::vector<openr::net::GatewayLine> gateway_lines;
+        bool wants_gateway = false;
+        aperios::MsPath ms(ms_root);
+        for (const char* name : {"ROBOTGW.CFG", "HOSTGW.CFG"}) {
+            if (auto file = ms.Resolve(std::string("/MS/OPEN-R/MW/CONF/") + name)) {
+                wants_gateway = true;
+                std::ifstream in(*file, std::ios::binary);
+                std::string text((std::istreambuf_iterator<char>(in)),
+                                 std::istreambuf_iterator<char>());
+                for (openr::net::GatewayLine& l :
+                     openr::net::ParseGatewayConfig(text, file->string(), &net_errors)) {
+                    gateway_lines.push_back(std::move(l));
+                }
+            }
+        }
         for (const std::string& e : net_errors) std::fprintf(stderr, "%s\n", e.c_str());
         if (!net_errors.empty()) {
             std::fprintf(stderr, "aibo-robot: %zu error(s); no object was started\n",
@@ -463,7 +483,12 @@ int main(int argc, char** argv) {
         ip_stack->Install();
         // The stack gets no lifecycle hooks: it is up before any object's DoInit
         // and goes with the process.
-        return std::vector<OID>{oid, audio_oid};
+        std::vector<OID> system{oid, audio_oid};
+        if (wants_gateway) {
+            gateway = std::make_unique<openr::net::TcpGateway>(kernel);
+            system.push_back(gateway->Install(gateway_lines));
+        }
+        return system;
     };
     options.poll_io = [&ip_stack](aperios::Micros max_wait) {
         if (ip_stack) {

@@ -4,6 +4,8 @@
 #include <OPENR/OPENRMessages.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -26,6 +28,17 @@ struct Connection {
     OServiceEntry observer;
     std::string subject_name;
 };
+
+bool SameIgnoringCase(const std::string& a, const std::string& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+        if (std::toupper(static_cast<unsigned char>(a[i])) !=
+            std::toupper(static_cast<unsigned char>(b[i]))) {
+            return false;
+        }
+    }
+    return true;
+}
 
 // Objects the robot's system provides; a tree that connects to one needs it.
 bool IsSonySystemObject(const std::string& object) {
@@ -143,6 +156,17 @@ int Runner::Boot() {
     }
     m_kernel.SetDesignDb(design_db);
 
+    // The system objects the emulator provides are not loaded from the stick.
+    auto provided = [this](const ObjectCfgEntry& e) {
+        for (const std::string& f : m_options.system_files) {
+            if (SameIgnoringCase(f, e.path)) return true;
+        }
+        return false;
+    };
+    objects.entries.erase(
+        std::remove_if(objects.entries.begin(), objects.entries.end(), provided),
+        objects.entries.end());
+
     // Every object file must be there before any is loaded.
     std::vector<std::filesystem::path> files;
     for (const ObjectCfgEntry& e : objects.entries) {
@@ -179,7 +203,10 @@ int Runner::Boot() {
         std::optional<OServiceEntry> entry = m_kernel.FindService(full);
         if (!entry) {
             std::string hint;
-            if (IsSonySystemObject(name.object)) {
+            if (name.object == "TCPGateway") {
+                hint = " (TCPGateway's services are the lines of MS/OPEN-R/MW/CONF/ROBOTGW.CFG "
+                       "or HOSTGW.CFG)";
+            } else if (IsSonySystemObject(name.object)) {
                 hint = " (a service of Sony's system object " + name.object + ", not emulated yet)";
             } else if (std::string closest = ClosestName(full, services); !closest.empty()) {
                 hint = " (did you mean " + closest + "?)";
@@ -197,6 +224,21 @@ int Runner::Boot() {
         std::optional<OServiceEntry> observer = find(e.observer, e, connect_file);
         if (subject && observer) {
             connections.push_back(Connection{*subject, *observer, e.subject.ToString()});
+        }
+    }
+    // Remote Processing's rule: each subject-observer connection through the
+    // TCPGateway has its own line and TCP connection (ObjectComm-multi's
+    // RP2-BAD and RP3-BAD break it).
+    std::map<std::string, int> gateway_uses;
+    for (const ConnectEntry& e : connects.entries) {
+        for (const ServiceName* name : {&e.subject, &e.observer}) {
+            if (name->object != "TCPGateway") continue;
+            if (++gateway_uses[name->ToString()] == 2) {
+                Error(connect_file + ":" + std::to_string(e.line) + ": error: " +
+                      name->ToString() +
+                      " is connected a second time; each subject-observer connection must "
+                      "have its own TCP connection (a TCPGateway service of its own)");
+            }
         }
     }
     if (m_error_count > 0) return BootFailed();

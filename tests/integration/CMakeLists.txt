@@ -63,3 +63,15 @@ add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)
 
 aibo_add_test(NAME net_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/net_test.cpp)
 add_dependencies(net_test aibo-robot NetEcho_ms)
+
+# Remote Processing through the TCPGateway: a robot side and a PC side.
+openr_add_object(TARGET GwTalker STUB_CFG robots/GwTalker/stub.cfg OCF robots/GwTalker/gwTalker.ocf
+                 SOURCES robots/GwTalker/GwTalker.cc INCLUDE_DIRS robots/GwTalker)
+openr_add_object(TARGET GwListener STUB_CFG robots/GwListener/stub.cfg
+                 OCF robots/GwListener/gwListener.ocf SOURCES robots/GwListener/GwListener.cc
+                 INCLUDE_DIRS robots/GwListener)
+openr_add_memory_stick(TARGET GwTalker_ms DIR GwTalker/MS CONF_DIR robots/GwTalker/MS/OPEN-R/MW/CONF
+                       OBJECTS GwTalker)
+openr_add_memory_stick(TARGET GwListener_ms DIR GwListener/MS
+                       CONF_DIR robots/GwListener/MS/OPEN-R/MW/CONF OBJECTS GwListener)
+add_dependencies(net_test GwTalker_ms GwListener_ms)

@@ -96,12 +96,23 @@ TEST_F(FaultsTest, UnknownService) {
     ExpectNothingStarted(r);
 }
 
-TEST_F(FaultsTest, SystemObjectsNotYetEmulatedAreNamedAsSuch) {
+TEST_F(FaultsTest, ATcpGatewayServiceNotInTheGatewayFilesSaysWhereTheyAre) {
     Conf("CONNECT.CFG", "Pinger.Ball.PingData.S TCPGateway.Ball.PingData.O\n");
     RunResult r = Boot();
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
-    EXPECT_NE(r.err.find("(a service of Sony's system object TCPGateway, not emulated yet)"),
+    EXPECT_NE(r.err.find("(TCPGateway's services are the lines of MS/OPEN-R/MW/CONF/ROBOTGW.CFG "
+                         "or HOSTGW.CFG)"),
               std::string::npos)
+        << r.err;
+}
+
+TEST_F(FaultsTest, SystemObjectsNotYetEmulatedAreNamedAsSuch) {
+    Conf("CONNECT.CFG", "Pinger.Ball.PingData.S OVirtualRobotComm.Nothing.PingData.O\n");
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);
+    EXPECT_NE(
+        r.err.find("(a service of Sony's system object OVirtualRobotComm, not emulated yet)"),
+        std::string::npos)
         << r.err;
 }
 

@@ -130,9 +130,10 @@ std::string Echo(int port, const std::string& text) {
     return back;
 }
 
-int RandomOffset() {
+// An offset of this run's own in [low, low + span), so parallel runs do not meet.
+int RandomOffset(int low = 20000, int span = 30000) {
     std::random_device rd;
-    return 20000 + static_cast<int>(rd() % 30000);
+    return low + static_cast<int>(rd() % static_cast<unsigned>(span));
 }
 
 class NetTest : public ::testing::Test {
@@ -257,6 +258,45 @@ TEST_F(NetTest, ClientsThatMisbehaveEndOnlyTheirOwnConnection) {
     EXPECT_EQ(Echo(port, "and again"), "and again");
     EXPECT_TRUE(robot.Running());
     EXPECT_EQ(robot.Stop(), 0) << robot.Err();
+}
+
+// Remote Processing: the robot's subject and the PC's observer, each in its
+// own aibo-robot, talk through their TCPGateways; readiness crosses the link
+// too, so the PC hears each number once, in order, and asks for the next.
+TEST_F(NetTest, TheTcpGatewayCarriesASubjectToAnObserverOnThePc) {
+    int offset = RandomOffset(1000, 5000);  // 59001 + offset stays a port
+    std::string net = " --realtime --net-port-offset " + std::to_string(offset);
+    RobotProcess robot(aibo_test::TestTree("GwTalker"), net, scratch, "robot");
+    ASSERT_EQ(robot.HostPort("tcp", 59002), 59002 + offset);
+    RobotProcess pc(aibo_test::TestTree("GwListener"), net, scratch, "pc");
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (pc.Out().find("heard 10") == std::string::npos &&
+           std::chrono::steady_clock::now() < until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    std::string heard = pc.Out();
+    for (int i = 1; i <= 10; ++i) {
+        std::string line = "GwListener: heard " + std::to_string(i) + "\n";
+        EXPECT_EQ(heard.find(line), heard.rfind(line)) << heard;
+        EXPECT_NE(heard.find(line), std::string::npos) << heard;
+    }
+    EXPECT_EQ(heard.find("heard 11"), std::string::npos) << heard;
+    EXPECT_EQ(pc.Stop(), 0) << pc.Err();
+    EXPECT_EQ(robot.Stop(), 0) << robot.Err();
+    // The robot sent the tenth number and, with no ready from the PC, no more.
+    EXPECT_NE(robot.Out().find("GwTalker: sent 10\n"), std::string::npos) << robot.Out();
+    EXPECT_EQ(robot.Out().find("GwTalker: sent 11\n"), std::string::npos) << robot.Out();
+}
+
+// Sony's rule: one subject-observer connection per gateway service.
+TEST_F(NetTest, AGatewayServiceConnectedTwiceIsRefused) {
+    auto ms = aibo_test::CopyTree(aibo_test::TestTree("GwTalker"), scratch);
+    aibo_test::WriteFile(ms / "OPEN-R/MW/CONF/CONNECT.CFG",
+                         "GwTalker.Count.int.S TCPGateway.Count.int.O\n"
+                         "GwTalker.Count.int.S  TCPGateway.Count.int.O  # again\n");
+    aibo_test::RunResult r = aibo_test::RunRobot(ms, "--duration 1", scratch);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("CONNECT.CFG:2: error:"), std::string::npos) << r.err;
 }
 
 }  // namespace

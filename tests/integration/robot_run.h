@@ -60,6 +60,11 @@ inline std::filesystem::path BuiltTree(const std::string& robot) {
     return std::filesystem::path(AIBO_BINARY_DIR) / "sample_robots" / robot / "MS";
 }
 
+// A test robot's tree (tests/integration/robots/<robot>), as built.
+inline std::filesystem::path TestTree(const std::string& robot) {
+    return std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration" / robot / "MS";
+}
+
 // Copies a built sample's tree to scratch/MS so a test can break it.
 inline std::filesystem::path CopyTree(const std::filesystem::path& from,
                                       const std::filesystem::path& scratch) {

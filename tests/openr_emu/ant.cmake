@@ -1,3 +1,5 @@
 aibo_add_test(NAME ant_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ant_test.cpp LIBS aibo::antmcoop)
 aibo_add_test(NAME ip_stack_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ip_stack_test.cpp
               LIBS aibo::net aibo::antmcoop)
+aibo_add_test(NAME tcp_gateway_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tcp_gateway_test.cpp
+              LIBS aibo::net)

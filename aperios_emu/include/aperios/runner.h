@@ -35,6 +35,10 @@ struct RunnerOptions {
     // once the tree's objects are loaded; they get the lifecycle hooks after
     // the tree's objects, and their services can be connected to.
     std::function<std::vector<OID>(Kernel&)> install_system_objects;
+    // OBJECT.CFG paths of Sony's system objects that the emulator provides
+    // itself (e.g. /MS/OPEN-R/SYSTEM/OBJS/TCPGW.BIN): such a line is not
+    // loaded, whether the file is on the stick or not. Matched ignoring case.
+    std::vector<std::string> system_files;
     // Host I/O (the network stack's sockets): called between messages with 0,
     // and, where the runner would sleep, with the wall time it may wait.
     std::function<void(Micros max_wait)> poll_io;
