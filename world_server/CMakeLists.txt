@@ -22,7 +22,7 @@ aibo_target_warnings(world_server)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_library(world_protocol STATIC src/protocol.cpp)
+add_library(world_protocol STATIC src/protocol.cpp src/input_check.cpp)
 add_library(aibo::world_protocol ALIAS world_protocol)
 target_include_directories(world_protocol PUBLIC include)
 aibo_target_warnings(world_protocol)
@@ -52,7 +52,8 @@ aibo_target_warnings(aibo-world)
 add_library(world_match STATIC src/match.cpp)
 add_library(aibo::world_match ALIAS world_match)
 target_include_directories(world_match PUBLIC include)
-target_link_libraries(world_match PRIVATE aperios_config)
+# world_server: the field, to refuse a start inside a wall (RobotPlacementError).
+target_link_libraries(world_match PRIVATE aperios_config world_server)
 aibo_target_warnings(world_match)
 
 add_executable(aibo-match app/aibo_match.cpp)

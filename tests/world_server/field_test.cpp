@@ -1,6 +1,7 @@
 // Tests the field description (world/field.h): the 2004 defaults, the field
 // file data/world/field_2004.world, the `key = value` parser and every error
-// it reports with its line, the dump's round trip, and the walls and posts
+// it reports with its line (a value outside its range among them), the dump's
+// round trip, and the walls and posts
 // built from a spec.
 #include <gtest/gtest.h>
 
@@ -74,8 +75,27 @@ TEST(FieldSpecTest, ReportsEveryErrorWithItsLine) {
                                 "bad.world:3: error: expected `name = value`",
                                 "bad.world:4: error: `restitution`: `half` is not a number (1)",
                                 "bad.world:5: error: `ball_radius` is already set on line 1",
-                                "bad.world:6: error: tick_s: must be positive",
+                                "bad.world:6: error: `tick_s` = -1 is outside [0.001, 0.1] (s)",
                             }));
+}
+
+TEST(FieldSpecTest, ValuesOutsideTheirRangeAreRefusedWithTheRange) {
+    // Each of these once reached the world: a tick of 1e300 s sent tick 0 in the Welcome, one
+    // of 100000 s overflowed it, a field 1e308 mm long turned the ball into NaN.
+    const FieldLoad load = ParseFieldSpec(
+        "tick_s = 1e300\n"
+        "field_length = 1e308\n"
+        "ball_radius = 0.001\n"
+        "max_robot_speed = 1e9\n",
+        "huge.world");
+    EXPECT_EQ(Errors(load),
+              (std::vector<std::string>{
+                  "huge.world:1: error: `tick_s` = 1e300 is outside [0.001, 0.1] (s)",
+                  "huge.world:2: error: `field_length` = 1e308 is outside [100, 100000] (mm)",
+                  "huge.world:3: error: `ball_radius` = 0.001 is outside [1, 1000] (mm)",
+                  "huge.world:4: error: `max_robot_speed` = 1e9 is outside [0, 10000] (mm/s)",
+              }));
+    EXPECT_TRUE(ParseFieldSpec("tick_s = 100000\n", "x.world").errors.size() == 1u);
 }
 
 TEST(FieldSpecTest, RejectsSpecsThatMakeNoSense) {
@@ -87,8 +107,8 @@ TEST(FieldSpecTest, RejectsSpecsThatMakeNoSense) {
         "odd.world");
     EXPECT_EQ(Errors(load),
               (std::vector<std::string>{
+                  "odd.world:2: error: `restitution` = 1.5 is outside [0, 1] (1)",
                   "odd.world:1: error: goal_width: must be positive and less than field_width",
-                  "odd.world:2: error: restitution: must be within [0, 1]",
                   "odd.world:4: error: kick_gain_max: must not be less than kick_gain_min",
               }));
 }

@@ -2,7 +2,8 @@
 // step in lock-step; a garbled, oversized or truncated frame closes only that robot's
 // connection with a logged reason naming it; a robot that stops answering is dropped after
 // the bound while the others go on; a robot that leaves is taken off or frozen; a bad
-// handshake is refused; and 32 robots joining and leaving in a loop leave no session behind.
+// handshake is refused; 32 robots joining and leaving in a loop leave no session behind; and
+// an acceptor out of file descriptors backs off and logs once instead of spinning.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,15 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/post.hpp>
@@ -416,6 +426,46 @@ TEST(WorldServer, ThirtyTwoRobotsJoinAndLeaveInALoop) {
     EXPECT_LT(peak_buffered, size_t{64 * 1024});
     ::testing::Test::RecordProperty("resident_kib_after_round_1", std::to_string(resident_before));
     ::testing::Test::RecordProperty("resident_kib_after_last", std::to_string(ResidentKiB()));
+}
+
+TEST(WorldServer, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
+    WorldFixture world;
+    // The client's socket is made while descriptors are left; its connection then waits in
+    // the listen backlog, which the acceptor cannot take while the table is full.
+    const int client = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(client, 0);
+    rlimit old_limit{};
+    ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &old_limit), 0);
+    rlimit low = old_limit;
+    low.rlim_cur = std::min<rlim_t>(old_limit.rlim_cur, 512);
+    ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
+    std::vector<int> fillers;
+    for (int fd = open("/dev/null", O_RDONLY); fd >= 0; fd = dup(fd)) fillers.push_back(fd);
+    ASSERT_EQ(errno, EMFILE);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(world.Port());
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(connect(client, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+    // Every accept fails while the table is full; a spinning loop logged thousands of lines.
+    ASSERT_FALSE(world.FindLog({"accept failed: Too many open files", "retrying"}).empty());
+    std::this_thread::sleep_for(600ms);
+    const std::string log = world.AllLog();
+    for (int fd : fillers) close(fd);
+    setrlimit(RLIMIT_NOFILE, &old_limit);
+    size_t reports = 0;
+    for (size_t at = log.find("accept failed"); at != std::string::npos;
+         at = log.find("accept failed", at + 1)) {
+        ++reports;
+    }
+    EXPECT_EQ(reports, 1u) << log;
+    // With descriptors back, the waiting connection is taken.
+    const auto deadline = std::chrono::steady_clock::now() + WAIT;
+    while (world.Stats().accepted_total == 0 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(5ms);
+    }
+    EXPECT_EQ(world.Stats().accepted_total, 1u);
+    close(client);
 }
 
 }  // namespace

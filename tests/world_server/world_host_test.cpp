@@ -3,10 +3,14 @@
 // the world and a single step steps once; PlaceRobot and PlaceBall move things (and refuse a
 // pose in a wall); nothing steps before the robots waited for are in; a robot that leaves is
 // taken off or frozen; a late robot is dropped with a log line naming it while the other goes
-// on; the same seed and inputs give the same final HashWorldState, another seed another; the
+// on; the slot of a robot that left is used again; the same seed and inputs give the same
+// final HashWorldState, another seed another; the
 // summary names every robot; the monitor's camera view asks a robot once until it answers,
 // keeps its latest image and serves those bytes, ignores stale or empty answers, and forgets
-// a robot that left.
+// a robot that left. Hostile robots: a RobotTick no ERS-210 could send (13089 joints, a joint
+// id the model lacks, a joint twice, a move of 100 m, a contact point far off) closes that one
+// robot with a log line naming it, and the other robot goes on; a name that could break a log
+// line, or another robot's name, is refused at the Hello.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -161,6 +165,20 @@ TEST(WorldHost, KickOffSlotsByTeamAndJoinOrder) {
     EXPECT_EQ(red1.welcome.start.y, world::KickOffPose(world::Team::Red, 1).y);
 }
 
+TEST(WorldHost, TheSlotOfARobotThatLeftIsUsedAgain) {
+    HostFixture world;
+    FakeRobot stays = Join(world, "stays");
+    // Robots come and go; each newcomer takes the free slot, never one past the side line.
+    for (int i = 0; i < 20; ++i) {
+        FakeRobot visitor = Join(world, "visitor" + std::to_string(i));
+        EXPECT_EQ(visitor.welcome.start.x, world::KickOffPose(world::Team::Red, 1).x);
+        EXPECT_EQ(visitor.welcome.start.y, world::KickOffPose(world::Team::Red, 1).y);
+        visitor.client->Leave("done");
+        const std::string name = "visitor" + std::to_string(i);
+        ASSERT_FALSE(world.FindLog({name, "taken off the field"}).empty());
+    }
+}
+
 TEST(WorldHost, TwoRobotsWalkIntoEachOtherAndStop) {
     HostFixture world(Placed({{"a", {-400.0, 0.0, 0.0}}, {"b", {400.0, 0.0, M_PI}}}));
     FakeRobot a = Join(world, "a");
@@ -272,6 +290,13 @@ TEST(WorldHost, PlaceRobotAndBallMoveThemAndAPoseInAWallIsRefused) {
     EXPECT_FALSE(world.OnWorld([id](auto& h) { return h.PlaceRobot(id + 99, 0.0, 0.0, 0.0); }));
     EXPECT_TRUE(world.OnWorld([](auto& h) { return h.PlaceBall(-300.0, 200.0); }));
     EXPECT_FALSE(world.OnWorld([](auto& h) { return h.PlaceBall(0.0, 1600.0); }));
+    // The reasons the monitor shows: a body through the end wall, the ball in a goal.
+    EXPECT_FALSE(world.OnWorld([id](auto& h) { return h.PlaceRobot(id, 2250.0, 1000.0, 0.0); }));
+    EXPECT_NE(world.OnWorld([](auto& h) { return h.PlaceRefusal(); }).find("overlaps a wall"),
+              std::string::npos);
+    EXPECT_FALSE(world.OnWorld([](auto& h) { return h.PlaceBall(2250.0, 0.0); }));
+    EXPECT_NE(world.OnWorld([](auto& h) { return h.PlaceRefusal(); }).find("in a goal"),
+              std::string::npos);
     auto ticks = Round({&a}, {world::RobotTick{}});
     ASSERT_EQ(ticks.size(), 1u);
     EXPECT_DOUBLE_EQ(ticks[0].pose.x, 500.0);
@@ -467,6 +492,73 @@ TEST(WorldHost, CameraPngAsksTheRobotOnceAndServesItsAnswer) {
     robot.client->Leave("done");
     ASSERT_FALSE(world.FindLog({"watcher", "left"}).empty());
     EXPECT_FALSE(ask().has_value());
+}
+
+struct HostileTick {
+    const char* what;
+    world::RobotTick tick;
+    const char* logged;
+};
+
+std::vector<HostileTick> HostileTicks() {
+    std::vector<HostileTick> out;
+    world::RobotTick many;
+    for (int i = 0; i < 13089; ++i) many.joints.push_back({static_cast<uint8_t>(i % 15), 0});
+    out.push_back({"13089 joints", many, "13089 joints, the ERS-210 has 15"});
+    world::RobotTick unknown;
+    unknown.joints.push_back({200, 0});
+    out.push_back({"joint id 200", unknown, "joint id 200"});
+    world::RobotTick twice;
+    twice.joints = {{3, 0}, {3, 1000}};
+    out.push_back({"a joint twice", twice, "joint id 3 twice"});
+    world::RobotTick far;
+    far.dx = 100000.0;
+    out.push_back({"dx 100000", far, "a move of 100000"});
+    world::RobotTick reach;
+    reach.contacts.push_back(world::WireContact{0.0, 0.0, 0.0, 0.0, 0.0});
+    out.push_back({"a paw at the centre spot, a metre away", reach, "contact point"});
+    return out;
+}
+
+TEST(WorldHost, AnImpossibleRobotTickClosesOnlyThatRobot) {
+    for (const HostileTick& hostile : HostileTicks()) {
+        SCOPED_TRACE(hostile.what);
+        HostFixture world;
+        FakeRobot steady = Join(world, "steady");
+        FakeRobot bad = Join(world, "hostile", world::Team::Blue);
+        // The frame itself is legal: under the 64 KiB limit, every value finite.
+        world::RobotTick tick = hostile.tick;
+        tick.tick = bad.tick;
+        const std::vector<uint8_t> frame = world::EncodeFrame(tick);
+        ASSERT_LE(frame.size(), world::FRAME_HEADER_SIZE + world::MAX_PAYLOAD_SIZE);
+        ASSERT_TRUE(bad.client->SendRaw(frame));
+        EXPECT_FALSE(bad.client->ReceiveTick(WAIT).has_value());
+        EXPECT_NE(bad.client->Error().find(hostile.logged), std::string::npos)
+            << bad.client->Error();
+        EXPECT_FALSE(world.FindLog({"127.0.0.1:", "(hostile)", "closed", hostile.logged}).empty());
+        // The other robot plays on alone, and sees nothing of the hostile one.
+        for (int i = 0; i < 3; ++i) {
+            auto ticks = Round({&steady}, {Walk(0, 1.0)});
+            ASSERT_EQ(ticks.size(), 1u);
+            EXPECT_TRUE(ticks[0].others.empty());
+        }
+    }
+}
+
+TEST(WorldHost, ANameThatCouldBreakALogLineOrIsTakenIsRefused) {
+    HostFixture world;
+    FakeRobot first = Join(world, "red1");
+    for (const std::string& name : {std::string("evil\nscore red 9 blue 0"), std::string("a b"),
+                                    std::string("red1")}) {
+        SCOPED_TRACE(name);
+        world::Client client;
+        world::Hello hello;
+        hello.robot_name = name;
+        EXPECT_FALSE(client.Connect("127.0.0.1", world.Port(), hello, WAIT).has_value());
+        EXPECT_NE(client.Error().find("name"), std::string::npos) << client.Error();
+    }
+    // The refused ones never reached the field.
+    EXPECT_EQ(world.OnWorld([](auto& h) { return h.Snapshot(); }).robots.size(), 1u);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Tests the world's step (world/step.h, world/state.h): robots that stop at
 // walls and at each other, the ball's friction and its bounces off walls,
 // posts and robots with coefficient 0.5, kicks, goals and the ball's
-// replacement when it leaves the field; and the determinism test: 10,000
+// replacement when it leaves the field; moves cut to what legs can do and swept
+// against walls; placements refused with a reason; and the determinism test: 10,000
 // ticks of 4 robots chasing and kicking the ball give the same state hash
 // twice with one seed and a different one with another seed.
 #include <gtest/gtest.h>
@@ -84,6 +85,59 @@ TEST(WorldStepTest, TurnIntoWallIsRefusedToo) {
     Step(spec, state, {Walk(0.0, 0.0, 0.3)}, rng);
     EXPECT_TRUE(state.robots[0].blocked);
     EXPECT_EQ(state.robots[0].heading, 0.0);
+}
+
+TEST(WorldStepTest, AMoveIsCutToWhatLegsCanDoInATick) {
+    const FieldSpec spec = DefaultField2004();
+    WorldState state;
+    state.robots.push_back(MakeRobot(1, 0.0, 0.0, 0.0));
+    Rng rng(1);
+    // 100 m forward and a full turn asked for in one tick: the legs give 8 mm and 0.1 rad.
+    Step(spec, state, {Walk(100000.0, 0.0, 6.0)}, rng);
+    EXPECT_NEAR(state.robots[0].x, spec.max_robot_speed * spec.tick_s, 1e-9);
+    EXPECT_NEAR(state.robots[0].heading, spec.max_robot_turn_rate * spec.tick_s, 1e-12);
+    EXPECT_NEAR(state.robots[0].distance_walked, 8.0, 1e-9);
+}
+
+TEST(WorldStepTest, AMoveIsSweptSoItCannotJumpAWall) {
+    // Legs far faster than the default: 320 mm a tick. A robot in the strip beside the +x
+    // goal, lengthwise along y, 10 mm from the goal's side wall, steps backwards into the
+    // goal box: the end pose alone touches nothing, the way there crosses the side wall.
+    FieldSpec spec = DefaultField2004();
+    spec.max_robot_speed = 40000.0;
+    const FieldGeometry geometry = BuildGeometry(spec);
+    const double x = spec.HalfLength() + 100.0;
+    const double y0 = spec.goal_width / 2.0 + ERS210_BODY_LENGTH / 2.0 + 10.0;
+    ASSERT_FALSE(RobotPlacementError(spec, geometry, x, y0, PI / 2.0));
+    ASSERT_FALSE(RobotPlacementError(spec, geometry, x, y0 - 320.0, PI / 2.0));
+    WorldState state;
+    state.robots.push_back(MakeRobot(1, x, y0, PI / 2.0));
+    Rng rng(1);
+    Step(spec, geometry, state, {Walk(-320.0)}, rng);
+    EXPECT_TRUE(state.robots[0].blocked);
+    EXPECT_EQ(state.robots[0].y, y0);
+}
+
+TEST(WorldStepTest, PlacementsInAWallOrOffTheFieldAreRefusedWithAReason) {
+    const FieldSpec spec = DefaultField2004();
+    const FieldGeometry geometry = BuildGeometry(spec);
+    EXPECT_FALSE(RobotPlacementError(spec, geometry, 0.0, 0.0, 0.0));
+    EXPECT_FALSE(RobotPlacementError(spec, geometry, -1000.0, 600.0, PI / 2.0));
+    const auto off = RobotPlacementError(spec, geometry, 99999.0, 0.0, PI);
+    ASSERT_TRUE(off);
+    EXPECT_NE(off->find("off the field"), std::string::npos) << *off;
+    // The centre inside the walls, the body through one: 289 mm long facing the end wall.
+    const auto through = RobotPlacementError(spec, geometry, 2250.0, 1000.0, 0.0);
+    ASSERT_TRUE(through);
+    EXPECT_NE(through->find("overlaps a wall"), std::string::npos) << *through;
+    EXPECT_TRUE(RobotPlacementError(spec, geometry, 0.0, std::nan(""), 0.0));
+    EXPECT_FALSE(BallPlacementError(spec, geometry, 0.0, 0.0));
+    // In the goal box it would be a goal at the next tick; over the side line, out.
+    const auto in_goal = BallPlacementError(spec, geometry, spec.HalfLength() + 150.0, 0.0);
+    ASSERT_TRUE(in_goal);
+    EXPECT_NE(in_goal->find("off the field"), std::string::npos) << *in_goal;
+    EXPECT_TRUE(BallPlacementError(spec, geometry, 0.0, spec.HalfWidth() + 100.0));
+    EXPECT_TRUE(BallPlacementError(spec, geometry, spec.HalfLength(), spec.goal_width / 2.0));
 }
 
 TEST(WorldStepTest, TwoRobotsStopOnContact) {

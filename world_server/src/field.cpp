@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -42,27 +43,31 @@ FieldGeometry BuildGeometry(const FieldSpec& spec) {
 const std::vector<FieldParameter>& FieldParameters() {
     static const std::vector<FieldParameter> params = {
         {"field_length", "mm", "length of the playing area inside the lines (along x)",
-         &FieldSpec::field_length},
+         &FieldSpec::field_length, 100.0, 100000.0},
         {"field_width", "mm", "width of the playing area inside the lines (along y)",
-         &FieldSpec::field_width},
-        {"wall_margin", "mm", "distance from every line out to the wall", &FieldSpec::wall_margin},
-        {"goal_width", "mm", "goal mouth between the posts' centres", &FieldSpec::goal_width},
-        {"goal_depth", "mm", "depth of the goal box behind the goal line", &FieldSpec::goal_depth},
-        {"goal_post_radius", "mm", "radius of a goal post", &FieldSpec::goal_post_radius},
-        {"ball_radius", "mm", "radius of the ball", &FieldSpec::ball_radius},
+         &FieldSpec::field_width, 100.0, 100000.0},
+        {"wall_margin", "mm", "distance from every line out to the wall", &FieldSpec::wall_margin, 0.0, 10000.0},
+        {"goal_width", "mm", "goal mouth between the posts' centres", &FieldSpec::goal_width, 1.0, 100000.0},
+        {"goal_depth", "mm", "depth of the goal box behind the goal line", &FieldSpec::goal_depth, 0.0, 10000.0},
+        {"goal_post_radius", "mm", "radius of a goal post", &FieldSpec::goal_post_radius, 0.0, 1000.0},
+        {"ball_radius", "mm", "radius of the ball", &FieldSpec::ball_radius, 1.0, 1000.0},
         {"ball_deceleration", "mm/s^2", "rolling friction as a constant deceleration",
-         &FieldSpec::ball_deceleration},
+         &FieldSpec::ball_deceleration, 0.0, 1e6},
         {"restitution", "1", "share of the normal speed kept in a bounce off a wall, post or robot",
-         &FieldSpec::restitution},
+         &FieldSpec::restitution, 0.0, 1.0},
         {"kick_gain_min", "1", "least ball speed per contact speed in a kick",
-         &FieldSpec::kick_gain_min},
+         &FieldSpec::kick_gain_min, 0.0, 10.0},
         {"kick_gain_max", "1", "greatest ball speed per contact speed in a kick",
-         &FieldSpec::kick_gain_max},
+         &FieldSpec::kick_gain_max, 0.0, 10.0},
         {"kick_angle_spread", "rad", "greatest random turn of a kick's direction",
-         &FieldSpec::kick_angle_spread},
+         &FieldSpec::kick_angle_spread, 0.0, 3.14159265358979323846},
         {"throw_in_inset", "mm", "how far inside the line a ball out of the field is put back",
-         &FieldSpec::throw_in_inset},
-        {"tick_s", "s", "length of one world tick", &FieldSpec::tick_s},
+         &FieldSpec::throw_in_inset, 0.0, 100000.0},
+        {"tick_s", "s", "length of one world tick", &FieldSpec::tick_s, 0.001, 0.1},
+        {"max_robot_speed", "mm/s", "fastest a robot's legs move its body; more is cut",
+         &FieldSpec::max_robot_speed, 0.0, 10000.0},
+        {"max_robot_turn_rate", "rad/s", "fastest a robot's legs turn its body; more is cut",
+         &FieldSpec::max_robot_turn_rate, 0.0, 100.0},
     };
     return params;
 }
@@ -173,6 +178,14 @@ FieldLoad ParseFieldSpec(std::string_view text, const std::string& file) {
             load.errors.push_back({file, line_no,
                                    "`" + name + "`: `" + std::string(value) +
                                        "` is not a number (" + param->unit + ")"});
+            continue;
+        }
+        if (number < param->min || number > param->max) {
+            char range[96];
+            std::snprintf(range, sizeof(range), "[%g, %g]", param->min, param->max);
+            load.errors.push_back({file, line_no,
+                                   "`" + name + "` = " + std::string(value) + " is outside " +
+                                       range + " (" + param->unit + ")"});
             continue;
         }
         load.spec.*(param->member) = number;

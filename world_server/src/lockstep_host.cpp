@@ -2,6 +2,8 @@
 // what it must get right is who is waited for, when a tick closes, and who is dropped.
 #include "world/lockstep_host.h"
 
+#include "world/input_check.h"
+
 #include <cmath>
 #include <vector>
 
@@ -77,6 +79,10 @@ void LockstepHost::OnInput(uint32_t robot_id, const RobotTick& tick) {
     }
     if (robot.has_input) {
         m_server->Drop(robot_id, "sent tick " + std::to_string(tick.tick) + " twice");
+        return;
+    }
+    if (std::optional<std::string> bad = CheckRobotTick(tick, robot.pose.x, robot.pose.y)) {
+        m_server->Drop(robot_id, *bad);
         return;
     }
     robot.has_input = true;

@@ -3,10 +3,13 @@
 // through shared_from_this(), so a session lives exactly as long as an operation needs it.
 #include "world/server.h"
 
+#include "accept_backoff.h"
+
 #include <array>
 #include <deque>
 #include <future>
 #include <iostream>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -47,7 +50,17 @@ public:
 
     void Send(const Message& message) {
         if (m_closed) return;
-        std::vector<uint8_t> frame = EncodeFrame(message);
+        std::vector<uint8_t> frame;
+        try {
+            frame = EncodeFrame(message);
+        } catch (const std::length_error& error) {
+            // The host let through something that does not fit a frame: this peer loses its
+            // session, the world and every other robot go on.
+            Close(std::string("cannot send ") + TypeName(static_cast<uint8_t>(TypeOf(message))) +
+                      ": " + error.what(),
+                  false);
+            return;
+        }
         m_queued_bytes += frame.size();
         if (m_queued_bytes > m_server.m_options.max_write_queue_bytes) {
             Close("not reading: " + std::to_string(m_queued_bytes) + " bytes queued", false);
@@ -140,7 +153,6 @@ private:
                 Close(reason, false, Message{Reject{reason}});
                 return;
             }
-            m_name = hello->robot_name;
             if (hello->model != MODEL_ERS210) {
                 std::string reason = "model \"" + hello->model + "\" is not " + MODEL_ERS210;
                 Close(reason, false, Message{Reject{reason}});
@@ -152,6 +164,9 @@ private:
                       Message{Reject{result.reject_reason.substr(0, MAX_REASON_LENGTH)}});
                 return;
             }
+            // Named only once the host accepted the name: until then it may hold anything,
+            // a newline included, and it goes into log lines.
+            m_name = hello->robot_name;
             m_joined = true;
             m_robot_id = result.welcome->robot_id;
             m_handshake_timer.cancel();
@@ -217,7 +232,8 @@ private:
 };
 
 Server::Server(asio::io_context& io, ServerOptions options, WorldHost& host)
-    : m_io(io), m_options(std::move(options)), m_host(host), m_acceptor(io),
+    : m_io(io), m_options(std::move(options)), m_host(host), m_acceptor(io), m_accept_timer(io),
+      m_accept_backoff(std::make_unique<detail::AcceptBackoff>()),
       m_live_session_objects(std::make_shared<size_t>(0)) {
     tcp::endpoint endpoint(asio::ip::make_address(m_options.bind_address), m_options.port);
     m_acceptor.open(endpoint.protocol());
@@ -230,6 +246,7 @@ Server::Server(asio::io_context& io, ServerOptions options, WorldHost& host)
 }
 
 Server::~Server() {
+    m_accept_timer.cancel();
     // Sessions still referenced by pending handlers must not call back into a dead server.
     for (const auto& session : m_sessions) session->Abort();
 }
@@ -238,6 +255,7 @@ void Server::Accept() {
     m_acceptor.async_accept([this](boost::system::error_code ec, tcp::socket socket) {
         if (m_stopped) return;
         if (!ec) {
+            m_accept_backoff->OnSuccess();
             ++m_accepted_total;
             // Lock-step frames are small and each waits for an answer: do not let Nagle's
             // algorithm hold them back.
@@ -250,7 +268,15 @@ void Server::Accept() {
         } else if (ec == asio::error::operation_aborted) {
             return;
         } else {
-            Log("world: accept failed: " + ec.message());
+            const std::string line =
+                m_accept_backoff->OnFailure(ec.message(), std::chrono::steady_clock::now());
+            if (!line.empty()) Log("world: " + line);
+            // Out of descriptors the same connection fails again at once: wait, do not spin.
+            m_accept_timer.expires_after(detail::AcceptBackoff::RETRY);
+            m_accept_timer.async_wait([this](const boost::system::error_code& timer_ec) {
+                if (!timer_ec && !m_stopped) Accept();
+            });
+            return;
         }
         Accept();
     });
@@ -318,6 +344,7 @@ void Server::Stop() {
     m_stopped = true;
     boost::system::error_code ignored;
     m_acceptor.close(ignored);
+    m_accept_timer.cancel();
     std::set<std::shared_ptr<Session>> sessions;
     sessions.swap(m_sessions);
     m_robots.clear();

@@ -1,7 +1,9 @@
 // One tick of the world; the rules are in step.h.
 #include "world/step.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "geometry.h"
 
@@ -48,6 +50,12 @@ bool HitsField(const Rect& rect, const FieldGeometry& geometry) {
     return false;
 }
 
+// Whether a point lies within the outer walls (or in a goal box that pokes through them).
+bool InsideWalls(const FieldSpec& spec, double x, double y) {
+    return std::fabs(x) <= spec.HalfLength() + std::max(spec.wall_margin, spec.goal_depth) &&
+           std::fabs(y) <= spec.HalfWidth() + spec.wall_margin;
+}
+
 // Rule 1: every robot's move, refused when it runs into a wall, a post or a robot.
 void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState& state,
                 const std::vector<RobotInput>& inputs, std::vector<Motion>& motions) {
@@ -58,6 +66,7 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         double x = 0.0, y = 0.0, heading = 0.0;
     };
     std::vector<Pose> proposed(n);
+    std::vector<double> turns(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         Robot& robot = state.robots[i];
         robot.blocked = false;
@@ -66,15 +75,40 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         if (robot.off_field || robot.frozen || i >= inputs.size()) continue;
         const RobotInput& in = inputs[i];
         if (in.dx == 0.0 && in.dy == 0.0 && in.dtheta == 0.0) continue;
+        double dx = in.dx;
+        double dy = in.dy;
+        const double max_move = spec.max_robot_speed * spec.tick_s;
+        const double move = std::hypot(dx, dy);
+        if (move > max_move) {
+            dx *= max_move / move;
+            dy *= max_move / move;
+        }
+        const double max_turn = spec.max_robot_turn_rate * spec.tick_s;
+        const double dtheta = std::clamp(in.dtheta, -max_turn, max_turn);
         const double c = std::cos(robot.heading);
         const double s = std::sin(robot.heading);
         Pose& p = proposed[i];
-        p.x = robot.x + c * in.dx - s * in.dy;
-        p.y = robot.y + s * in.dx + c * in.dy;
-        p.heading = WrapAngle(robot.heading + in.dtheta);
+        p.x = robot.x + c * dx - s * dy;
+        p.y = robot.y + s * dx + c * dy;
+        p.heading = WrapAngle(robot.heading + dtheta);
+        turns[i] = dtheta;
         after[i] = detail::MakeRect(p.x, p.y, p.heading, robot.length, robot.width);
         moving[i] = 1;
-        if (HitsField(after[i], geometry)) {
+        // Swept: no pose along the move may touch a wall, so that a long move cannot jump one.
+        const double quarter = 0.25 * std::min(robot.length, robot.width);
+        const int steps = std::max(1, static_cast<int>(std::ceil(std::max(
+                                          std::hypot(dx, dy) / quarter, std::fabs(dtheta) / 0.1))));
+        bool hits = !InsideWalls(spec, p.x, p.y);
+        for (int k = 1; k <= steps && !hits; ++k) {
+            const double f = static_cast<double>(k) / steps;
+            const Rect along = k == steps ? after[i]
+                                          : detail::MakeRect(robot.x + f * (p.x - robot.x),
+                                                             robot.y + f * (p.y - robot.y),
+                                                             robot.heading + f * dtheta,
+                                                             robot.length, robot.width);
+            hits = HitsField(along, geometry);
+        }
+        if (hits) {
             moving[i] = 0;
             after[i] = before[i];
             robot.blocked = true;
@@ -105,7 +139,7 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         Robot& robot = state.robots[i];
         const Pose& p = proposed[i];
         motions[i].velocity = {(p.x - robot.x) / spec.tick_s, (p.y - robot.y) / spec.tick_s};
-        motions[i].omega = inputs[i].dtheta / spec.tick_s;
+        motions[i].omega = turns[i] / spec.tick_s;
         robot.distance_walked += std::hypot(p.x - robot.x, p.y - robot.y);
         robot.x = p.x;
         robot.y = p.y;
@@ -293,7 +327,46 @@ void Referee(const FieldSpec& spec, WorldState& state, StepEvents& events) {
     ball.vy = 0.0;
 }
 
+std::string Mm(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.0f", value);
+    return buffer;
+}
+
 }  // namespace
+
+std::optional<std::string> RobotPlacementError(const FieldSpec& spec, const FieldGeometry& geometry,
+                                               double x, double y, double heading, double length,
+                                               double width) {
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(heading)) {
+        return std::string("the pose is not a finite number");
+    }
+    if (!InsideWalls(spec, x, y) || std::fabs(x) > spec.HalfLength() + spec.wall_margin) {
+        return "off the field: " + Mm(x) + ", " + Mm(y) + " mm is outside the walls (x within " +
+               Mm(spec.HalfLength() + spec.wall_margin) + ", y within " +
+               Mm(spec.HalfWidth() + spec.wall_margin) + " mm of the centre)";
+    }
+    if (HitsField(detail::MakeRect(x, y, heading, length, width), geometry)) {
+        return "at " + Mm(x) + ", " + Mm(y) + " mm the body overlaps a wall or a goal post";
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> BallPlacementError(const FieldSpec& spec, const FieldGeometry& geometry,
+                                              double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return std::string("not a finite number");
+    const double r = spec.ball_radius;
+    if (std::fabs(x) - r > spec.HalfLength() || std::fabs(y) - r > spec.HalfWidth()) {
+        return "off the field: at " + Mm(x) + ", " + Mm(y) +
+               " mm the ball is wholly over a line (in a goal or out)";
+    }
+    for (const Circle& post : geometry.posts) {
+        if (std::hypot(x - post.x, y - post.y) < r + post.radius) {
+            return "at " + Mm(x) + ", " + Mm(y) + " mm the ball overlaps a goal post";
+        }
+    }
+    return std::nullopt;
+}
 
 StepEvents Step(const FieldSpec& spec, WorldState& state, const std::vector<RobotInput>& inputs,
                 Rng& rng) {

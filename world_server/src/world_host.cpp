@@ -2,6 +2,8 @@
 // ticking and pausing are in world_host.h.
 #include "world/world_host.h"
 
+#include "world/input_check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -91,6 +93,17 @@ void SimulationHost::Attach(Server& server) {
 
 WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::string& peer) {
     JoinResult result;
+    if (std::optional<std::string> bad = CheckRobotName(hello.robot_name)) {
+        result.reject_reason = *bad;
+        return result;
+    }
+    for (const Robot& other : m_state.robots) {
+        if (other.name == hello.robot_name) {
+            result.reject_reason = "the name \"" + hello.robot_name + "\" is robot " +
+                                   std::to_string(other.id) + "'s";
+            return result;
+        }
+    }
     if (m_state.robots.size() >= m_options.max_robots) {
         result.reject_reason =
             "the field is full (" + std::to_string(m_options.max_robots) + " robots)";
@@ -100,8 +113,13 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     Pose pose;
     if (auto it = m_options.placements.find(hello.robot_name); it != m_options.placements.end()) {
         pose = it->second;
+    } else if (std::optional<Pose> free = FreeKickOffPose(hello.team)) {
+        pose = *free;
     } else {
-        pose = KickOffPose(hello.team, m_team_joined[static_cast<int>(hello.team)]++);
+        --m_next_id;
+        result.reject_reason = std::string("no free kick-off slot for team ") +
+                               TeamName(hello.team);
+        return result;
     }
     Robot robot;
     robot.id = id;
@@ -135,6 +153,24 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
         TeamName(hello.team) + ") from " + peer + " joins at " + Fixed(pose.x, 0) + ", " +
         Fixed(pose.y + 0.0, 0) + " mm, " + Fixed(pose.heading * 180.0 / M_PI, 0) + " deg");
     return result;
+}
+
+std::optional<Pose> SimulationHost::FreeKickOffPose(Team team) const {
+    // The first slot nobody stands on, so that slots of robots that left are used again and a
+    // long-running world never places a robot past the side line.
+    for (size_t n = 0; n < MAX_KICK_OFF_SLOTS; ++n) {
+        const Pose pose = KickOffPose(team, n);
+        if (RobotPlacementError(m_options.field, m_geometry, pose.x, pose.y, pose.heading)) {
+            continue;
+        }
+        const bool taken = std::any_of(
+            m_state.robots.begin(), m_state.robots.end(), [&pose](const Robot& robot) {
+                return !robot.off_field &&
+                       std::hypot(robot.x - pose.x, robot.y - pose.y) < ERS210_BODY_LENGTH;
+            });
+        if (!taken) return pose;
+    }
+    return std::nullopt;
 }
 
 RobotInput SimulationHost::ToInput(const Robot& robot, const RobotTick& tick) const {
@@ -174,6 +210,12 @@ void SimulationHost::OnInput(uint32_t robot_id, const RobotTick& tick) {
     const int id = static_cast<int>(robot_id);
     const Robot* robot = FindRobot(m_state, id);
     if (robot == nullptr || robot->frozen || robot->off_field) return;
+    if (std::optional<std::string> bad = CheckRobotTick(tick, robot->x, robot->y)) {
+        // Nothing of it reaches the world: its joints would go into every other robot's
+        // WorldTick. The server's log line names the peer and the robot.
+        m_server->Drop(robot_id, *bad);
+        return;
+    }
     m_members[id].joints = tick.joints;
     const RobotInput input = ToInput(*robot, tick);
     if (m_realtime) {
@@ -421,17 +463,17 @@ void SimulationHost::SetSpeed(double factor) {
     }
 }
 
-bool SimulationHost::InsideWalls(double x, double y, double margin) const {
-    const FieldSpec& f = m_options.field;
-    return std::isfinite(x) && std::isfinite(y) &&
-           std::fabs(x) <= f.HalfLength() + f.wall_margin - margin &&
-           std::fabs(y) <= f.HalfWidth() + f.wall_margin - margin;
-}
-
 bool SimulationHost::PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) {
     Robot* robot = FindRobot(m_state, id);
-    if (robot == nullptr || !std::isfinite(heading_rad)) return false;
-    if (!InsideWalls(x_mm, y_mm, robot->width / 2.0)) return false;
+    if (robot == nullptr) {
+        m_place_refusal = "no robot " + std::to_string(id);
+        return false;
+    }
+    if (std::optional<std::string> bad = RobotPlacementError(
+            m_options.field, m_geometry, x_mm, y_mm, heading_rad, robot->length, robot->width)) {
+        m_place_refusal = "robot " + std::to_string(id) + " cannot stand there: " + *bad;
+        return false;
+    }
     robot->x = x_mm;
     robot->y = y_mm;
     robot->heading = std::remainder(heading_rad, 2.0 * M_PI);
@@ -440,7 +482,11 @@ bool SimulationHost::PlaceRobot(int id, double x_mm, double y_mm, double heading
 }
 
 bool SimulationHost::PlaceBall(double x_mm, double y_mm) {
-    if (!InsideWalls(x_mm, y_mm, m_options.field.ball_radius)) return false;
+    if (std::optional<std::string> bad =
+            BallPlacementError(m_options.field, m_geometry, x_mm, y_mm)) {
+        m_place_refusal = "the ball cannot lie there: " + *bad;
+        return false;
+    }
     m_state.ball = world::Ball{x_mm, y_mm, 0.0, 0.0};
     return true;
 }

@@ -67,6 +67,12 @@ struct FieldSpec {
     // The world's tick: the ERS-210's 8 ms motion frame.
     double tick_s = 0.008;
 
+    // The most a robot's legs move its body: a move or turn asked for beyond
+    // these in one tick is cut to them (Step, step.h). Four times the fastest
+    // gaits of the league's ERS-210 teams, so that no real gait is cut.
+    double max_robot_speed = 1000.0;    // mm/s
+    double max_robot_turn_rate = 12.5;  // rad/s, 0.1 rad in an 8 ms tick
+
     double HalfLength() const { return field_length / 2.0; }
     double HalfWidth() const { return field_width / 2.0; }
 };
@@ -100,6 +106,10 @@ struct FieldParameter {
     const char* unit;
     const char* description;
     double FieldSpec::*member;
+    // The range a file may set it to; beyond it the world's arithmetic (a u32 of
+    // microseconds in the Welcome, the ball's sub-steps) stops making sense.
+    double min;
+    double max;
 };
 
 // Every parameter of a FieldSpec, in file order.
@@ -129,7 +139,8 @@ struct FieldLoad {
 // left out keep the 2004 defaults. An unknown name (with a "did you mean"), a
 // value that is not a number, a name given twice or a spec that makes no sense
 // (goal wider than the field, a negative radius, ...) is an error naming the
-// line. Pure: `file` is only the name to report.
+// line, as does a value outside the parameter's range (FieldParameter::min,
+// max; the message gives the range). Pure: `file` is only the name to report.
 FieldLoad ParseFieldSpec(std::string_view text, const std::string& file);
 
 // Reads and parses a field file; a file that cannot be read is one error.

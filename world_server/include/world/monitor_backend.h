@@ -37,6 +37,9 @@ public:
     // ball (at rest), as a referee's hand would.
     virtual bool PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) = 0;
     virtual bool PlaceBall(double x_mm, double y_mm) = 0;
+    // Why the last PlaceRobot or PlaceBall that returned false refused, for the page to show
+    // ("" when the backend does not say).
+    virtual std::string PlaceRefusal() const { return {}; }
 };
 
 }  // namespace world

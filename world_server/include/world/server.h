@@ -16,6 +16,7 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include "world/protocol.h"
 
@@ -23,6 +24,9 @@ namespace world {
 
 class Server;
 class Session;
+namespace detail {
+class AcceptBackoff;
+}
 
 // What the server needs from the world. The server calls these on its io_context thread.
 class WorldHost {
@@ -119,6 +123,9 @@ private:
     ServerOptions m_options;
     WorldHost& m_host;
     boost::asio::ip::tcp::acceptor m_acceptor;
+    // After a failed accept (out of descriptors) the next waits on this timer.
+    boost::asio::steady_timer m_accept_timer;
+    std::unique_ptr<detail::AcceptBackoff> m_accept_backoff;
     uint16_t m_port = 0;
     bool m_stopped = false;
     std::set<std::shared_ptr<Session>> m_sessions;

@@ -11,8 +11,12 @@
 //    overlap before the tick both have their proposals refused. A refused
 //    robot stays where it was, turn included: "a robot that collides with a
 //    robot or a wall moves no further". The rule does not depend on the
-//    robots' order. Robots placed overlapping may still move (apart or not);
-//    a robot placed into a wall stays there until moved.
+//    robots' order. Robots placed overlapping may still move (apart or not).
+//    A move is first bounded by what legs can do in a tick (max_robot_speed
+//    and max_robot_turn_rate times tick_s; the rest of it is lost, as a paw
+//    slips) and then swept: every pose along it, in steps of a quarter of the
+//    body's width, is checked against walls and posts, so that no move passes
+//    through a wall, and the body's centre must stay inside the walls.
 // 2. Kicks. Each contact point (paw, head) that overlaps the ball while its
 //    speed along the normal towards the ball exceeds the ball's sends the ball
 //    off along that normal (gain and angle drawn from the Rng, FieldSpec's
@@ -37,6 +41,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "world/field.h"
@@ -82,5 +88,18 @@ StepEvents Step(const FieldSpec& spec, WorldState& state, const std::vector<Robo
 // The same, with the geometry already built from spec (the server builds it once).
 StepEvents Step(const FieldSpec& spec, const FieldGeometry& geometry, WorldState& state,
                 const std::vector<RobotInput>& inputs, Rng& rng);
+
+// Why a robot of this size cannot be put at this pose by a referee's hand (aibo-world --place,
+// a match file's start, the monitor's drag): a coordinate that is not a finite number, the
+// body's centre outside the walls, or the body overlapping a wall or a goal post. nullopt
+// where it may stand.
+std::optional<std::string> RobotPlacementError(const FieldSpec& spec, const FieldGeometry& geometry,
+                                               double x, double y, double heading,
+                                               double length = ERS210_BODY_LENGTH,
+                                               double width = ERS210_BODY_WIDTH);
+// The same for the ball at rest: it must lie on the field, not wholly over a line (the referee
+// would at once score it as a goal or throw it in), and not on a post.
+std::optional<std::string> BallPlacementError(const FieldSpec& spec, const FieldGeometry& geometry,
+                                              double x, double y);
 
 }  // namespace world

@@ -4,8 +4,11 @@
 //
 // Joining. The protocol's Hello carries no start pose, so the host places each robot: at a
 // pose the host was told for its name (SimulationOptions::placements, aibo-world --place),
-// else at its team's next kick-off slot in join order (KickOffPose). The Welcome tells the
-// robot where it stands.
+// else at the first of its team's kick-off slots (KickOffPose) that nobody stands on, so that
+// the slot of a robot that left is used again. The Welcome tells the robot where it stands.
+// A name that could break a log line (CheckRobotName) or that a robot on the field already
+// has is refused, and so is every RobotTick no ERS-210 could send (CheckRobotTick,
+// input_check.h): that robot is dropped, the others go on.
 //
 // Ticking. In lock-step (the default) tick t is stepped once every robot on the field and
 // not frozen has sent its RobotTick for t; a robot whose input is late_bound late is dropped
@@ -58,6 +61,9 @@ constexpr uint8_t JOINT_COUNT = 15;
 // Where the n-th robot (0-based) of a team stands at kick-off: in its own half, facing the
 // other goal, the first one a metre behind the centre spot, the next ones beside and behind.
 Pose KickOffPose(Team team, size_t n);
+// A robot joins at the first of a team's slots 0 .. MAX_KICK_OFF_SLOTS - 1 that lies on the
+// field and that no robot stands on; with none free it is refused.
+constexpr size_t MAX_KICK_OFF_SLOTS = 64;
 
 struct SimulationOptions {
     FieldSpec field = DefaultField2004();
@@ -114,6 +120,7 @@ public:
     void SetSpeed(double factor) override;
     bool PlaceRobot(int id, double x_mm, double y_mm, double heading_rad) override;
     bool PlaceBall(double x_mm, double y_mm) override;
+    std::string PlaceRefusal() const override { return m_place_refusal; }
 
     // The latest camera PNG the robot sent (plain render, CMOS image and colour classes side
     // by side), or nothing before the first arrives or for a robot not connected. Each call
@@ -154,7 +161,7 @@ private:
     bool Gathered() const { return m_joined >= m_options.wait_for_robots; }
     WorldTick TickFor(uint32_t robot_id, uint64_t tick) const;
     Micros Now() const;
-    bool InsideWalls(double x, double y, double margin) const;
+    std::optional<Pose> FreeKickOffPose(Team team) const;
     void Log(const std::string& line) const;
 
     SimulationOptions m_options;
@@ -169,7 +176,7 @@ private:
     std::map<int, Camera> m_cameras;  // connected robots only
     uint32_t m_next_camera_request = 1;
     std::map<int, RobotRecord> m_records;
-    std::map<int, size_t> m_team_joined;  // robots joined per team, for kick-off slots
+    std::string m_place_refusal;
     int m_next_id = 1;
     size_t m_joined = 0;
     bool m_paused = false;
