@@ -1,6 +1,7 @@
 // Tests of the aibo-world executable as a process: it listens on loopback on the port it
 // prints, steps two robots in lock-step, goes on when one of them vanishes or sends garbage,
-// refuses bad options and a bad field file with a message, stops cleanly on SIGTERM, and
+// refuses bad options (a place in a wall, a duration out of range) and a bad field file with
+// a message, stops cleanly on SIGTERM, and
 // stops after --ticks with the summary written.
 #include <gtest/gtest.h>
 
@@ -125,6 +126,27 @@ TEST(AiboWorld, RefusesBadOptions) {
     WorldProcess bad_place({"--place", "alpha=1,2"});
     EXPECT_NE(bad_place.Line().find("--place needs NAME=X,Y,DEG"), std::string::npos);
     EXPECT_EQ(bad_place.Wait(), 2);
+}
+
+TEST(AiboWorld, RefusesAPlaceInAWallAndValuesOutOfRange) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string said;
+    };
+    const Case CASES[] = {
+        {{"--place", "alpha=99999,0,180"}, "--place alpha: off the field"},
+        {{"--place", "alpha=0,1500,0"}, "--place alpha: at 0, 1500 mm the body overlaps a wall"},
+        {{"--place", "bad\nname=0,0,0"}, "--place bad"},
+        {{"--duration", "1e13"}, "--duration needs a number of seconds in (0, 1e+06]"},
+        {{"--ticks", "99999999999"}, "--ticks needs a number from 1 to 4294967295"},
+    };
+    for (const Case& c : CASES) {
+        SCOPED_TRACE(c.said);
+        WorldProcess world(c.args);
+        const std::string line = world.Line();
+        EXPECT_NE(line.find(c.said), std::string::npos) << line;
+        EXPECT_EQ(world.Wait(), 2);
+    }
 }
 
 TEST(AiboWorld, ABadFieldFileIsRefusedNamingItsLine) {

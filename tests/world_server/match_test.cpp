@@ -3,9 +3,12 @@
 // world's summary file parses and round-trips; and aibo-match, run with fake
 // world and robot scripts, starts every process with the contract's
 // arguments, goes on when a robot crashes, shows progress and prints the
-// summary, and says so when the world never listens.
+// summary, and says so when the world never listens. A start inside a wall or off the
+// field is refused on its line; progress lines reach a pipe while the match runs; a world
+// that ignores SIGTERM is killed after the grace period, and the launcher says so.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -73,6 +76,11 @@ TEST(MatchFileTest, EachMistakeNamesFileAndLine) {
          "bad.match:2: robot: team must be red or blue, got 'green'"},
         {"robot name=a team=red ms=x\n", "bad.match:1: robot a needs start="},
         {"robot name=a team=red ms=x start=1,2\n", "bad.match:1: robot: start must be X,Y,DEG"},
+        {"robot name=a team=red ms=x start=99999,0,180\n",
+         "bad.match:1: robot: start 99999,0,180 is refused: off the field"},
+        {"robot name=a team=red ms=x start=0,1500,0\n",
+         "bad.match:1: robot: start 0,1500,0 is refused: at 0, 1500 mm the body overlaps a wall"},
+        {"robot name=a team=red ms=x start=0,nan,0\n", "bad.match:1: robot: start must be X,Y,DEG"},
         {ROBOT + ROBOT, "bad.match:2: robot name a is taken (line 1)"},
         {"robot name=a/b team=red ms=x start=0,0,0\n", "bad.match:1: robot: name must be"},
         {"robot name=a team=red ms=x start=0,0,0 colour=red\n",
@@ -194,13 +202,15 @@ protected:
         fs::permissions(scratch / "world.sh", fs::perms::owner_all);
     }
 
-    aibo_test::RunResult Launch(const std::string& match) {
+    aibo_test::RunResult Launch(const std::string& match, int timeout_s = 30) {
         WriteFile(scratch / "test.match", match);
-        return RunCommand("sh -c \"cd '" + scratch.string() +
-                              "' && '" AIBO_BIN_DIR
-                              "/aibo-match' test.match --world-bin ./world.sh --robot-bin "
-                              "./robot.sh --out out --timeout 30\"",
+        return RunCommand("sh -c \"cd '" + scratch.string() + "' && " + Command(timeout_s) + "\"",
                           scratch, 60);
+    }
+    std::string Command(int timeout_s) const {
+        return "'" AIBO_BIN_DIR "/aibo-match' test.match --world-bin ./world.sh --robot-bin "
+               "./robot.sh --out out --timeout " +
+               std::to_string(timeout_s);
     }
 
     fs::path scratch;
@@ -277,6 +287,53 @@ TEST_F(LauncherTest, AMissingTreeStopsItBeforeAnythingStarts) {
               std::string::npos)
         << r.err;
     EXPECT_FALSE(fs::exists(scratch / "args-world"));
+}
+
+TEST_F(LauncherTest, ProgressLinesGoThroughAPipeWhileTheMatchRuns) {
+    // The world holds the match open until the test has seen a progress line; a launcher
+    // that buffered its stdout would show none before the end, and the world would give up.
+    const fs::path seen = scratch / "progress-seen";
+    const fs::path gave_up = scratch / "world-gave-up";
+    WriteWorld("echo 'listening on 127.0.0.1:45678'\n"
+               "echo 'tick 125 score red 0 blue 0'\n"
+               "i=0\n"
+               "while [ ! -e '" + seen.string() + "' ]; do\n"
+               "  i=$((i+1)); [ $i -gt 300 ] && { touch '" + gave_up.string() + "'; break; }\n"
+               "  sleep 0.1\n"
+               "done\n"
+               "printf 'ticks 125\\nscore red 0 blue 0\\n' > \"$summary\"\n");
+    WriteFile(scratch / "test.match", "robot name=red1 team=red ms=ms/red1 start=0,0,0\n");
+    FILE* pipe = popen(("cd '" + scratch.string() + "' && " + Command(60) + " 2>/dev/null").c_str(),
+                       "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char line[512];
+    bool progress = false;
+    while (std::fgets(line, sizeof(line), pipe)) {
+        out += line;
+        if (!progress && std::string(line).find("robots alive") != std::string::npos) {
+            progress = true;
+            WriteFile(seen, "");
+        }
+    }
+    EXPECT_EQ(pclose(pipe), 0) << out;
+    EXPECT_TRUE(progress) << out;
+    EXPECT_FALSE(fs::exists(gave_up)) << "the progress line came only at the end:\n" << out;
+}
+
+TEST_F(LauncherTest, AWorldThatIgnoresSigtermIsKilledAndThatIsReported) {
+    // A world stuck in a handler that never returns: SIGTERM does nothing.
+    WriteWorld("trap '' TERM\n"
+               "echo 'listening on 127.0.0.1:45678'\n"
+               "while :; do sleep 0.1; done\n");
+    auto r = Launch("robot name=red1 team=red ms=ms/red1 start=0,0,0\n", 1);
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("the match ran past 1 s of wall time"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the world (pid "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("did not stop within 5 s of SIGTERM; killing it (SIGKILL)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.out.find("world ended: killed by signal 9"), std::string::npos) << r.out;
 }
 
 }  // namespace

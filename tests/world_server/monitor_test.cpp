@@ -2,7 +2,9 @@
 // with the robots where the backend has them, /info, the camera route, WebSocket snapshots,
 // every command (and a garbled one answered with an error on a socket that stays open), a
 // slow client that has frames dropped, the recording (one parseable line per snapshot) and
-// its replay; and the monitor's own JSON reader and writer.
+// its replay; and the monitor's own JSON reader and writer. A WebSocket upgrade from another
+// origin than the monitor's own (or one allowed by flag) is refused with 403.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -111,6 +113,7 @@ public:
         m_state.ball = world::Ball{x, y, 0.0, 0.0};
         return true;
     }
+    std::string PlaceRefusal() const override { return "the fake field ends at 2300 mm"; }
 
 private:
     mutable std::mutex m_mutex;
@@ -310,6 +313,73 @@ TEST(MonitorHttp, CameraImagesComeFromTheCallback) {
     EXPECT_EQ(HttpGet(without.Port(), "/camera/10.png").status, 404u);
 }
 
+// A browser's WebSocket upgrade, as a page served from origin would send it: the status and
+// body of the answer (101 when accepted).
+HttpResult UpgradeFrom(uint16_t port, const std::string& origin) {
+    asio::io_context io;
+    beast::tcp_stream stream(io);
+    stream.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+    http::request<http::empty_body> request{http::verb::get, "/ws", 11};
+    request.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+    request.set(http::field::connection, "Upgrade");
+    request.set(http::field::upgrade, "websocket");
+    request.set(http::field::sec_websocket_version, "13");
+    request.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+    if (!origin.empty()) request.set(http::field::origin, origin);
+    http::write(stream, request);
+    beast::flat_buffer buffer;
+    http::response_parser<http::string_body> parser;
+    parser.skip(false);
+    http::read_header(stream, buffer, parser);
+    HttpResult result;
+    result.status = parser.get().result_int();
+    if (result.status != 101) {
+        http::read(stream, buffer, parser);
+        result.body = parser.get().body();
+    }
+    beast::error_code ignored;
+    stream.socket().shutdown(tcp::socket::shutdown_both, ignored);
+    return result;
+}
+
+TEST(MonitorWebSocket, OnlyTheMonitorsOwnOriginMayOpenTheSocket) {
+    std::vector<std::string> log;
+    std::mutex log_mutex;
+    world::MonitorOptions options;
+    options.log = [&](const std::string& line) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        log.push_back(line);
+    };
+    Harness harness(options);
+    const std::string port = std::to_string(harness.Port());
+    // Any other page open in a browser on this machine: refused, with how to allow it.
+    const HttpResult evil = UpgradeFrom(harness.Port(), "http://evil.example");
+    EXPECT_EQ(evil.status, 403u);
+    EXPECT_NE(evil.body.find("origin http://evil.example is not the monitor's own"),
+              std::string::npos)
+        << evil.body;
+    EXPECT_NE(evil.body.find("--monitor-origin"), std::string::npos) << evil.body;
+    // Another port on the same host is another origin.
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "http://127.0.0.1:1").status, 403u);
+    // The monitor's own page, by either name, and a program that sends no Origin.
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "http://127.0.0.1:" + port).status, 101u);
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "http://localhost:" + port).status, 101u);
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "").status, 101u);
+    harness.Stop();
+    std::lock_guard<std::mutex> lock(log_mutex);
+    EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const std::string& line) {
+        return line.find("refused a WebSocket: origin http://evil.example") != std::string::npos;
+    }));
+}
+
+TEST(MonitorWebSocket, AnOriginAllowedByFlagMayOpenTheSocket) {
+    world::MonitorOptions options;
+    options.allowed_origins = {"http://team-laptop:5280"};
+    Harness harness(options);
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "http://team-laptop:5280").status, 101u);
+    EXPECT_EQ(UpgradeFrom(harness.Port(), "http://team-laptop:5281").status, 403u);
+}
+
 TEST(MonitorWebSocket, PushesSnapshots) {
     Harness harness(TestOptions());
     WsClient client(harness.Port());
@@ -363,7 +433,10 @@ TEST(MonitorWebSocket, PlaceRobotMovesTheBackendsRobot) {
     EXPECT_EQ(Type(unknown), "error");
     EXPECT_NE(unknown.Find("message")->string.find("no robot 99"), std::string::npos);
     client.Send(R"({"cmd":"place_ball","x":9000,"y":0})");
-    EXPECT_EQ(Type(client.ReadAnswer()), "error");
+    world::JsonValue off = client.ReadAnswer();
+    EXPECT_EQ(Type(off), "error");
+    // With the backend's reason, for the page to show.
+    EXPECT_EQ(off.Find("message")->string, "place_ball: the fake field ends at 2300 mm");
 }
 
 TEST(MonitorWebSocket, PauseStepAndSpeed) {

@@ -86,25 +86,27 @@ public:
 
     bool PlaceRobot(int id, double x, double y, double heading) override {
         world::Robot* robot = world::FindRobot(m_state, id);
-        if (!robot || !InsideWalls(x, y, robot->width / 2.0)) return false;
+        if (!robot) return false;
+        m_refusal = world::RobotPlacementError(m_spec, m_geometry, x, y, heading, robot->length,
+                                               robot->width)
+                        .value_or("");
+        if (!m_refusal.empty()) return false;
         robot->x = x;
         robot->y = y;
         robot->heading = heading;
         return true;
     }
     bool PlaceBall(double x, double y) override {
-        if (!InsideWalls(x, y, m_spec.ball_radius)) return false;
+        m_refusal = world::BallPlacementError(m_spec, m_geometry, x, y).value_or("");
+        if (!m_refusal.empty()) return false;
         m_state.ball = world::Ball{x, y, 0.0, 0.0};
         m_ball_rest = 0;
         return true;
     }
 
-private:
-    bool InsideWalls(double x, double y, double margin) const {
-        return std::fabs(x) <= m_spec.HalfLength() + m_spec.wall_margin - margin &&
-               std::fabs(y) <= m_spec.HalfWidth() + m_spec.wall_margin - margin;
-    }
+    std::string PlaceRefusal() const override { return m_refusal; }
 
+private:
     void StepWorld() {
         std::vector<world::RobotInput> inputs(m_state.robots.size());
         double dx = WALK_SPEED * m_spec.tick_s;
@@ -153,6 +155,7 @@ private:
     bool m_paused;
     double m_speed = 1.0;
     double m_due = 0.0;  // ticks owed to the wall clock
+    std::string m_refusal;  // why the last place was refused
     int m_ball_rest = 0;
     std::chrono::steady_clock::time_point m_last;
 };
@@ -161,6 +164,8 @@ void Usage(std::ostream& out) {
     out << "usage: aibo-monitor-demo [options]\n"
            "  --port N         port of the monitor (default 5280; 0 picks a free one)\n"
            "  --bind ADDRESS   address to listen on (default 127.0.0.1)\n"
+           "  --monitor-origin URL  let pages from URL (* for any) use the WebSocket;\n"
+           "                   repeatable (default: only the monitor's own page)\n"
            "  --web-root DIR   the page's folder (default the source tree's world_server/web)\n"
            "  --robots N       robots on the field, 1 to 8 (default 4)\n"
            "  --seed N         seed of the ball's pushes (default 0)\n"
@@ -229,6 +234,9 @@ int main(int argc, char** argv) {
         } else if (arg == "--bind") {
             if (!value()) return 2;
             options.bind_address = text;
+        } else if (arg == "--monitor-origin") {
+            if (!value()) return 2;
+            options.allowed_origins.push_back(text);
         } else if (arg == "--web-root") {
             if (!value()) return 2;
             options.web_root = text;

@@ -9,11 +9,13 @@
 #include <memory>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 
+#include "world/input_check.h"
 #include "world/match.h"
 #include "world/monitor.h"
 #include "world/server.h"
@@ -44,10 +46,19 @@ void Usage(std::ostream& out) {
            "  --summary FILE     write the summary (robots, goals, touches, distance): JSON\n"
            "                     for a .json file, else the text aibo-match reads\n"
            "  --monitor PORT     serve the web monitor on PORT (0 picks one; printed)\n"
+           "  --monitor-origin URL  let pages from URL (e.g. http://laptop:5280; * for any)\n"
+           "                     control the world through the monitor; repeatable (default:\n"
+           "                     only the monitor's own page)\n"
            "  --record FILE      record the match for the monitor (JSON lines)\n"
            "  --replay FILE      serve a recording in the monitor and nothing else\n"
            "  --help             this text\n";
 }
+
+// The wire's tick is a u32 (protocol.h): no match may run longer.
+constexpr unsigned long long MAX_TICKS = 0xFFFFFFFFull;
+// About 11 days of world time: far past any match, and within the ticks' limit even at the
+// shortest tick a field file may set (1 ms).
+constexpr double MAX_SECONDS = 1e6;
 
 bool ParseNumber(const std::string& text, unsigned long long max, unsigned long long& value) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
@@ -88,6 +99,7 @@ int main(int argc, char** argv) {
     int monitor_port = -1;  // none
     std::string record_file;
     std::string replay_file;
+    std::vector<std::string> monitor_origins;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](std::string& out) {
@@ -161,8 +173,8 @@ int main(int argc, char** argv) {
             }
             host_options.wait_for_robots = number;
         } else if (arg == "--ticks") {
-            if (!value(text) || !ParseNumber(text, ~0ull, number) || number == 0) {
-                std::cerr << "aibo-world: --ticks needs a number from 1\n";
+            if (!value(text) || !ParseNumber(text, MAX_TICKS, number) || number == 0) {
+                std::cerr << "aibo-world: --ticks needs a number from 1 to " << MAX_TICKS << "\n";
                 return 2;
             }
             stop_after = number;
@@ -170,8 +182,9 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             if (!value(text)) return 2;
             const double seconds = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != 0 || !(seconds > 0) || !std::isfinite(seconds)) {
-                std::cerr << "aibo-world: --duration needs a positive number of seconds\n";
+            if (end == text.c_str() || *end != 0 || !(seconds > 0) || !(seconds <= MAX_SECONDS)) {
+                std::cerr << "aibo-world: --duration needs a number of seconds in (0, "
+                          << MAX_SECONDS << "]\n";
                 return 2;
             }
             duration_s = seconds;
@@ -184,6 +197,9 @@ int main(int argc, char** argv) {
                 return 2;
             }
             monitor_port = static_cast<int>(port);
+        } else if (arg == "--monitor-origin") {
+            if (!value(text)) return 2;
+            monitor_origins.push_back(text);
         } else if (arg == "--record") {
             if (!value(record_file)) return 2;
         } else if (arg == "--replay") {
@@ -197,6 +213,19 @@ int main(int argc, char** argv) {
         }
     }
 
+    // Checked once the field is known, whatever the order of the options.
+    const world::FieldGeometry geometry = world::BuildGeometry(host_options.field);
+    for (const auto& [name, pose] : host_options.placements) {
+        std::optional<std::string> bad = world::CheckRobotName(name);
+        if (!bad) {
+            bad = world::RobotPlacementError(host_options.field, geometry, pose.x, pose.y,
+                                             pose.heading);
+        }
+        if (bad) {
+            std::cerr << "aibo-world: --place " << name << ": " << *bad << "\n";
+            return 2;
+        }
+    }
     if (duration_s > 0) {
         const auto ticks =
             static_cast<unsigned long long>(std::ceil(duration_s / host_options.field.tick_s));
@@ -215,6 +244,7 @@ int main(int argc, char** argv) {
     world::MonitorOptions monitor_options;
     monitor_options.web_root = AIBO_MONITOR_WEB_ROOT;
     monitor_options.field = host_options.field;
+    monitor_options.allowed_origins = monitor_origins;
     if (!record_file.empty()) monitor_options.record_path = record_file;
     // A frame every 40 ms of world time, however fast the match runs.
     monitor_options.record_every_ticks = 5;

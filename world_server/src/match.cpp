@@ -21,6 +21,8 @@
 #include <sstream>
 
 #include "aperios/config.h"
+#include "world/field.h"
+#include "world/step.h"
 
 namespace world {
 namespace {
@@ -154,6 +156,13 @@ std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<s
             if (parts.size() != 3 || !ParseDouble(parts[0], &r->x_mm) ||
                 !ParseDouble(parts[1], &r->y_mm) || !ParseDouble(parts[2], &r->heading_deg))
                 return "robot: start must be X,Y,DEG (mm, mm, degrees), got '" + v + "'";
+            // The world refuses a start inside a wall or off the field; say so before the
+            // match starts (aibo-match --check), on the file's line.
+            const FieldSpec field = DefaultField2004();
+            if (std::optional<std::string> bad =
+                    RobotPlacementError(field, BuildGeometry(field), r->x_mm, r->y_mm,
+                                        r->heading_deg * 3.14159265358979323846 / 180.0))
+                return "robot: start " + v + " is refused: " + *bad;
         } else {
             return "robot: unknown key '" + k + "'" + Hint(k, KNOWN);
         }
@@ -463,6 +472,29 @@ volatile sig_atomic_t g_interrupted = 0;
 
 void OnInterrupt(int) { g_interrupted = 1; }
 
+// How long a child has between SIGTERM and SIGKILL: a world or robot stuck in a handler
+// that never returns must not hang the launcher.
+constexpr double STOP_GRACE_S = 5.0;
+
+// Sends SIGTERM, waits up to STOP_GRACE_S for the child to end, then SIGKILL; reports the
+// kill on err. Returns the child's wait status.
+int StopChild(pid_t pid, const std::string& what, std::ostream& err) {
+    kill(pid, SIGTERM);
+    int status = 0;
+    const Clock::time_point asked = Clock::now();
+    while (SecondsSince(asked) < STOP_GRACE_S) {
+        const pid_t done = waitpid(pid, &status, WNOHANG);
+        if (done == pid || (done < 0 && errno != EINTR)) return status;
+        usleep(20000);
+    }
+    err << "aibo-match: " << what << " (pid " << pid << ") did not stop within " << STOP_GRACE_S
+        << " s of SIGTERM; killing it (SIGKILL)\n";
+    kill(pid, SIGKILL);
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return status;
+}
+
 struct Child {
     std::string name;
     pid_t pid = -1;
@@ -496,6 +528,10 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
     // terminal's Ctrl-C: an interrupted launcher stops them itself. A pipe
     // closed by a dying world must not kill it.
     signal(SIGPIPE, SIG_IGN);
+    // Progress is for someone watching, through a pipe too (a CI log, tee): each line goes
+    // out when written, not when a buffer fills at the end.
+    out << std::unitbuf;
+    err << std::unitbuf;
     g_interrupted = 0;
     signal(SIGINT, OnInterrupt);
     signal(SIGTERM, OnInterrupt);
@@ -560,7 +596,7 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
                                 : "before it ended (" + DescribeStatus(world_status) + ")")
                 << "; see " << world_log.string() << "\n";
             stop_all(SIGTERM);
-            if (world_alive) waitpid(world_pid, &world_status, 0);
+            if (world_alive) world_status = StopChild(world_pid, "the world", err);
             return 1;
         }
     }
@@ -616,16 +652,14 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
         if (g_interrupted && world_alive) {
             err << "aibo-match: interrupted; stopping the match\n";
             timed_out = true;
-            kill(world_pid, SIGTERM);
-            waitpid(world_pid, &world_status, 0);
+            world_status = StopChild(world_pid, "the world", err);
             world_alive = false;
         }
         if (wall > wall_limit && world_alive) {
             err << "aibo-match: the match ran past " << wall_limit
                 << " s of wall time; stopping it\n";
             timed_out = true;
-            kill(world_pid, SIGTERM);
-            waitpid(world_pid, &world_status, 0);
+            world_status = StopChild(world_pid, "the world", err);
             world_alive = false;
         }
     }
@@ -642,9 +676,7 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
     stop_all(SIGTERM);
     for (Child& c : robots) {
         if (!c.alive) continue;
-        kill(c.pid, SIGTERM);
-        int status = 0;
-        waitpid(c.pid, &status, 0);
+        StopChild(c.pid, "robot " + c.name, err);
         c.alive = false;
         c.end = "stopped by aibo-match";
     }

@@ -5,6 +5,8 @@
 // so that a handler that runs after Stop() finds its objects alive and the stopped flag set.
 #include "world/monitor.h"
 
+#include "accept_backoff.h"
+
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -103,7 +105,7 @@ class Monitor::Impl : public std::enable_shared_from_this<Impl> {
 public:
     Impl(asio::io_context& io, MonitorOptions options, MonitorBackend* backend)
         : m_options(std::move(options)), m_backend(backend), m_acceptor(io), m_timer(io),
-          m_start(std::chrono::steady_clock::now()) {
+          m_accept_timer(io), m_start(std::chrono::steady_clock::now()) {
         tcp::endpoint endpoint(asio::ip::make_address(m_options.bind_address), m_options.port);
         m_acceptor.open(endpoint.protocol());
         m_acceptor.set_option(asio::socket_base::reuse_address(true));
@@ -164,6 +166,33 @@ public:
     }
 
     bool Stopped() const { return m_stopped; }
+
+    // Why a WebSocket upgrade may not control the world: its Origin is another site's. A
+    // browser sends the Origin of the page that opens the socket, so any page open on this
+    // machine could otherwise pause the world or move robots; a request without one comes
+    // from a program, not a page. The monitor's own origins are http://127.0.0.1, localhost
+    // or [::1] and the bound address, at its port; MonitorOptions::allowed_origins adds
+    // others ("*": any).
+    std::optional<std::string> OriginRefusal(const http::request<http::string_body>& request) const {
+        const auto field = request.find(http::field::origin);
+        if (field == request.end()) return std::nullopt;
+        const std::string origin(field->value());
+        const std::string port = ":" + std::to_string(Port());
+        for (const std::string& host :
+             {std::string("127.0.0.1"), std::string("localhost"), std::string("[::1]"),
+              m_options.bind_address}) {
+            if (origin == "http://" + host + port) return std::nullopt;
+        }
+        for (const std::string& allowed : m_options.allowed_origins) {
+            if (allowed == "*" || allowed == origin) return std::nullopt;
+        }
+        std::string shown = origin.substr(0, 200);
+        for (char& c : shown) {
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+        }
+        return "origin " + shown + " is not the monitor's own (http://127.0.0.1" + port +
+               "); allow it with --monitor-origin " + shown;
+    }
     const MonitorOptions& Options() const { return m_options; }
 
     void Log(const std::string& line) const {
@@ -205,6 +234,8 @@ private:
     MonitorBackend* m_backend;  // null in replay mode
     tcp::acceptor m_acceptor;
     asio::steady_timer m_timer;
+    asio::steady_timer m_accept_timer;  // the next accept after a failed one
+    detail::AcceptBackoff m_accept_backoff;
     std::chrono::steady_clock::time_point m_start;
     std::ofstream m_record;
     std::string m_replay;
@@ -347,7 +378,8 @@ private:
         http::request<http::string_body> request = m_parser->release();
         if (websocket::is_upgrade(request)) {
             std::string target(request.target());
-            if (target == "/ws" || target.rfind("/ws?", 0) == 0) {
+            if ((target == "/ws" || target.rfind("/ws?", 0) == 0) &&
+                !m_impl->OriginRefusal(request)) {
                 std::make_shared<WsSession>(m_stream.release_socket(), m_impl)
                     ->Start(std::move(request));
                 return;
@@ -378,11 +410,20 @@ void Monitor::Impl::Accept() {
         [self = shared_from_this()](boost::system::error_code ec, tcp::socket socket) {
             if (self->m_stopped) return;
             if (!ec) {
+                self->m_accept_backoff.OnSuccess();
                 std::make_shared<HttpSession>(std::move(socket), self)->Start();
             } else if (ec == asio::error::operation_aborted) {
                 return;
             } else {
-                self->Log("accept failed: " + ec.message());
+                const std::string line =
+                    self->m_accept_backoff.OnFailure(ec.message(), std::chrono::steady_clock::now());
+                if (!line.empty()) self->Log(line);
+                // Out of descriptors the same connection fails again at once: wait, do not spin.
+                self->m_accept_timer.expires_after(detail::AcceptBackoff::RETRY);
+                self->m_accept_timer.async_wait([self](const boost::system::error_code& timer_ec) {
+                    if (!timer_ec && !self->m_stopped) self->Accept();
+                });
+                return;
             }
             self->Accept();
         });
@@ -394,6 +435,7 @@ void Monitor::Impl::Stop() {
     boost::system::error_code ignored;
     m_acceptor.close(ignored);
     m_timer.cancel();
+    m_accept_timer.cancel();
     // Close() removes the session from the set: iterate over copies.
     std::set<std::shared_ptr<WsSession>> clients = m_clients;
     for (const auto& client : clients) client->Close();
@@ -476,6 +518,12 @@ http::response<http::string_body> Monitor::Impl::Handle(
     std::string target(request.target());
     std::string path = target.substr(0, target.find('?'));
 
+    if (path == "/ws") {
+        if (std::optional<std::string> refused = OriginRefusal(request)) {
+            Log("refused a WebSocket: " + *refused);
+            return respond(http::status::forbidden, "text/plain; charset=utf-8", *refused + "\n");
+        }
+    }
     if (path == "/state") {
         if (!m_backend) return not_found("replay mode: no live world (see /recording.jsonl)");
         return respond(http::status::ok, "application/json", CurrentSnapshot());
@@ -562,14 +610,20 @@ std::string Monitor::Impl::Command(const std::string& text, bool& changed) {
             heading = *given;
         }
         if (!m_backend->PlaceRobot(robot_id, *x, *y, heading)) {
-            return reject("place_robot: robot " + std::to_string(robot_id) + " cannot stand there");
+            const std::string why = m_backend->PlaceRefusal();
+            return reject("place_robot: " +
+                          (why.empty() ? "robot " + std::to_string(robot_id) + " cannot stand there"
+                                       : why));
         }
     } else if (name == "place_ball") {
         std::optional<double> x = NumberMember(*command, "x", error);
         if (!x) return reject("place_ball: " + error);
         std::optional<double> y = NumberMember(*command, "y", error);
         if (!y) return reject("place_ball: " + error);
-        if (!m_backend->PlaceBall(*x, *y)) return reject("place_ball: the ball cannot lie there");
+        if (!m_backend->PlaceBall(*x, *y)) {
+            const std::string why = m_backend->PlaceRefusal();
+            return reject("place_ball: " + (why.empty() ? "the ball cannot lie there" : why));
+        }
     } else {
         return reject("unknown command \"" + name +
                       "\" (pause, resume, step, speed, place_robot, place_ball)");

@@ -9,7 +9,12 @@
 //                          "push_interval_ms":MS,"field":{FieldSpec's lengths}}
 //   GET /camera/<id>.png   the robot's camera image from MonitorOptions::camera_png, or 404
 //   GET /recording.jsonl   the recording being replayed (replay mode only)
-//   GET /ws                WebSocket: snapshots pushed every push_interval; commands in
+//   GET /ws                WebSocket: snapshots pushed every push_interval; commands in.
+//                          An upgrade whose Origin header names another site than the
+//                          monitor's own (http://127.0.0.1:PORT, localhost, [::1], the bound
+//                          address) or one in allowed_origins is refused with 403: a page
+//                          from elsewhere open in a browser on this machine must not steer
+//                          the world. Without an Origin (not a browser) it is accepted.
 //
 // A snapshot is one JSON object:
 //   {"type":"snapshot","t_ms":T,"tick":N,"paused":B,"speed":S,"score":[RED,BLUE],
@@ -76,6 +81,9 @@ struct MonitorOptions {
     // A WebSocket client with this many messages still unsent is slow: snapshots for it are
     // dropped (not queued) until it catches up, so it cannot make the monitor's memory grow.
     size_t max_queued_messages = 4;
+    // Origins, besides the monitor's own, whose pages may open the WebSocket (and so control
+    // the world), e.g. "http://team-laptop:5280"; "*" allows any. See the Routes above.
+    std::vector<std::string> allowed_origins;
     // Where log lines go (one line per call, no newline); stderr when empty.
     std::function<void(const std::string&)> log;
 };
