@@ -14,6 +14,7 @@ add_library(aperios SHARED
   src/loader.cpp
   src/runner.cpp
   src/crash.cpp
+  src/watchdog.cpp
   $<TARGET_OBJECTS:aperios_config>)
 add_library(aibo::aperios ALIAS aperios)
 target_include_directories(aperios PUBLIC include ${CMAKE_SOURCE_DIR}/openr_emu/include)

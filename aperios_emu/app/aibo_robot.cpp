@@ -33,6 +33,8 @@ void Usage(FILE* out) {
         "on the emulated ERS-210 and runs them in virtual time.\n\n"
         "options:\n"
         "  --duration SECONDS   stop after this much virtual time (default: until SIGINT)\n"
+        "  --watchdog SECONDS   end the run when one entry runs this long (wall time;\n"
+        "                       default 30, 0: off)\n"
         "  --realtime           pace virtual time to the wall clock\n"
         "  --design NAME        robot design for [NAME] config sections (default ERS-210)\n"
         "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
@@ -111,11 +113,21 @@ int main(int argc, char** argv) {
             return 0;
         } else if (arg == "--duration") {
             const char* text = value("--duration");
-            if (!ParseDouble(text, &number)) {
-                std::fprintf(stderr, "aibo-robot: --duration: not a number of seconds: %s\n", text);
+            // Up to about 31 years: the microseconds of virtual time must fit their int64.
+            if (!ParseDouble(text, &number) || !(number >= 0.0 && number <= 1e9)) {
+                std::fprintf(stderr, "aibo-robot: --duration: not a number of seconds from 0 to "
+                                     "1e9: %s\n", text);
                 return 1;
             }
             options.duration_s = number;
+        } else if (arg == "--watchdog") {
+            const char* text = value("--watchdog");
+            if (!ParseDouble(text, &number) || !(number >= 0.0 && number <= 1e6)) {
+                std::fprintf(stderr, "aibo-robot: --watchdog: not a number of seconds from 0 "
+                                     "(off) to 1e6: %s\n", text);
+                return 1;
+            }
+            options.watchdog.entry_limit_s = number;
         } else if (arg == "--pause-at") {
             const char* text = value("--pause-at");
             if (!ParseDouble(text, &number)) {

@@ -306,6 +306,12 @@ std::string ClosestName(const std::string& wanted, const std::vector<std::string
 }
 
 std::optional<std::string> ReadTextFile(const std::filesystem::path& path) {
+    // A folder, a FIFO or a device (/dev/zero) is no config file: reading one would throw,
+    // block or never end.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec || size > MAX_TEXT_FILE_BYTES) return std::nullopt;
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
     std::ostringstream contents;

@@ -4,6 +4,7 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 #include <execinfo.h>
+#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -62,9 +63,30 @@ void WriteFrame(int index, void* address, const Kernel* k) {
     WriteAll(line);
 }
 
+// A fault while the report walks a broken stack: the report so far stands, and the status is
+// still the object's.
+void OnFaultInReport(int) {
+    WriteAll("  (backtrace cut short: the stack cannot be walked)\n");
+    _exit(EXIT_OBJECT_CRASHED);
+}
+
 // Not strictly async-signal-safe (it formats with snprintf), but the process
 // is about to end and a readable report is worth the risk.
 [[noreturn]] void Report(const char* what) {
+    struct sigaction guard;
+    std::memset(&guard, 0, sizeof(guard));
+    guard.sa_handler = OnFaultInReport;
+    guard.sa_flags = SA_ONSTACK | SA_NODEFER;
+    sigemptyset(&guard.sa_mask);
+    sigset_t faults;
+    sigemptyset(&faults);
+    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) {
+        sigaction(sig, &guard, nullptr);
+        sigaddset(&faults, sig);
+    }
+    // Inside the handler of the first fault its signal is blocked, and a second one would
+    // kill the process outright.
+    pthread_sigmask(SIG_UNBLOCK, &faults, nullptr);
     std::fflush(stdout);
     char line[1024];
     const Kernel* k = ActiveKernel();
@@ -116,7 +138,19 @@ void OnTerminate() {
     Report(what);
 }
 
+// exit() called by an object ends the whole robot with the object's status, which would read
+// as the runner's own (2: bad input): it is the object's fault, and reported as such.
+void OnExit(int status, void*) {
+    const Kernel* k = ActiveKernel();
+    if (k == nullptr || k->CurrentObject() == nullptr) return;
+    char what[64];
+    std::snprintf(what, sizeof(what), "the object called exit(%d)", status);
+    Report(what);
+}
+
 }  // namespace
+
+void ReportObjectFault(const char* what) { Report(what); }
 
 void InstallCrashHandlers(const char* program) {
     g_program = program;
@@ -134,6 +168,7 @@ void InstallCrashHandlers(const char* program) {
     sigemptyset(&sa.sa_mask);
     for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) sigaction(sig, &sa, nullptr);
     std::set_terminate(OnTerminate);
+    on_exit(OnExit, nullptr);
 }
 
 }  // namespace aperios

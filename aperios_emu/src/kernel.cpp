@@ -113,6 +113,8 @@ sError Kernel::Send(OID dest, Selector selector, const void* msg, size_t size) {
 sError Kernel::Call(OID dest, Selector selector, const void* msg, size_t size, void* reply,
                     size_t reply_size) {
     if (Object(dest) == nullptr) return sINVALIDOID;
+    // A stopped object answers nobody; only its own DoDestroy still reaches it.
+    if (IsStopped(dest) && selector != oentryDESTROY) return sINVALIDOID;
     // The callee gets its own copy, as a message it may change freely.
     Message* m = NewMessage(dest, selector, msg, size, m_now);
     void* saved_buffer = m_reply_buffer;
@@ -192,9 +194,18 @@ bool Kernel::DispatchOne(Micros horizon) {
     }
     Message* m = m_ready.front();
     m_ready.pop_front();
-    Dispatch(m->dest, m->selector, m->Data(), m->size);
+    if (!IsStopped(m->dest)) Dispatch(m->dest, m->selector, m->Data(), m->size);
     ReleaseMessage(m);
     return true;
+}
+
+void Kernel::MarkStopped(OID oid) {
+    if (ObjectInfo* info = Object(oid)) info->stopped = true;
+}
+
+bool Kernel::IsStopped(OID oid) const {
+    const ObjectInfo* info = Object(oid);
+    return info != nullptr && info->stopped;
 }
 
 std::size_t Kernel::RunUntil(Micros horizon) {
@@ -209,9 +220,11 @@ std::size_t Kernel::Drain(std::size_t limit) {
     while (!m_stop_requested && !m_ready.empty() && count < limit) {
         Message* m = m_ready.front();
         m_ready.pop_front();
-        Dispatch(m->dest, m->selector, m->Data(), m->size);
+        if (!IsStopped(m->dest)) {
+            Dispatch(m->dest, m->selector, m->Data(), m->size);
+            ++count;
+        }
         ReleaseMessage(m);
-        ++count;
     }
     return count;
 }
@@ -258,7 +271,10 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     const char* saved_entry = m_current_entry;
     m_current = dest;
     m_current_entry = entry->second.name.c_str();
+    const std::uint64_t outer_entry = m_running_entry.load(std::memory_order_relaxed);
+    m_running_entry.store(++m_entry_serial, std::memory_order_relaxed);
     entry->second.fn(data);
+    m_running_entry.store(outer_entry, std::memory_order_relaxed);
     m_current = saved_current;
     m_current_entry = saved_entry;
     m_now += m_options.message_cost;

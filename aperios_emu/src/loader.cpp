@@ -3,10 +3,13 @@
 
 #include <ObjectEntryTable.h>
 #include <dlfcn.h>
+#include <elf.h>
 #include <sys/mman.h>
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -22,6 +25,56 @@ bool ReadFile(const std::filesystem::path& path, std::vector<unsigned char>* byt
     if (!in) return false;
     bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     return true;
+}
+
+// No object of a 2004 robot program comes near this (the ERS-210 had 32 MB of memory); more
+// inflated from a .BIN is a damaged file or a gzip bomb.
+constexpr size_t MAX_INFLATED_BYTES = 64 * 1024 * 1024;
+
+// Why bytes are not a whole ELF shared object for this host, or "" when they are. dlopen maps
+// what the headers promise; a file cut short maps pages past its end, and touching them is a
+// SIGBUS inside the loader, so the headers are checked against the size first.
+std::string CheckElf(const std::vector<unsigned char>& bytes) {
+    const size_t size = bytes.size();
+    if (size < sizeof(Elf64_Ehdr)) return "truncated: shorter than an ELF header";
+    Elf64_Ehdr header;
+    std::memcpy(&header, bytes.data(), sizeof(header));
+    if (header.e_ident[EI_CLASS] != ELFCLASS64 || header.e_machine != EM_X86_64) {
+        return "not a 64-bit x86 object (built for another machine?)";
+    }
+    auto within = [size](uint64_t offset, uint64_t length) {
+        return offset <= size && length <= size - offset;
+    };
+    const std::string cut = "truncated: " + std::to_string(size) + " bytes, but its ";
+    if (header.e_phentsize != sizeof(Elf64_Phdr) ||
+        !within(header.e_phoff, uint64_t{header.e_phnum} * sizeof(Elf64_Phdr))) {
+        return cut + "program headers lie past the end";
+    }
+    for (unsigned i = 0; i < header.e_phnum; ++i) {
+        Elf64_Phdr segment;
+        std::memcpy(&segment, bytes.data() + header.e_phoff + i * sizeof(Elf64_Phdr),
+                    sizeof(segment));
+        if (segment.p_type == PT_LOAD && !within(segment.p_offset, segment.p_filesz)) {
+            return cut + "segment " + std::to_string(i) + " ends at byte " +
+                   std::to_string(segment.p_offset + segment.p_filesz);
+        }
+    }
+    if (header.e_shoff != 0) {
+        if (header.e_shentsize != sizeof(Elf64_Shdr) ||
+            !within(header.e_shoff, uint64_t{header.e_shnum} * sizeof(Elf64_Shdr))) {
+            return cut + "section headers lie past the end";
+        }
+        for (unsigned i = 0; i < header.e_shnum; ++i) {
+            Elf64_Shdr section;
+            std::memcpy(&section, bytes.data() + header.e_shoff + i * sizeof(Elf64_Shdr),
+                        sizeof(section));
+            if (section.sh_type != SHT_NOBITS && !within(section.sh_offset, section.sh_size)) {
+                return cut + "section " + std::to_string(i) + " ends at byte " +
+                       std::to_string(section.sh_offset + section.sh_size);
+            }
+        }
+    }
+    return "";
 }
 
 const char* const STUB_PREFIXES[][2] = {
@@ -45,10 +98,19 @@ bool Gunzip(const std::vector<unsigned char>& in, std::vector<unsigned char>* ou
     }
     z.next_in = const_cast<unsigned char*>(in.data());
     z.avail_in = static_cast<uInt>(in.size());
-    out->resize(in.size() * 4 + 4096);
+    out->resize(std::min(in.size() * 4 + 4096, MAX_INFLATED_BYTES));
     int rc = Z_OK;
     while (rc == Z_OK) {
-        if (z.total_out == out->size()) out->resize(out->size() * 2);
+        if (z.total_out == out->size()) {
+            if (out->size() >= MAX_INFLATED_BYTES) {
+                inflateEnd(&z);
+                out->clear();
+                *error = "inflates to more than " + std::to_string(MAX_INFLATED_BYTES >> 20) +
+                         " MiB (a damaged file or a gzip bomb)";
+                return false;
+            }
+            out->resize(std::min(out->size() * 2, MAX_INFLATED_BYTES));
+        }
         z.next_out = out->data() + z.total_out;
         z.avail_out = static_cast<uInt>(out->size() - z.total_out);
         rc = inflate(&z, Z_NO_FLUSH);
@@ -101,6 +163,10 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
         result.error = host_file.string() + " is not an object built by mkbin (no ELF header)";
         return result;
     }
+    if (std::string bad = CheckElf(bytes); !bad.empty()) {
+        result.error = host_file.string() + ": " + bad;
+        return result;
+    }
 
     std::string stem = host_file.stem().string();
     int fd = memfd_create(stem.c_str(), MFD_CLOEXEC);
@@ -145,6 +211,15 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
     if (auto* ocf_name = static_cast<const char*>(dlsym(handle, "aibo_ocf_name"))) {
         kernel.RenameObject(oid, ocf_name);
     }
+    // Two objects of one name would register the same services: the same object listed
+    // under a second file name, most likely.
+    for (OID other : kernel.Objects()) {
+        const ObjectInfo* info = kernel.Object(other);
+        if (other != oid && info->name == kernel.Object(oid)->name) {
+            result.error = "is object " + info->name + " again, already loaded from " + info->file;
+            return result;
+        }
+    }
     auto* table = static_cast<ObjectEntry*>(dlsym(handle, "ObjectEntryTable"));
     if (table == nullptr) {
         result.error = "has no ObjectEntryTable (build it with stubgen2, or write its stub)";
@@ -156,7 +231,17 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
         Dl_info info;
         const char* symbol = nullptr;
         void* address = reinterpret_cast<void*>(table[count].entry);
-        if (dladdr(address, &info) != 0) symbol = info.dli_sname;
+        // An entry must be code of this object: anything else (a stray 0x1234) would crash the
+        // first message, and the crash report with it, at an address no backtrace can name.
+        if (dladdr(address, &info) == 0 || info.dli_fname == nullptr || fd_path != info.dli_fname) {
+            char where[32];
+            std::snprintf(where, sizeof(where), "%p", address);
+            result.error = "ObjectEntryTable entry " + std::to_string(count) + " (selector " +
+                           std::to_string(table[count].selector) + ") points at " + where +
+                           ", outside the object";
+            return result;
+        }
+        symbol = info.dli_sname;
         kernel.SetEntry(oid, table[count].selector, reinterpret_cast<EntryFn>(table[count].entry),
                         EntryName(table[count].selector, symbol));
     }

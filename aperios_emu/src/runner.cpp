@@ -44,7 +44,10 @@ const char* HookName(Selector hook) {
 
 }  // namespace
 
-void Runner::Interrupt() { g_interrupted = 1; }
+void Runner::Interrupt() {
+    g_interrupted = 1;
+    Watchdog::NoteInterrupt();
+}
 
 Runner::Runner(RunnerOptions options)
     : m_options(std::move(options)), m_kernel(KernelOptions{m_options.message_cost}) {
@@ -85,6 +88,7 @@ int Runner::BootFailed() {
 }
 
 int Runner::Boot() {
+    m_watchdog = std::make_unique<Watchdog>(m_kernel, m_options.watchdog);
     if (!m_options.trace_file.empty()) {
         m_trace = std::make_unique<std::ofstream>(m_options.trace_file);
         if (!*m_trace) {
@@ -99,8 +103,9 @@ int Runner::Boot() {
 
     // Accept the MS folder itself, or a folder holding MS/.
     m_ms_root = m_options.ms_dir;
-    if (!std::filesystem::is_directory(m_ms_root / "OPEN-R") &&
-        std::filesystem::is_directory(m_ms_root / "MS" / "OPEN-R")) {
+    std::error_code root_ec;
+    if (!std::filesystem::is_directory(m_ms_root / "OPEN-R", root_ec) &&
+        std::filesystem::is_directory(m_ms_root / "MS" / "OPEN-R", root_ec)) {
         m_ms_root /= "MS";
     }
     SetProcessMsRoot(m_ms_root);
@@ -133,9 +138,16 @@ int Runner::Boot() {
             ParseDesignDb(read(*design_cfg), design_cfg->string(), m_options.design);
         for (const Diagnostic& d : designs.errors) Error(d.ToString());
         for (const DesignEntry& e : designs.entries) {
-            if (!ms.Resolve(e.path)) {
+            std::optional<std::filesystem::path> file = ms.Resolve(e.path);
+            std::error_code ec;
+            if (!file) {
                 std::fprintf(stderr, "%s:%d: warning: %s is not on the memory stick\n",
                              design_cfg->string().c_str(), e.line, e.path.c_str());
+            } else if (!std::filesystem::is_regular_file(*file, ec)) {
+                // A folder, a FIFO or a device (/dev/zero) would throw or block in the
+                // object's FindDesignData; a memory stick holds only files.
+                Error(design_cfg->string() + ":" + std::to_string(e.line) + ": error: " + e.path +
+                      " is not a regular file");
             }
             design_db[e.keyword] = e.path;
         }
@@ -146,7 +158,8 @@ int Runner::Boot() {
     std::vector<std::filesystem::path> files;
     for (const ObjectCfgEntry& e : objects.entries) {
         std::optional<std::filesystem::path> file = ms.Resolve(e.path);
-        if (!file || !std::filesystem::is_regular_file(*file)) {
+        std::error_code ec;  // a symbolic link loop is no file, not an exception
+        if (!file || !std::filesystem::is_regular_file(*file, ec)) {
             Error(object_cfg->string() + ":" + std::to_string(e.line) + ": error: object file " +
                   e.path + " not found in " + m_ms_root.string());
         }
@@ -257,10 +270,14 @@ int Runner::Run() {
 void Runner::Start() { HookAll(oentrySTART, oreasonBOOT); }
 
 void Runner::Shutdown() {
-    // Deliver what DoStop sends (observers deassert), but never wait on
-    // objects that keep talking.
+    // Never wait on objects that keep talking.
     const std::size_t SHUTDOWN_MESSAGES = 1000;
-    HookAll(oentrySTOP, oreasonSHUTDOWN);
+    // Nothing reaches an object after its DoStop: what it was sent before, or is sent by the
+    // objects stopping after it, is dropped.
+    for (OID oid : m_objects) {
+        CallHook(oid, oentrySTOP, oreasonSHUTDOWN);
+        m_kernel.MarkStopped(oid);
+    }
     m_kernel.Drain(SHUTDOWN_MESSAGES);
     HookAll(oentryDESTROY, oreasonSHUTDOWN);
     m_kernel.Drain(SHUTDOWN_MESSAGES);

@@ -1,5 +1,6 @@
 // Tests the kernel: message order, Call and Reply, virtual time, time events,
-// and the trace hash that tells two runs apart.
+// nothing delivered to a stopped object but its DoDestroy, and the trace hash
+// that tells two runs apart.
 #include "aperios/kernel.h"
 
 #include <gtest/gtest.h>
@@ -106,6 +107,28 @@ TEST_F(KernelTest, MessageToAMissingEntryIsDropped) {
     kernel.Send(a, 99, nullptr, 0);
     kernel.Drain();
     EXPECT_EQ(kernel.DispatchCount(), 0u);
+}
+
+TEST_F(KernelTest, NothingReachesAStoppedObjectButItsDestroy) {
+    // Queued before the stop, sent after it, and timed: all dropped.
+    kernel.Send(a, 4, const_cast<char*>("queued"), 7);
+    kernel.SetTimeEvent(100, 0, a, 4, "timed", 6);
+    kernel.MarkStopped(a);
+    kernel.Send(a, 4, const_cast<char*>("later"), 6);
+    kernel.Drain();
+    kernel.RunUntil(1000);
+    EXPECT_TRUE(log.empty());
+    EXPECT_EQ(kernel.Call(a, 4, "called", 7, nullptr, 0), sINVALIDOID);
+    EXPECT_TRUE(log.empty());
+    // The other object still gets its messages.
+    int value = 2, reply = 0;
+    EXPECT_EQ(kernel.Call(b, 5, &value, sizeof(value), &reply, sizeof(reply)), sSUCCESS);
+    EXPECT_EQ(reply, 4);
+    // DoDestroy is the runner's last word to it.
+    kernel.SetEntry(a, oentryDESTROY, LogEntry, "Destroy");
+    EXPECT_EQ(kernel.Call(a, oentryDESTROY, "destroy", 8, nullptr, 0), sSUCCESS);
+    ASSERT_EQ(log.size(), 1u);
+    EXPECT_EQ(log[0].what, "destroy");
 }
 
 TEST_F(KernelTest, TimeEventFiresAtItsTime) {

@@ -10,6 +10,12 @@ openr_add_object(TARGET HandStub OCF robots/HandStub/handStub.ocf
                  INCLUDE_DIRS robots/HandStub BIN_NAME HANDSTUB.BIN)
 openr_add_memory_stick(TARGET HandStub_ms DIR HandStub/MS
                        CONF_DIR robots/HandStub/MS/OPEN-R/MW/CONF OBJECTS HandStub)
+# HandStub with an entry that points at 0x1234: refused by the loader.
+openr_add_object(TARGET BadEntry OCF robots/BadEntry/badEntry.ocf
+                 SOURCES robots/HandStub/HandStub.cc robots/BadEntry/BadEntryStub.cc
+                 INCLUDE_DIRS robots/HandStub BIN_NAME BADENTRY.BIN)
+openr_add_memory_stick(TARGET BadEntry_ms DIR BadEntry/MS
+                       CONF_DIR robots/BadEntry/MS/OPEN-R/MW/CONF OBJECTS BadEntry)
 
 openr_add_object(TARGET TouchProbe STUB_CFG robots/TouchProbe/stub.cfg
                  OCF robots/TouchProbe/touchProbe.ocf SOURCES robots/TouchProbe/TouchProbe.cc
@@ -25,7 +31,7 @@ openr_add_memory_stick(TARGET Tumble_ms DIR Tumble/MS CONF_DIR robots/Tumble/MS/
 aibo_add_test(NAME boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/boot_test.cpp)
 add_dependencies(boot_test aibo-robot sample_robots sdk)
 aibo_add_test(NAME faults_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/faults_test.cpp)
-add_dependencies(faults_test aibo-robot sample_robots Crasher_ms HandStub_ms)
+add_dependencies(faults_test aibo-robot sample_robots Crasher_ms HandStub_ms BadEntry_ms)
 aibo_add_test(NAME servo_samples_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/servo_samples_test.cpp)
 add_dependencies(servo_samples_test aibo-robot sample_robots)
 

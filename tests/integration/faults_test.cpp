@@ -1,6 +1,10 @@
 // Bad input and crashing objects: every mistake in a tree is reported with
-// its file and line before any object starts, and an object that crashes is
-// named, with the entry it was in and a backtrace, under its own exit code.
+// its file and line before any object starts (an object file cut short, a
+// gzip bomb, a symbolic link loop, design data that is a folder, a FIFO or
+// a device, the same object twice), and an object that crashes, calls exit()
+// or never returns from an entry (the watchdog; SIGTERM) is named, with the
+// entry it was in and a backtrace, under its own exit code. Nothing reaches an
+// object after its DoStop.
 #include <gtest/gtest.h>
 
 #include "robot_run.h"
@@ -69,6 +73,103 @@ TEST_F(FaultsTest, CorruptObjectFile) {
                   "OBJECT.CFG:2: error: /MS/OPEN-R/MW/OBJS/COUNTER.BIN: corrupt or truncated gzip"),
               std::string::npos)
         << r.err;
+}
+
+// The object file as the loader sees it: inflated when the tree holds it gzipped.
+std::string Inflated(const std::filesystem::path& file, const std::filesystem::path& scratch) {
+    RunCommand("sh -c \"gzip -dc '" + file.string() + "' 2>/dev/null || cat '" + file.string() +
+                   "'\"",
+               scratch);
+    return Slurp(scratch / "stdout.txt");
+}
+
+TEST_F(FaultsTest, AnUncompressedObjectCutShortIsRefused) {
+    const std::filesystem::path bin = ms / "OPEN-R/MW/OBJS/COUNTER.BIN";
+    const std::string whole = Inflated(bin, scratch);
+    ASSERT_GT(whole.size(), 20000u);
+    // Cut inside its segments (a SIGBUS in dlopen once) and past them (it once loaded).
+    for (size_t cut : {1000u, 5000u, 16000u, 20000u}) {
+        SCOPED_TRACE(cut);
+        WriteFile(bin, whole.substr(0, cut));
+        RunResult r = Boot();
+        EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+        EXPECT_NE(r.err.find("OBJECT.CFG:2: error: /MS/OPEN-R/MW/OBJS/COUNTER.BIN: "), std::string::npos)
+            << r.err;
+        EXPECT_NE(r.err.find("truncated: " + std::to_string(cut) + " bytes"), std::string::npos)
+            << r.err;
+        ExpectNothingStarted(r);
+    }
+}
+
+TEST_F(FaultsTest, AGzipBombIsRefused) {
+    // 80 MiB of zeros in about 80 KiB: past what any object inflates to.
+    RunCommand("sh -c \"head -c 83886080 /dev/zero | gzip -1 > '" +
+                   (ms / "OPEN-R/MW/OBJS/COUNTER.BIN").string() + "'\"",
+               scratch);
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+    EXPECT_NE(r.err.find("COUNTER.BIN: inflates to more than 64 MiB"), std::string::npos) << r.err;
+    ExpectNothingStarted(r);
+}
+
+TEST_F(FaultsTest, ASymbolicLinkLoopIsNoObjectFile) {
+    std::filesystem::create_symlink("LOOP2.BIN", ms / "OPEN-R/MW/OBJS/LOOP1.BIN");
+    std::filesystem::create_symlink("LOOP1.BIN", ms / "OPEN-R/MW/OBJS/LOOP2.BIN");
+    Conf("OBJECT.CFG", "/MS/OPEN-R/MW/OBJS/PINGER.BIN\n/MS/OPEN-R/MW/OBJS/LOOP1.BIN\n");
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+    EXPECT_NE(r.err.find("OBJECT.CFG:2: error: object file /MS/OPEN-R/MW/OBJS/LOOP1.BIN not found"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(FaultsTest, DesignDataThatIsNoRegularFileIsRefused) {
+    std::filesystem::create_directories(ms / "OPEN-R/MW/DATA/P/FOLDER");
+    std::filesystem::create_symlink("/dev/zero", ms / "OPEN-R/MW/DATA/P/ZERO");
+    RunCommand("mkfifo '" + (ms / "OPEN-R/MW/DATA/P/FIFO").string() + "'", scratch);
+    Conf("DESIGNDB.CFG",
+         "A /MS/OPEN-R/MW/DATA/P/FOLDER\nB /MS/OPEN-R/MW/DATA/P/ZERO\nC /MS/OPEN-R/MW/DATA/P/FIFO\n");
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+    for (const char* line : {"DESIGNDB.CFG:1: error: /MS/OPEN-R/MW/DATA/P/FOLDER is not a regular file",
+                             "DESIGNDB.CFG:2: error: /MS/OPEN-R/MW/DATA/P/ZERO is not a regular file",
+                             "DESIGNDB.CFG:3: error: /MS/OPEN-R/MW/DATA/P/FIFO is not a regular file"}) {
+        EXPECT_NE(r.err.find(line), std::string::npos) << r.err;
+    }
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(FaultsTest, TheSameObjectUnderASecondFileNameIsRefused) {
+    std::filesystem::copy_file(ms / "OPEN-R/MW/OBJS/PINGER.BIN", ms / "OPEN-R/MW/OBJS/AGAIN.BIN");
+    Conf("OBJECT.CFG", "/MS/OPEN-R/MW/OBJS/PINGER.BIN\n/MS/OPEN-R/MW/OBJS/AGAIN.BIN\n");
+    RunResult r = Boot();
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+    EXPECT_NE(r.err.find("OBJECT.CFG:2: error: /MS/OPEN-R/MW/OBJS/AGAIN.BIN: is object "),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("again, already loaded from /MS/OPEN-R/MW/OBJS/PINGER.BIN"),
+              std::string::npos)
+        << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(FaultsTest, NothingReachesAnObjectAfterItsDoStop) {
+    // Stopped before the first round is over: the pings already sent are not delivered.
+    RunResult r = RunRobot(ms, "--duration 0.0001", scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    // Counter's DoStop says "Counter: N pings"; its Notify "Counter: ... (N data) at T s".
+    size_t stop = std::string::npos;
+    for (size_t at = r.out.find("Counter: "); at != std::string::npos;
+         at = r.out.find("Counter: ", at + 1)) {
+        const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+        if (line.size() > 6 && line.compare(line.size() - 6, 6, " pings") == 0) {
+            stop = at;
+            break;
+        }
+    }
+    ASSERT_NE(stop, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("data) at", stop), std::string::npos) << r.out;
 }
 
 TEST_F(FaultsTest, MistypedServiceGetsASuggestion) {
@@ -160,7 +261,60 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_pair(std::string("segv"), std::string("Segmentation fault at address")),
         std::make_pair(std::string("abort"), std::string("Aborted")),
         std::make_pair(std::string("throw"),
-                       std::string("uncaught exception std::runtime_error: thrown on purpose"))));
+                       std::string("uncaught exception std::runtime_error: thrown on purpose")),
+        // exit(2) in an object would read as the runner's "bad input".
+        std::make_pair(std::string("exit2"), std::string("the object called exit(2)"))));
+
+TEST(Watchdog, AnEntryThatNeverReturnsIsReportedAsTheObjectsCrash) {
+    auto scratch = ScratchDir("watchdog");
+    auto ms =
+        CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS", scratch);
+    WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", "spin\n");
+    RunResult r = RunRobot(ms, "--duration 1 --watchdog 1", scratch);
+    EXPECT_EQ(r.exit_code, EXIT_OBJECT_CRASHED) << r.out << r.err;
+    EXPECT_NE(r.err.find("object crasher (/MS/OPEN-R/MW/OBJS/CRASHER.BIN, oid 80000040) crashed in "
+                         "entry Boom: no return within 1 s of wall time (the watchdog"),
+              std::string::npos)
+        << r.err;
+    const size_t backtrace = r.err.find("backtrace:");
+    ASSERT_NE(backtrace, std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("Boom", backtrace), std::string::npos) << r.err;
+    std::filesystem::remove_all(scratch);
+}
+
+TEST(Watchdog, SigtermEndsARunWhateverAHandlerDoes) {
+    auto scratch = ScratchDir("sigterm");
+    auto ms =
+        CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS", scratch);
+    WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", "spin\n");
+    // The watchdog's own limit off: only the signal can end the spinning handler. Without the
+    // grace period the run would go on until RunCommand's timeout (exit 124).
+    const std::string out = (scratch / "robot.out").string();
+    RunResult r = RunCommand(
+        "sh -c \"'" + std::string(AIBO_BIN_DIR) + "/aibo-robot' '" + ms.string() +
+            "' --watchdog 0 > '" + out + "' & pid=\\$!; until grep -q 'will spin' '" + out +
+            "'; do sleep 0.05; done; kill -TERM \\$pid; wait \\$pid\"",
+        scratch, 60);
+    EXPECT_EQ(r.exit_code, EXIT_OBJECT_CRASHED) << r.err;
+    EXPECT_NE(r.err.find("crashed in entry Boom: interrupted (SIGINT or SIGTERM), and no return "
+                         "within 1 s of it"),
+              std::string::npos)
+        << r.err;
+    std::filesystem::remove_all(scratch);
+}
+
+TEST(HandWrittenStub, AnEntryOutsideTheObjectIsRefused) {
+    auto scratch = ScratchDir("badentry");
+    RunResult r = RunRobot(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/BadEntry/MS",
+                           "--duration 0.2", scratch);
+    EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT) << r.err;
+    EXPECT_NE(r.err.find("OBJECT.CFG:1: error: /MS/OPEN-R/MW/OBJS/BADENTRY.BIN: ObjectEntryTable "
+                         "entry 4 (selector 4) points at 0x1234, outside the object"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out.find("HandStub: started"), std::string::npos) << r.out;
+    std::filesystem::remove_all(scratch);
+}
 
 TEST(HandWrittenStub, BootsThroughItsOwnEntryTable) {
     auto scratch = ScratchDir("handstub");

@@ -21,6 +21,7 @@
 // to the design, since sections exist to give each robot its own value.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -117,8 +118,10 @@ Parsed<DesignEntry> ParseDesignDb(std::string_view text, const std::string& file
 // edits. Ties go to the earlier candidate.
 std::string ClosestName(const std::string& wanted, const std::vector<std::string>& candidates);
 
-// Reads a whole file as bytes; nullopt when it cannot be opened or read. Kept
-// apart from the parsers so they stay free of I/O.
+// Reads a whole file as bytes; nullopt when it cannot be opened or read, is not a
+// regular file or is larger than MAX_TEXT_FILE_BYTES. Kept apart from the parsers so
+// they stay free of I/O.
+constexpr std::uintmax_t MAX_TEXT_FILE_BYTES = 16 * 1024 * 1024;
 std::optional<std::string> ReadTextFile(const std::filesystem::path& path);
 
 }  // namespace aperios

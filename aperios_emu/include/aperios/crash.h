@@ -13,4 +13,9 @@ constexpr int EXIT_OBJECT_CRASHED = 3;
 // Installs the handlers for the process; program prefixes the report.
 void InstallCrashHandlers(const char* program);
 
+// Writes the report for the running object and entry (what: what went wrong) with a
+// backtrace of the calling thread, and ends the process with EXIT_OBJECT_CRASHED. For
+// faults found by other means than a signal: the watchdog, an object calling exit().
+[[noreturn]] void ReportObjectFault(const char* what);
+
 }  // namespace aperios

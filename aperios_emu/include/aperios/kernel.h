@@ -16,6 +16,7 @@
 #include <MCOOP.h>
 #include <OPENR/OPENR.h>
 
+#include <atomic>
 #include <cstdint>
 #include <cstddef>
 #include <deque>
@@ -57,6 +58,9 @@ struct ObjectInfo {
     std::string file;   // where it came from: its OBJECT.CFG path, or "<system>"
     std::string image;  // the path the loader opened it under (for backtraces)
     std::unordered_map<Selector, EntryPoint> entries;
+    // Set once its DoStop has run: no queued message or time event reaches it any more (they
+    // are dropped), and a Call to it fails with sINVALIDOID, but for its DoDestroy.
+    bool stopped = false;
 };
 
 class Kernel {
@@ -102,6 +106,9 @@ public:
     // events wait, even those already due. The runner drains at shutdown,
     // when no event may fire any more.
     std::size_t Drain(std::size_t limit = SIZE_MAX);
+    // Marks the object stopped (ObjectInfo::stopped): what is queued for it, or sent or
+    // timed for it later, is dropped instead of delivered.
+    void MarkStopped(OID oid);
     // The due time of the next message or event, if there is one.
     std::optional<Micros> NextDue() const;
     void RequestStop() { m_stop_requested = true; }
@@ -117,6 +124,9 @@ public:
     }
     const ObjectInfo* CurrentObject() const { return Object(m_current); }
     const char* CurrentEntryName() const { return m_current_entry; }
+    // 0 while no entry runs, else a number that changes with every entry begun (a nested
+    // Call's included). Safe to read from any thread: the watchdog polls it.
+    std::uint64_t RunningEntry() const { return m_running_entry.load(std::memory_order_relaxed); }
 
     // --- the service registry behind RegisterServiceEntry and CONNECT.CFG
     OStatus RegisterService(const std::string& name, const OServiceEntry& entry);
@@ -175,6 +185,7 @@ private:
     Message* NewMessage(OID dest, Selector selector, const void* msg, size_t size, Micros due);
     void ReleaseMessage(Message* m);
     void ReleaseDueEvents(Micros horizon);
+    bool IsStopped(OID oid) const;
     void Dispatch(OID dest, Selector selector, void* data, size_t size);
     void HashBytes(const void* data, size_t size);
     void HashWord(std::uint64_t word);
@@ -198,6 +209,8 @@ private:
     bool m_reply_given = false;
     int m_call_depth = 0;
     bool m_stop_requested = false;
+    std::atomic<std::uint64_t> m_running_entry{0};
+    std::uint64_t m_entry_serial = 0;
 
     std::set<std::pair<std::size_t, Selector>> m_reported_missing;  // logged once each
     std::map<std::string, OServiceEntry> m_services;

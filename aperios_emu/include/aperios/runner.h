@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aperios/kernel.h"
+#include "aperios/watchdog.h"
 
 namespace aperios {
 
@@ -35,6 +36,8 @@ struct RunnerOptions {
     // once the tree's objects are loaded; they get the lifecycle hooks after
     // the tree's objects, and their services can be connected to.
     std::function<std::vector<OID>(Kernel&)> install_system_objects;
+    // How long one entry may run before the run ends with its report (watchdog.h).
+    WatchdogOptions watchdog;
 };
 
 class Runner {
@@ -68,6 +71,8 @@ private:
     std::filesystem::path m_ms_root;
     std::vector<OID> m_objects;
     std::unique_ptr<std::ofstream> m_trace;
+    // From Boot on: the objects' constructors, every hook and every entry are watched.
+    std::unique_ptr<Watchdog> m_watchdog;
     int m_error_count = 0;
 };
 

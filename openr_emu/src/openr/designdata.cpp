@@ -57,6 +57,10 @@ OStatus OPENR::FindDesignData(const char* keyword, ODesignDataID* dataID, byte**
                     keyword, robot_path->c_str());
             return oNOT_FOUND;
         }
+        // The runner refuses a DESIGNDB.CFG entry that is not a regular file at boot; one
+        // that became something else since (a folder, a FIFO) is not read.
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(*host, ec)) return oNOT_FOUND;
         std::ifstream in(*host, std::ios::binary);
         if (!in) return oNOT_FOUND;
         found.bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -43,5 +43,11 @@ void Crasher::Boom(void* msg)
     if (strcmp(mode_, "segv") == 0) *nowhere = 1;
     if (strcmp(mode_, "abort") == 0) abort();
     if (strcmp(mode_, "throw") == 0) throw std::runtime_error("thrown on purpose");
+    if (strcmp(mode_, "exit2") == 0) exit(2);
+    if (strcmp(mode_, "spin") == 0) {
+        // A handler that never returns; volatile, so that the loop is not optimised away.
+        volatile unsigned long turns = 0;
+        for (;;) ++turns;
+    }
     OSYSPRINT(("Crasher: survived\n"));
 }

@@ -34,5 +34,8 @@ ObjectEntry ObjectEntryTable[] = {
     {oentrySTART, (Entry)StartEntryPoint},
     {oentrySTOP, (Entry)StopEntryPoint},
     {oentryDESTROY, (Entry)OtherEntryPoint},
+#ifdef AIBO_TEST_BAD_ENTRY
+    {4, (Entry)0x1234},
+#endif
     {UNDEF, (Entry)ENTRY_UNDEF}
 };
