@@ -207,7 +207,10 @@ int main(int argc, char** argv) {
             const char* text = value("--ball-at");
             openr::image::BallMove move;
             if (!openr::image::ParseBallMove(text, &move)) {
-                std::fprintf(stderr, "aibo-robot: --ball-at: not T,X,Y (s, mm, mm): %s\n", text);
+                std::fprintf(stderr,
+                             "aibo-robot: --ball-at: not T,X,Y (s from 0 to %g, mm within %g of the "
+                             "centre): %s\n",
+                             openr::image::MAX_BALL_MOVE_S, openr::image::MAX_BALL_MOVE_MM, text);
                 return 1;
             }
             ball_moves.push_back(move);

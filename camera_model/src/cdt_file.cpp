@@ -1,6 +1,7 @@
 // Colour table files (cdt_file.h).
 #include "camera/cdt_file.h"
 
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -50,6 +51,7 @@ int CdtColours::Find(const std::string& channel_name) const {
 
 CdtColours ParseCdtTable(const std::string& text, const std::string& file) {
     CdtColours out;
+    std::map<int, int> channel_lines;  // channel index to the line that named it
     std::istringstream lines(text);
     std::string raw;
     int line = 0;
@@ -64,6 +66,12 @@ CdtColours ParseCdtTable(const std::string& text, const std::string& file) {
             const int index = Integers(in, 1, 0, CDT_CHANNELS - 1, file, line, "channel", false)[0];
             std::string channel_name;
             if (!(in >> channel_name)) Fail(file, line, "channel: no name");
+            if (const auto at = channel_lines.find(index); at != channel_lines.end()) {
+                Fail(file, line,
+                     "channel " + std::to_string(index) + " is already named on line " +
+                         std::to_string(at->second));
+            }
+            channel_lines[index] = line;
             const std::vector<int> rgb = Integers(in, 3, 0, 255, file, line, "channel");
             out.name[index] = channel_name;
             out.display[index] = {static_cast<std::uint8_t>(rgb[0]),

@@ -11,6 +11,10 @@ namespace camera {
 namespace {
 
 constexpr double DEG = 3.14159265358979323846 / 180.0;
+// A scenario's positions lie within 100 m of the centre spot (the world's largest field), and
+// no joint of the ERS-210 turns more than half a turn; beyond, the renderer's arithmetic fails.
+constexpr double MAX_MM = 100000.0;
+constexpr double MAX_JOINT_DEG = 180.0;
 
 // One line split into words, with the place it came from for errors.
 struct Line {
@@ -25,6 +29,16 @@ struct Line {
         if (words.size() != count) Fail("expected '" + std::string(usage) + "'");
     }
     double Number(std::size_t i) const { return ParseNumber(words[i]); }
+    // A number that must lie in [lo, hi], the range named in the error.
+    double Ranged(const std::string& word, double lo, double hi, const char* what) const {
+        const double v = ParseNumber(word);
+        if (v < lo || v > hi) {
+            std::ostringstream range;
+            range << what << " " << word << " is outside " << lo << " .. " << hi;
+            Fail(range.str());
+        }
+        return v;
+    }
     double ParseNumber(const std::string& word) const {
         std::size_t used = 0;
         double v = 0.0;
@@ -175,11 +189,13 @@ WorldState ParseScenario(const std::string& text, const std::string& file) {
             } else {
                 line.Fail("ball colour must be orange or pink");
             }
-            state.ball.position[0] = line.Number(2);
-            state.ball.position[1] = line.Number(3);
+            state.ball.position[0] = line.Ranged(line.words[2], -MAX_MM, MAX_MM, "ball x (mm)");
+            state.ball.position[1] = line.Ranged(line.words[3], -MAX_MM, MAX_MM, "ball y (mm)");
             // Without a height the ball lies on the floor: its centre one
             // league ball radius up.
-            state.ball.position[2] = line.words.size() == 5 ? line.Number(4) : 42.0;
+            state.ball.position[2] = line.words.size() == 5
+                                         ? line.Ranged(line.words[4], -MAX_MM, MAX_MM, "ball z (mm)")
+                                         : 42.0;
             state.has_ball = true;
         } else if (kind == "robot") {
             if (line.words.size() < 5) line.Fail("expected 'robot red|blue X Y HEADING [KEY=V..]'");
@@ -191,9 +207,9 @@ WorldState ParseScenario(const std::string& text, const std::string& file) {
             } else {
                 line.Fail("team must be red or blue");
             }
-            robot.x = line.Number(2);
-            robot.y = line.Number(3);
-            robot.heading = line.Number(4) * DEG;
+            robot.x = line.Ranged(line.words[2], -MAX_MM, MAX_MM, "robot x (mm)");
+            robot.y = line.Ranged(line.words[3], -MAX_MM, MAX_MM, "robot y (mm)");
+            robot.heading = line.Ranged(line.words[4], -360.0, 360.0, "heading (degrees)") * DEG;
             for (std::size_t i = 5; i < line.words.size(); ++i) {
                 const std::string& word = line.words[i];
                 const std::size_t eq = word.find('=');
@@ -201,7 +217,9 @@ WorldState ParseScenario(const std::string& text, const std::string& file) {
                 const std::string key = word.substr(0, eq);
                 const std::string value = word.substr(eq + 1);
                 if (key == "tilt" || key == "pan" || key == "roll") {
-                    const double a = line.ParseNumber(value) * DEG;
+                    const double a = line.Ranged(value, -MAX_JOINT_DEG, MAX_JOINT_DEG,
+                                                 (key + " (degrees)").c_str()) *
+                                     DEG;
                     (key == "tilt"  ? robot.joints.tilt
                      : key == "pan" ? robot.joints.pan
                                     : robot.joints.roll) = a;
@@ -212,7 +230,10 @@ WorldState ParseScenario(const std::string& text, const std::string& file) {
                     int n = 0;
                     while (std::getline(parts, part, ',')) {
                         if (n == 3) line.Fail("a leg takes three angles J1,J2,J3");
-                        robot.joints.legs[leg][n++] = line.ParseNumber(part) * DEG;
+                        robot.joints.legs[leg][n++] =
+                            line.Ranged(part, -MAX_JOINT_DEG, MAX_JOINT_DEG,
+                                        (key + " (degrees)").c_str()) *
+                            DEG;
                     }
                     if (n != 3) line.Fail("a leg takes three angles J1,J2,J3");
                 } else {

@@ -276,6 +276,9 @@ TEST(CdtTableFile, BadLinesNameFileAndLine) {
     EXPECT_EQ(error("\nlamp 0\n").rfind("t.cdt:2: unknown record", 0), 0u);
     EXPECT_EQ(error("box 0 0 10 0 1 0 1 7\n").rfind("t.cdt:1: ", 0), 0u);
     EXPECT_EQ(error("channel 1 x 1 2 3\nbox 1 0 255 0 255 0 255\n"), "no error");
+    // Two names for one channel: the second would silently win.
+    EXPECT_EQ(error("channel 1 x 1 2 3\n\nchannel 1 y 4 5 6\n"),
+              "t.cdt:3: channel 1 is already named on line 1");
 }
 
 }  // namespace

@@ -109,4 +109,17 @@ TEST(Scenario, ErrorsNameFileAndLine) {
     EXPECT_EQ(ErrorOf(ParseScenarioText, "goal 1 2\n"), "t.scenario:1: unknown record 'goal'");
 }
 
+TEST(Scenario, ValuesOutsideTheirRangeNameTheRange) {
+    EXPECT_EQ(ErrorOf(ParseScenarioText, "robot red 0 0 0 tilt=999\n"),
+              "t.scenario:1: tilt (degrees) 999 is outside -180 .. 180");
+    EXPECT_EQ(ErrorOf(ParseScenarioText, "robot red 1e308 0 0\n"),
+              "t.scenario:1: robot x (mm) 1e308 is outside -100000 .. 100000");
+    EXPECT_EQ(ErrorOf(ParseScenarioText, "\nball pink 0 -2e5\n"),
+              "t.scenario:2: ball y (mm) -2e5 is outside -100000 .. 100000");
+    EXPECT_EQ(ErrorOf(ParseScenarioText, "robot red 0 0 0 rf=0,400,0\n"),
+              "t.scenario:1: rf (degrees) 400 is outside -180 .. 180");
+    EXPECT_EQ(ErrorOf(ParseScenarioText, "robot red 0 0 0 pan=nan\n"),
+              "t.scenario:1: 'nan' is not a number");
+}
+
 }  // namespace

@@ -222,6 +222,26 @@ TEST_F(FaultsTest, MalformedConnectLine) {
     EXPECT_NE(r.err.find("CONNECT.CFG:2: error:"), std::string::npos) << r.err;
 }
 
+TEST_F(FaultsTest, OptionValuesOutsideTheirRangeAreUsageErrors) {
+    struct Case {
+        const char* args;
+        const char* said;
+    };
+    const Case CASES[] = {
+        {"--duration 1e13", "--duration: not a number of seconds from 0 to 1e9: 1e13"},
+        {"--ball-at 0,nan,0", "--ball-at: not T,X,Y (s from 0 to 86400, mm within 100000 of the "
+                              "centre): 0,nan,0"},
+        {"--watchdog -1", "--watchdog: not a number of seconds from 0 (off) to 1e6: -1"},
+    };
+    for (const Case& c : CASES) {
+        SCOPED_TRACE(c.args);
+        RunResult r = RunRobot(ms, c.args, scratch);
+        EXPECT_EQ(r.exit_code, 1) << r.err;
+        EXPECT_NE(r.err.find(c.said), std::string::npos) << r.err;
+        EXPECT_TRUE(r.out.empty()) << r.out;
+    }
+}
+
 TEST_F(FaultsTest, NotATree) {
     RunResult r = RunRobot(scratch / "nothing", "--duration 0.1", scratch);
     EXPECT_EQ(r.exit_code, EXIT_BAD_INPUT);

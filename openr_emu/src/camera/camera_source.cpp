@@ -158,7 +158,13 @@ double Measured(OPrimitiveID id) {
 bool ParseBallMove(const std::string& text, BallMove* move) {
     double t, x, y;
     char tail;
-    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &t, &x, &y, &tail) != 3 || t < 0) return false;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &t, &x, &y, &tail) != 3) return false;
+    // Finite, within a day of virtual time and 100 m of the centre spot: NaN once reached the
+    // renderer, and a time past the int64 of microseconds wrapped round.
+    if (!(t >= 0.0 && t <= MAX_BALL_MOVE_S) || !(std::fabs(x) <= MAX_BALL_MOVE_MM) ||
+        !(std::fabs(y) <= MAX_BALL_MOVE_MM)) {
+        return false;
+    }
     move->at = static_cast<aperios::Micros>(t * 1e6);
     move->x_mm = x;
     move->y_mm = y;

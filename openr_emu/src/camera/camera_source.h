@@ -73,6 +73,9 @@ private:
 ::camera::JointAngles MeasuredJointAngles();
 
 // Reads "T,X,Y" (seconds, mm, mm) for --ball-at; false if malformed.
+// The limits of a ball move: its time (s) and coordinates (mm).
+constexpr double MAX_BALL_MOVE_S = 86400.0;
+constexpr double MAX_BALL_MOVE_MM = 100000.0;
 bool ParseBallMove(const std::string& text, BallMove* move);
 
 class CameraImageSource : public body::ImageSource {
