@@ -32,7 +32,7 @@ target_link_libraries(multires_bench PRIVATE aibo::camera benchmark::benchmark)
 set_target_properties(multires_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(multires_bench)
 add_executable(world_bench world_bench.cpp)
-target_link_libraries(world_bench PRIVATE aibo::world benchmark::benchmark)
+target_link_libraries(world_bench PRIVATE aibo::world aibo::world_protocol benchmark::benchmark)
 set_target_properties(world_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(world_bench)
 # --- CMOS camera model: stages, whole frames, the OpenCV chain beside them ---

@@ -58,19 +58,21 @@ std::optional<std::string> CheckRobotTick(const RobotTick& tick, double x_mm, do
         return "RobotTick: " + std::to_string(tick.contacts.size()) + " contact points, at most " +
                std::to_string(MAX_WIRE_CONTACTS);
     }
+    // Squared lengths against squared limits: this runs for every robot in every tick.
+    const auto longer = [](double a, double b, double limit) { return a * a + b * b > limit * limit; };
     for (const WireContact& c : tick.contacts) {
-        if (std::hypot(c.x - x_mm, c.y - y_mm) > MAX_CONTACT_REACH_MM ||
+        if (longer(c.x - x_mm, c.y - y_mm, MAX_CONTACT_REACH_MM) ||
             std::fabs(c.z) > MAX_CONTACT_REACH_MM) {
             return "RobotTick: a contact point at " + Number(c.x) + ", " + Number(c.y) + ", " +
                    Number(c.z) + " mm, more than " + Number(MAX_CONTACT_REACH_MM) +
                    " mm from the body";
         }
-        if (std::hypot(c.vx, c.vy) > MAX_CONTACT_SPEED_MM_S) {
+        if (longer(c.vx, c.vy, MAX_CONTACT_SPEED_MM_S)) {
             return "RobotTick: a contact point moving at " + Number(std::hypot(c.vx, c.vy)) +
                    " mm/s, over " + Number(MAX_CONTACT_SPEED_MM_S);
         }
     }
-    if (std::hypot(tick.dx, tick.dy) > MAX_WIRE_MOVE_MM) {
+    if (longer(tick.dx, tick.dy, MAX_WIRE_MOVE_MM)) {
         return "RobotTick: a move of " + Number(tick.dx) + ", " + Number(tick.dy) +
                " mm in one tick, over " + Number(MAX_WIRE_MOVE_MM);
     }

@@ -77,11 +77,14 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         if (in.dx == 0.0 && in.dy == 0.0 && in.dtheta == 0.0) continue;
         double dx = in.dx;
         double dy = in.dy;
+        // Squared lengths first: this runs for every robot in every tick, and hypot is slow.
         const double max_move = spec.max_robot_speed * spec.tick_s;
-        const double move = std::hypot(dx, dy);
-        if (move > max_move) {
-            dx *= max_move / move;
-            dy *= max_move / move;
+        double move2 = dx * dx + dy * dy;
+        if (move2 > max_move * max_move) {
+            const double k = max_move / std::sqrt(move2);
+            dx *= k;
+            dy *= k;
+            move2 = max_move * max_move;
         }
         const double max_turn = spec.max_robot_turn_rate * spec.tick_s;
         const double dtheta = std::clamp(in.dtheta, -max_turn, max_turn);
@@ -96,8 +99,10 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         moving[i] = 1;
         // Swept: no pose along the move may touch a wall, so that a long move cannot jump one.
         const double quarter = 0.25 * std::min(robot.length, robot.width);
-        const int steps = std::max(1, static_cast<int>(std::ceil(std::max(
-                                          std::hypot(dx, dy) / quarter, std::fabs(dtheta) / 0.1))));
+        const int steps = move2 <= quarter * quarter && std::fabs(dtheta) <= 0.1
+                              ? 1
+                              : static_cast<int>(std::ceil(
+                                    std::max(std::sqrt(move2) / quarter, std::fabs(dtheta) / 0.1)));
         bool hits = !InsideWalls(spec, p.x, p.y);
         for (int k = 1; k <= steps && !hits; ++k) {
             const double f = static_cast<double>(k) / steps;
