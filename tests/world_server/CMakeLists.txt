@@ -14,7 +14,8 @@ aibo_add_test(NAME aibo_world_test SOURCES aibo_world_test.cpp LIBS aibo::world_
 add_dependencies(aibo_world_test aibo-world)
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   # The codec is compiled into the target, not linked, so that libFuzzer sees its coverage.
-  add_executable(world_codec_fuzz codec_fuzz.cpp ${CMAKE_SOURCE_DIR}/world_server/src/protocol.cpp)
+  add_executable(world_codec_fuzz codec_fuzz.cpp ${CMAKE_SOURCE_DIR}/world_server/src/protocol.cpp
+                                  ${CMAKE_SOURCE_DIR}/world_server/src/input_check.cpp)
   target_include_directories(world_codec_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/tests
                                                       ${CMAKE_SOURCE_DIR}/world_server/include)
   target_compile_options(world_codec_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

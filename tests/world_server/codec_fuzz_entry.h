@@ -1,13 +1,15 @@
 // The codec's fuzz entry point, shared by the libFuzzer target (clang builds) and the seeded
 // GoogleTest that runs it under g++. It feeds the bytes to a Decoder in pieces whose size the
 // input's first byte picks (the stream is the rest), and checks that every message decoded encodes
-// back to a frame that decodes to the same message, and that every failure comes with a reason.
+// back to a frame that decodes to the same message, that every failure comes with a reason, and
+// that the world's check of a RobotTick (input_check.h) takes whatever the decoder lets through.
 #pragma once
 
 #include <cstdint>
 #include <cstdlib>
 #include <cstdio>
 
+#include "world/input_check.h"
 #include "world/protocol.h"
 
 namespace world_test {
@@ -44,6 +46,11 @@ inline FuzzOutcome FuzzCodecOnce(const uint8_t* data, size_t size) {
                                               frame.size() - world::FRAME_HEADER_SIZE);
             FuzzCheck(std::holds_alternative<world::Message>(again), "re-encoded frame fails");
             FuzzCheck(std::get<world::Message>(again) == *message, "round trip changed it");
+            // What the world host does next with a robot's tick: the check against the model.
+            if (const auto* tick = std::get_if<world::RobotTick>(&*message)) {
+                const std::optional<std::string> bad = world::CheckRobotTick(*tick, 0.0, 0.0);
+                FuzzCheck(!bad || !bad->empty(), "a refused RobotTick without a reason");
+            }
         }
     }
     if (decoder.Failed()) {
