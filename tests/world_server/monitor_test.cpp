@@ -3,7 +3,8 @@
 // every command (and a garbled one answered with an error on a socket that stays open), a
 // slow client that has frames dropped, the recording (one parseable line per snapshot) and
 // its replay; and the monitor's own JSON reader and writer. A WebSocket upgrade from another
-// origin than the monitor's own (or one allowed by flag) is refused with 403.
+// origin than the monitor's own (or one allowed by flag) is refused with 403, and an acceptor
+// out of file descriptors backs off and logs once.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,11 @@
 #include <thread>
 #include <vector>
 
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <boost/asio/connect.hpp>
@@ -378,6 +384,53 @@ TEST(MonitorWebSocket, AnOriginAllowedByFlagMayOpenTheSocket) {
     Harness harness(options);
     EXPECT_EQ(UpgradeFrom(harness.Port(), "http://team-laptop:5280").status, 101u);
     EXPECT_EQ(UpgradeFrom(harness.Port(), "http://team-laptop:5281").status, 403u);
+}
+
+TEST(MonitorHttp, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
+    std::vector<std::string> log;
+    std::mutex log_mutex;
+    world::MonitorOptions options = TestOptions();
+    options.log = [&](const std::string& line) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        log.push_back(line);
+    };
+    Harness harness(options);
+    // The browser's socket is made while descriptors are left; then the table is filled, so
+    // that its connection waits in the backlog and every accept fails.
+    const int client = socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(client, 0);
+    rlimit old_limit{};
+    ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &old_limit), 0);
+    rlimit low = old_limit;
+    low.rlim_cur = std::min<rlim_t>(old_limit.rlim_cur, 512);
+    ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
+    std::vector<int> fillers;
+    for (int fd = open("/dev/null", O_RDONLY); fd >= 0; fd = dup(fd)) fillers.push_back(fd);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(harness.Port());
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(connect(client, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+    auto reports = [&] {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        return std::count_if(log.begin(), log.end(), [](const std::string& line) {
+            return line.find("accept failed: Too many open files") != std::string::npos;
+        });
+    };
+    for (int i = 0; i < 2000 && reports() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // A spinning loop logged hundreds of thousands of lines in this time.
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    const long seen = reports();
+    for (int fd : fillers) close(fd);
+    setrlimit(RLIMIT_NOFILE, &old_limit);
+    EXPECT_EQ(seen, 1);
+    // With descriptors back, the waiting page gets its answer.
+    const std::string request = "GET /info HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+    ASSERT_EQ(write(client, request.data(), request.size()), static_cast<ssize_t>(request.size()));
+    char answer[16] = {};
+    ASSERT_GT(read(client, answer, sizeof(answer) - 1), 0);
+    EXPECT_EQ(std::string(answer).rfind("HTTP/1.1 200", 0), 0u) << answer;
+    close(client);
 }
 
 TEST(MonitorWebSocket, PushesSnapshots) {

@@ -92,11 +92,14 @@ TEST(WorldStepTest, AMoveIsCutToWhatLegsCanDoInATick) {
     WorldState state;
     state.robots.push_back(MakeRobot(1, 0.0, 0.0, 0.0));
     Rng rng(1);
-    // 100 m forward and a full turn asked for in one tick: the legs give 8 mm and 0.1 rad.
+    // 100 m forward and a full turn asked for in one tick: the legs give 40 mm and 0.1 rad.
     Step(spec, state, {Walk(100000.0, 0.0, 6.0)}, rng);
-    EXPECT_NEAR(state.robots[0].x, spec.max_robot_speed * spec.tick_s, 1e-9);
-    EXPECT_NEAR(state.robots[0].heading, spec.max_robot_turn_rate * spec.tick_s, 1e-12);
-    EXPECT_NEAR(state.robots[0].distance_walked, 8.0, 1e-9);
+    EXPECT_NEAR(state.robots[0].x, 40.0, 1e-9);
+    EXPECT_NEAR(state.robots[0].heading, 0.1, 1e-12);
+    EXPECT_NEAR(state.robots[0].distance_walked, 40.0, 1e-9);
+    // A move within the bound is not touched.
+    Step(spec, state, {Walk(20.0)}, rng);
+    EXPECT_NEAR(state.robots[0].distance_walked, 60.0, 1e-9);
 }
 
 TEST(WorldStepTest, AMoveIsSweptSoItCannotJumpAWall) {

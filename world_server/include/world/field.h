@@ -68,9 +68,11 @@ struct FieldSpec {
     double tick_s = 0.008;
 
     // The most a robot's legs move its body: a move or turn asked for beyond
-    // these in one tick is cut to them (Step, step.h). Four times the fastest
-    // gaits of the league's ERS-210 teams, so that no real gait is cut.
-    double max_robot_speed = 1000.0;    // mm/s
+    // these in one tick is cut to them (Step, step.h). Ten times the fastest
+    // gaits of the league's ERS-210 teams, because a gait's body displacement
+    // is not smooth: when a paw slips or lands the legs' fit jumps, and the
+    // sample Crawl moves its body up to 20 mm in single 8 ms frames.
+    double max_robot_speed = 5000.0;    // mm/s, 40 mm in an 8 ms tick
     double max_robot_turn_rate = 12.5;  // rad/s, 0.1 rad in an 8 ms tick
 
     double HalfLength() const { return field_length / 2.0; }
