@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aperios/kernel.h"
+#include "aperios/watchdog.h"
 
 namespace aperios {
 
@@ -42,6 +43,8 @@ struct RunnerOptions {
     // Host I/O (the network stack's sockets): called between messages with 0,
     // and, where the runner would sleep, with the wall time it may wait.
     std::function<void(Micros max_wait)> poll_io;
+    // How long one entry may run before the run ends with its report (watchdog.h).
+    WatchdogOptions watchdog;
 };
 
 class Runner {
@@ -77,6 +80,8 @@ private:
     std::filesystem::path m_ms_root;
     std::vector<OID> m_objects;
     std::unique_ptr<std::ofstream> m_trace;
+    // From Boot on: the objects' constructors, every hook and every entry are watched.
+    std::unique_ptr<Watchdog> m_watchdog;
     int m_error_count = 0;
 };
 
