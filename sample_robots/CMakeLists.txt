@@ -79,16 +79,19 @@ openr_add_memory_stick(TARGET Poses_ms DIR Poses/MS CONF_DIR Poses/MS/OPEN-R/MW/
                        OBJECTS Poses)
 
 # The sample team: a forward that chases and kicks the orange ball, and a
-# goalie; both share the gait runner, the ball sight and the joints in include/.
+# goalie; both share the gait runner, the ball sight, the joints and the team's
+# radio messages (TeamTalk.h) in include/.
 openr_add_object(TARGET Chaser STUB_CFG Chaser/Chaser/stub.cfg OCF Chaser/Chaser/chaser.ocf
                  SOURCES Chaser/Chaser/Chaser.cc
-                 INCLUDE_DIRS Chaser/Chaser include Crawl/Crawl Turn/Turn BIN_NAME CHASER.BIN)
+                 INCLUDE_DIRS Chaser/Chaser include Crawl/Crawl Turn/Turn LIBS antMCOOP
+                 BIN_NAME CHASER.BIN)
 openr_add_memory_stick(TARGET Chaser_ms DIR Chaser/MS CONF_DIR Chaser/MS/OPEN-R/MW/CONF
                        DATA_DIR Chaser/MS/OPEN-R/MW/DATA OBJECTS Chaser)
 
 openr_add_object(TARGET Goalie STUB_CFG Goalie/Goalie/stub.cfg OCF Goalie/Goalie/goalie.ocf
                  SOURCES Goalie/Goalie/Goalie.cc
-                 INCLUDE_DIRS Goalie/Goalie include Crawl/Crawl Turn/Turn BIN_NAME GOALIE.BIN)
+                 INCLUDE_DIRS Goalie/Goalie include Crawl/Crawl Turn/Turn LIBS antMCOOP
+                 BIN_NAME GOALIE.BIN)
 openr_add_memory_stick(TARGET Goalie_ms DIR Goalie/MS CONF_DIR Goalie/MS/OPEN-R/MW/CONF
                        DATA_DIR Goalie/MS/OPEN-R/MW/DATA OBJECTS Goalie)
 

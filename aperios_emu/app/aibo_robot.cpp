@@ -69,6 +69,8 @@ void Usage(FILE* out) {
         "  --world-timeout S    a world silent this long is gone: stop (default 600)\n"
         "network (the IPStack object, over the host's sockets):\n"
         "  --net-port-offset K  the robot's port P is served on host port P + K (default 0)\n"
+        "  --net-ip ADDR        the robot's own address (default: ETHER_IP of its\n"
+        "                       WLANCONF.TXT, else 10.0.1.100); aibo-match gives each its own\n"
         "  --net-bind ADDR      host address the robot's ports are served on (default\n"
         "                       127.0.0.1)\n"
         "  --net-route A=HOST   the robot's packets to address A go to HOST (default: every\n"
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
     aibo_robot::WorldLinkOptions world_options;
     world_options.name.clear();
     openr::net::NetConfig net;
+    std::optional<openr::net::Ip4> net_ip;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -281,6 +284,15 @@ int main(int argc, char** argv) {
                 return 1;
             }
             net.port_offset = static_cast<int>(offset);
+        } else if (arg == "--net-ip") {
+            std::string text = value("--net-ip");
+            openr::net::Ip4 address = 0;
+            if (!openr::net::ParseIp4(text, &address)) {
+                std::fprintf(stderr, "aibo-robot: --net-ip: not an IPv4 address: %s\n",
+                             text.c_str());
+                return 1;
+            }
+            net_ip = address;
         } else if (arg == "--net-bind") {
             net.bind_address = value("--net-bind");
             openr::net::Ip4 ignored = 0;
@@ -426,7 +438,8 @@ int main(int argc, char** argv) {
     options.system_files = {"/MS/OPEN-R/SYSTEM/OBJS/TCPGW.BIN"};
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
                                       &body, &camera_source, &world_link, &ip_stack, &gateway,
-                                      &net, pause_at, lifted, start](aperios::Kernel& kernel) {
+                                      &net, &net_ip, pause_at, lifted,
+                                      start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(camera_source));
         if (lifted) openr::body::ProcessBody().SetLifted(true);
@@ -490,12 +503,14 @@ int main(int argc, char** argv) {
                          net_errors.size());
             std::exit(aperios::EXIT_BAD_INPUT);
         }
+        if (net_ip) loaded.address = *net_ip;
         loaded.port_offset = net.port_offset;
         loaded.bind_address = net.bind_address;
         loaded.routes = net.routes;
         ip_stack = std::make_unique<openr::net::IpStack>(kernel, std::move(loaded));
         ip_stack->SetInterruptCheck([] { return aperios::Runner::Interrupted(); });
         ip_stack->Install();
+        if (world_link) world_link->SetStack(ip_stack.get());
         // The stack gets no lifecycle hooks: it is up before any object's DoInit
         // and goes with the process.
         std::vector<OID> system{oid, audio_oid};

@@ -82,6 +82,16 @@ std::optional<world::Welcome> WorldLink::Connect(const WorldLinkOptions& options
     return welcome;
 }
 
+void WorldLink::SetStack(openr::net::IpStack* stack) {
+    m_stack = stack;
+    m_stack->SetRadio([this](const openr::net::RadioDatagram& d) {
+        // A program that sends more in one frame than any link carries is cut off here; the
+        // world's link model drops what its bandwidth does not carry anyway.
+        const size_t MAX_PER_FRAME = 256;
+        if (m_radio_out.size() < MAX_PER_FRAME) m_radio_out.push_back(d);
+    });
+}
+
 void WorldLink::OnFrame() {
     const openr::body::BodyPose pose = openr::body::ProcessBody().Pose();
     const openr::body::Step2D step = openr::body::ProcessBody().LastStep();
@@ -115,7 +125,19 @@ void WorldLink::OnFrame() {
         out.contacts.push_back(contact);
     }
     std::optional<world::WorldTick> answer;
-    if (m_client.Send(out)) {
+    bool sent = true;
+    if (m_ticks == 0 && m_stack) {
+        // The world learns this robot's address before its program sends anything.
+        m_radio_out.insert(m_radio_out.begin(),
+                           openr::net::RadioDatagram{m_stack->Config().address, 0, 0, 0, ""});
+    }
+    for (const openr::net::RadioDatagram& d : m_radio_out) {
+        world::RadioPacket packet{m_tick, d.src_address, d.src_port, d.dst_address, d.dst_port,
+                                  d.payload};
+        if (!m_client.Send(packet)) sent = false;
+    }
+    m_radio_out.clear();
+    if (sent && m_client.Send(out)) {
         answer = m_client.ReceiveTick(m_options.timeout);
         // In real time the world may have stepped more than once: the newest answer counts.
         while (answer) {
@@ -137,6 +159,12 @@ void WorldLink::OnFrame() {
     }
     Apply(*answer);
     AnswerCamera(answer->tick);
+    if (m_stack) {
+        for (world::RadioPacket& p : m_client.TakeRadio()) {
+            m_stack->RadioIn(openr::net::RadioDatagram{p.src_address, p.src_port, p.dst_address,
+                                                      p.dst_port, std::move(p.payload)});
+        }
+    }
     // The world's answer moved the body to the world's pose; the paws follow it.
     const openr::body::BodyPose placed = openr::body::ProcessBody().Pose();
     const double pc = std::cos(placed.heading_rad);

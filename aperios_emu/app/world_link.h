@@ -14,9 +14,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "body/ers210_geometry.h"
 #include "camera/camera_source.h"
+#include "net/ip_stack.h"
 #include "world/client.h"
 
 namespace aibo_robot {
@@ -43,6 +45,9 @@ public:
     void SetField(openr::image::EmbeddedField* field) { m_field = field; }
     // The camera that answers the world's CameraRequests (may stay unset: none answered).
     void SetCamera(openr::image::CameraImageSource* camera) { m_camera = camera; }
+    // The robot's network stack: the UDP datagrams its programs send to other robots go to
+    // the world before each tick's RobotTick, and the world's come back into it.
+    void SetStack(openr::net::IpStack* stack);
     // One motion frame: send this tick, wait for the world, apply its answer. A world that is
     // gone ends the process with a message on stderr and exit status 0.
     void OnFrame();
@@ -62,6 +67,8 @@ private:
     openr::image::EmbeddedField* m_field = nullptr;
     openr::image::CameraImageSource* m_camera = nullptr;
     std::optional<uint32_t> m_camera_request;  // the request id the panel will answer
+    openr::net::IpStack* m_stack = nullptr;
+    std::vector<openr::net::RadioDatagram> m_radio_out;  // sent during this frame
     // The paws over the field at the last frame, for their velocities.
     openr::body::Vec3 m_last_paws[4];
     bool m_has_last_paws = false;

@@ -16,7 +16,9 @@
 #include <chrono>
 #include <cstring>
 #include <random>
+#include <algorithm>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -297,6 +299,74 @@ TEST_F(NetTest, AGatewayServiceConnectedTwiceIsRefused) {
     aibo_test::RunResult r = aibo_test::RunRobot(ms, "--duration 1", scratch);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("CONNECT.CFG:2: error:"), std::string::npos) << r.err;
+}
+
+// The sample team talks over the world's radio: the Chaser broadcasts where it sees the ball
+// to its team's subnet, the Goalie hears it. Lock-step with one seed gives the same messages at
+// the same virtual times; with the link's loss at 1 nothing arrives and the Goalie keeps goal on
+// its own camera.
+class TeamRadioTest : public NetTest {
+protected:
+    // Plays red1 (Chaser) and red2 (Goalie), and blue1 (Chaser) for the other team's subnet,
+    // for 6 s; returns the Goalie's log.
+    std::string Play(const std::string& tag, const std::string& field_text) {
+        std::filesystem::path out = scratch / tag;
+        std::string field_key;
+        if (!field_text.empty()) {
+            aibo_test::WriteFile(scratch / (tag + ".world"), field_text);
+            field_key = " field=" + (scratch / (tag + ".world")).string();
+        }
+        const std::string ms = std::string(AIBO_BINARY_DIR) + "/sample_robots/";
+        aibo_test::WriteFile(scratch / (tag + ".match"),
+                             "world seed=7 realtime=no duration=6 port=0" + field_key + "\n"
+                             "robot name=red1 team=red ms=" + ms + "Chaser/MS start=-1000,0,0\n"
+                             "robot name=red2 team=red ms=" + ms + "Goalie/MS start=-1900,0,0\n"
+                             "robot name=blue1 team=blue ms=" + ms + "Chaser/MS start=1000,0,180\n");
+        aibo_test::RunResult r = aibo_test::RunCommand(
+            std::string(AIBO_BIN_DIR) + "/aibo-match '" + (scratch / (tag + ".match")).string() +
+                "' --out '" + out.string() + "'",
+            scratch, 180);
+        EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+        EXPECT_NE(r.out.find("aibo-match: net: red2 is 10.0.1.102 on the radio"), std::string::npos)
+            << r.out;
+        match_out = r.out;
+        chaser_log = Slurp(out / "red1.log");
+        return Slurp(out / "red2.log");
+    }
+    static std::string Heard(const std::string& log) {
+        std::istringstream in(log);
+        std::string line, out;
+        while (std::getline(in, line)) {
+            if (line.rfind("Goalie: heard ", 0) == 0) out += line + "\n";
+        }
+        return out;
+    }
+    std::string chaser_log;
+    std::string match_out;
+};
+
+TEST_F(TeamRadioTest, TheGoalieHearsItsChaserTheSameWayEachRun) {
+    std::string first = Heard(Play("one", ""));
+    std::string second = Heard(Play("two", ""));
+    EXPECT_GE(std::count(first.begin(), first.end(), '\n'), 5) << first;
+    EXPECT_EQ(first, second);
+    // Only its own team's Chaser: the other team's subnet is another.
+    EXPECT_NE(first.find("Goalie: heard 10.0.1.101: ball at"), std::string::npos) << first;
+    EXPECT_EQ(first.find("10.0.2."), std::string::npos) << first;
+}
+
+TEST_F(TeamRadioTest, WithEveryPacketLostTheGoalieIsOnItsOwn) {
+    std::string log = Play("lost", "radio_loss = 1\n");
+    EXPECT_EQ(Heard(log), "");
+    EXPECT_EQ(log.find("a teammate sees the ball"), std::string::npos) << log;
+    // The Chaser talked all the same, and the world counted every packet lost.
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(match_out, m,
+                                  std::regex("red1 +red .*radio sent ([0-9]+) received 0 lost 0")))
+        << match_out;
+    EXPECT_GE(std::stoi(m[1]), 5);
+    EXPECT_TRUE(std::regex_search(match_out, std::regex("red2 +red .*radio sent 0 received 0 lost [1-9]")))
+        << match_out;
 }
 
 }  // namespace

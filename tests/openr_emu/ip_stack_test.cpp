@@ -440,6 +440,48 @@ TEST_F(IpStackTest, AnEndpointTheStackNeverMadeFails) {
     EXPECT_EQ(close.error, TCP_FAIL);
 }
 
+// In a world, datagrams for the robot's subnet go over the radio, and the
+// radio's come in as any datagram does.
+TEST_F(IpStackTest, TheRadioCarriesTheSubnetAndDeliversToTheBoundPort) {
+    std::vector<openr::net::RadioDatagram> sent;
+    stack->SetRadio([&](const openr::net::RadioDatagram& d) { sent.push_back(d); });
+    byte* data = nullptr;
+    Buffer(2048, &data);
+    antModuleRef ep = Endpoint(EndpointType_UDP);
+    UDPEndpointBindMsg bind_msg(ep, IP_ADDR_ANY, 7040);
+    bind_msg.Call(ref, sizeof(bind_msg));
+    ASSERT_EQ(bind_msg.error, UDP_SUCCESS);
+    std::memcpy(data, "ball at 1200 -300", 17);
+    UDPEndpointSendMsg broadcast(ep, IP_ADDR_BROADCAST, 7040, data, 17);
+    broadcast.Call(ref, sizeof(broadcast));
+    EXPECT_EQ(broadcast.error, UDP_SUCCESS);
+    UDPEndpointSendMsg mate(ep, IPAddress(10, 0, 1, 101), 7040, data, 4);
+    mate.Call(ref, sizeof(mate));
+    EXPECT_EQ(mate.error, UDP_SUCCESS);
+    UDPEndpointSendMsg huge(ep, IPAddress(10, 0, 1, 101), 7040, data, 1600);
+    huge.Call(ref, sizeof(huge));
+    EXPECT_EQ(huge.error, UDP_MESSAGE_TOO_LONG);
+    ASSERT_EQ(sent.size(), 2u);
+    EXPECT_EQ(sent[0].dst_address, 0xffffffffu);
+    EXPECT_EQ(sent[0].src_address, 0x0a000164u);
+    EXPECT_EQ(sent[0].src_port, 7040);
+    EXPECT_EQ(sent[0].payload, "ball at 1200 -300");
+    EXPECT_EQ(sent[1].dst_address, 0x0a000165u);
+    EXPECT_EQ(stack->RadioSent(), 2u);
+
+    UDPEndpointReceiveMsg receive(ep, data, 2048);
+    receive.Send(ref, program, REPLY, sizeof(receive));
+    kernel.Drain(10);
+    stack->RadioIn({0x0a000165, 7040, 0xffffffff, 7040, "keeper here"});
+    stack->RadioIn({0x0a000165, 7040, 0xffffffff, 9999, "nobody listens"});
+    UDPEndpointReceiveMsg got = AwaitReply<UDPEndpointReceiveMsg>();
+    EXPECT_EQ(got.error, UDP_SUCCESS);
+    EXPECT_EQ(got.size, 11);
+    EXPECT_EQ(got.address, IPAddress(10, 0, 1, 101));
+    EXPECT_EQ(std::string(reinterpret_cast<char*>(data), 11), "keeper here");
+    EXPECT_EQ(stack->RadioReceived(), 2u);
+}
+
 TEST(NetConfigTest, WlanConfAndHostsAreReadWithTheirLines) {
     NetConfig config;
     std::vector<std::string> errors;

@@ -49,6 +49,25 @@ TEST(MatchFileTest, AGoodFileGivesTheWorldAndEveryRobot) {
     EXPECT_EQ(b.line, 5);
 }
 
+TEST(MatchFileTest, EveryRobotHasItsOwnAddressAndPortsUnlessTheFileSays) {
+    world::MatchParse p = world::ParseMatch(
+        "robot name=a team=red ms=MS start=-1000,0,0\n"
+        "robot name=b team=red ms=MS start=-1500,0,0\n"
+        "robot name=c team=blue ms=MS start=1000,0,180 ip=10.0.1.50 net_port_offset=5000\n",
+        "m.match");
+    ASSERT_TRUE(p.spec) << p.error;
+    EXPECT_EQ(p.spec->robots[0].ip, "10.0.1.101");
+    EXPECT_EQ(p.spec->robots[0].net_port_offset, 1000);
+    EXPECT_EQ(p.spec->robots[1].ip, "10.0.1.102");
+    EXPECT_EQ(p.spec->robots[1].net_port_offset, 1100);
+    EXPECT_EQ(p.spec->robots[2].ip, "10.0.1.50");
+    EXPECT_EQ(p.spec->robots[2].net_port_offset, 5000);
+    world::MatchParse bad =
+        world::ParseMatch("robot name=a team=red ms=MS start=0,0,0 ip=10.0.1.300\n", "m.match");
+    EXPECT_EQ(bad.error.rfind("m.match:1:", 0), 0u) << bad.error;
+    EXPECT_NE(bad.error.find("ip must be an IPv4 address"), std::string::npos) << bad.error;
+}
+
 TEST(MatchFileTest, WithoutAWorldLineTheDefaultsHold) {
     world::MatchParse p =
         world::ParseMatch("robot name=a team=red ms=x start=0,0,0\n", "one.match");
@@ -165,6 +184,12 @@ TEST(MatchArgumentsTest, TheContractsCommandLines) {
     EXPECT_EQ(world::RobotArguments(r, "127.0.0.1:4000", 20),
               (std::vector<std::string>{"MS", "--world", "127.0.0.1:4000", "--name", "red1",
                                         "--team", "red", "--duration", "20"}));
+    r.ip = "10.0.1.101";
+    r.net_port_offset = 1000;
+    EXPECT_EQ(world::RobotArguments(r, "127.0.0.1:4000", 20),
+              (std::vector<std::string>{"MS", "--world", "127.0.0.1:4000", "--name", "red1",
+                                        "--team", "red", "--duration", "20", "--net-ip",
+                                        "10.0.1.101", "--net-port-offset", "1000"}));
     EXPECT_EQ(world::ListeningAddress("aibo-world: listening on 127.0.0.1:40123"),
               "127.0.0.1:40123");
     EXPECT_EQ(world::ListeningAddress("listening on 127.0.0.1:"), "");
@@ -237,9 +262,11 @@ TEST_F(LauncherTest, StartsEveryoneGoesOnPastACrashAndPrintsTheSummary) {
               "rec/match.jsonl --wait-for 3 --place red1=-1000,0,0 --place crash=-1900,0,0 "
               "--place blue1=1000,0,180\n");
     EXPECT_EQ(Slurp(scratch / "args-red1"),
-              "ms/red1 --world 127.0.0.1:45678 --name red1 --team red --duration 22\n");
+              "ms/red1 --world 127.0.0.1:45678 --name red1 --team red --duration 22 --net-ip "
+              "10.0.1.101 --net-port-offset 1000\n");
     EXPECT_EQ(Slurp(scratch / "args-blue1"),
-              "ms/blue1 --world 127.0.0.1:45678 --name blue1 --team blue --duration 22\n");
+              "ms/blue1 --world 127.0.0.1:45678 --name blue1 --team blue --duration 22 --net-ip "
+              "10.0.2.103 --net-port-offset 1200\n");
     EXPECT_TRUE(fs::exists(scratch / "args-crash"));
     EXPECT_NE(r.out.find("robot crash stopped: killed by signal 11"), std::string::npos) << r.out;
     // Progress after the crash: the world's latest tick, two robots left.

@@ -83,6 +83,9 @@ std::string MatchSummaryText(const world::SimulationHost& host) {
         robot.name = r.name;
         robot.touches = static_cast<int>(r.ball_touches);
         robot.distance_mm = r.distance_walked;
+        robot.radio_sent = static_cast<long long>(r.radio_sent);
+        robot.radio_received = static_cast<long long>(r.radio_received);
+        robot.radio_lost = static_cast<long long>(r.radio_lost);
         s.robots.push_back(robot);
     }
     return world::WriteSummaryText(s);

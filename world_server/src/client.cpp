@@ -171,8 +171,14 @@ std::optional<Message> Client::Receive(std::chrono::milliseconds timeout) {
 std::optional<WorldTick> Client::ReceiveTick(std::chrono::milliseconds timeout) {
     auto deadline = std::chrono::steady_clock::now() + timeout;
     std::optional<Message> message = Receive(timeout);
-    while (message && std::holds_alternative<CameraRequest>(*message)) {
-        m_camera_request = std::get<CameraRequest>(*message);
+    while (message && (std::holds_alternative<CameraRequest>(*message) ||
+                       std::holds_alternative<RadioPacket>(*message))) {
+        if (auto* radio = std::get_if<RadioPacket>(&*message)) {
+            // Bounded by the world, which sends a robot only what its link carries.
+            m_radio.push_back(std::move(*radio));
+        } else {
+            m_camera_request = std::get<CameraRequest>(*message);
+        }
         auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
             deadline - std::chrono::steady_clock::now());
         message = Receive(std::max(left, std::chrono::milliseconds(0)));
@@ -199,6 +205,12 @@ void Client::Leave(const std::string& reason) {
 void Client::Close() { m_impl->Abort(); }
 
 bool Client::IsConnected() const { return m_impl->connected; }
+
+std::vector<RadioPacket> Client::TakeRadio() {
+    std::vector<RadioPacket> out;
+    out.swap(m_radio);
+    return out;
+}
 
 std::optional<CameraRequest> Client::TakeCameraRequest() {
     std::optional<CameraRequest> request = m_camera_request;

@@ -68,6 +68,14 @@ const std::vector<FieldParameter>& FieldParameters() {
          &FieldSpec::max_robot_speed, 0.0, 10000.0},
         {"max_robot_turn_rate", "rad/s", "fastest a robot's legs turn its body; more is cut",
          &FieldSpec::max_robot_turn_rate, 0.0, 100.0},
+        {"radio_latency_ms", "ms", "mean delay of a datagram between robots",
+         &FieldSpec::radio_latency_ms, 0.0, 10000.0},
+        {"radio_jitter_ms", "ms", "greatest random change of that delay, either way",
+         &FieldSpec::radio_jitter_ms, 0.0, 10000.0},
+        {"radio_loss", "1", "chance a datagram does not reach a robot", &FieldSpec::radio_loss,
+         0.0, 1.0},
+        {"radio_bandwidth_kbps", "kbit/s", "most a robot sends; more is dropped",
+         &FieldSpec::radio_bandwidth_kbps, 1.0, 1e6},
     };
     return params;
 }

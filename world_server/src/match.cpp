@@ -92,7 +92,7 @@ bool SplitPairs(const std::vector<std::string>& words, std::vector<std::string>*
 std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<std::string>& values,
                        MatchWorld* w) {
     static const std::vector<std::string> KNOWN = {"seed", "realtime", "duration", "port",
-                                                   "record"};
+                                                   "record", "field"};
     std::set<std::string> seen;
     for (size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
@@ -122,6 +122,9 @@ std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<s
         } else if (k == "record") {
             if (v.empty()) return "world: record needs a file path";
             w->record = v;
+        } else if (k == "field") {
+            if (v.empty()) return "world: field needs the path of a .world file";
+            w->field = v;
         } else {
             return "world: unknown key '" + k + "'" + Hint(k, KNOWN);
         }
@@ -131,7 +134,8 @@ std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<s
 
 std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<std::string>& values,
                        MatchRobot* r) {
-    static const std::vector<std::string> KNOWN = {"name", "team", "ms", "start"};
+    static const std::vector<std::string> KNOWN = {"name", "team", "ms", "start", "ip",
+                                                   "net_port_offset"};
     std::set<std::string> seen;
     for (size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
@@ -148,6 +152,20 @@ std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<s
         } else if (k == "ms") {
             if (v.empty()) return "robot: ms needs the path of a memory-stick tree";
             r->ms = v;
+        } else if (k == "ip") {
+            unsigned a, b, c, d;
+            char rest;
+            if (std::sscanf(v.c_str(), "%u.%u.%u.%u%c", &a, &b, &c, &d, &rest) != 4 || a > 255 ||
+                b > 255 || c > 255 || d > 255)
+                return "robot: ip must be an IPv4 address A.B.C.D, got '" + v + "'";
+            r->ip = v;
+        } else if (k == "net_port_offset") {
+            double offset = 0;
+            if (!ParseDouble(v, &offset) || offset != static_cast<int>(offset) || offset < 0 ||
+                offset > 60000)
+                return "robot: net_port_offset must be a whole number from 0 to 60000, got '" +
+                       v + "'";
+            r->net_port_offset = static_cast<int>(offset);
         } else if (k == "start") {
             std::vector<std::string> parts;
             std::string part;
@@ -217,7 +235,14 @@ MatchParse ParseMatch(const std::string& text, const std::string& file) {
         } else {
             MatchRobot robot;
             robot.line = line_no;
+            const int index = static_cast<int>(spec.robots.size());
+            robot.net_port_offset = 1000 + 100 * index;
             error = ParseRobot(keys, values, &robot);
+            // Each team its own subnet, as the league had it: red 10.0.1.x, blue 10.0.2.x.
+            if (robot.ip.empty()) {
+                robot.ip = (robot.team == "blue" ? "10.0.2." : "10.0.1.") +
+                           std::to_string(101 + index);
+            }
             if (!error.empty()) return fail(line_no, error);
             auto [at, fresh] = names.emplace(robot.name, line_no);
             if (!fresh)
@@ -297,6 +322,19 @@ SummaryParse ParseSummary(const std::string& text, const std::string& file) {
             r.name = w[1];
             r.touches = static_cast<int>(n);
             s.robots.push_back(r);
+        } else if (w[0] == "radio") {
+            long long sent = 0, received = 0, lost = 0;
+            if (w.size() != 8 || w[2] != "sent" || w[4] != "received" || w[6] != "lost" ||
+                !ParseInteger(w[3], 0, LLONG_MAX, &sent) ||
+                !ParseInteger(w[5], 0, LLONG_MAX, &received) ||
+                !ParseInteger(w[7], 0, LLONG_MAX, &lost))
+                return fail("expected 'radio NAME sent N received M lost K'");
+            for (RobotSummary& r : s.robots) {
+                if (r.name != w[1]) continue;
+                r.radio_sent = sent;
+                r.radio_received = received;
+                r.radio_lost = lost;
+            }
         }
     }
     if (!have_virtual) s.virtual_s = s.ticks * 0.008;
@@ -315,6 +353,11 @@ std::string WriteSummaryText(const MatchSummary& s) {
     for (const RobotSummary& r : s.robots)
         out << "robot " << r.name << " touches " << r.touches << " distance_mm "
             << FormatNumber(r.distance_mm) << "\n";
+    for (const RobotSummary& r : s.robots) {
+        if (r.radio_sent + r.radio_received + r.radio_lost == 0) continue;
+        out << "radio " << r.name << " sent " << r.radio_sent << " received " << r.radio_received
+            << " lost " << r.radio_lost << "\n";
+    }
     return out.str();
 }
 
@@ -326,6 +369,7 @@ std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string
     args.insert(args.end(),
                 {"--duration", FormatNumber(world.duration_s), "--summary", summary_file});
     if (!world.record.empty()) args.insert(args.end(), {"--record", world.record});
+    if (!world.field.empty()) args.insert(args.end(), {"--field", world.field});
     args.insert(args.end(), {"--wait-for", std::to_string(spec.robots.size())});
     for (const MatchRobot& r : spec.robots) {
         args.insert(args.end(),
@@ -337,8 +381,14 @@ std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string
 
 std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::string& world_address,
                                         double duration_s) {
-    return {robot.ms,   "--world",    world_address,           "--name", robot.name, "--team",
-            robot.team, "--duration", FormatNumber(duration_s)};
+    std::vector<std::string> args = {robot.ms,   "--world",    world_address,
+                                     "--name",   robot.name, "--team",     robot.team,
+                                     "--duration", FormatNumber(duration_s)};
+    if (!robot.ip.empty()) args.insert(args.end(), {"--net-ip", robot.ip});
+    if (robot.net_port_offset != 0) {
+        args.insert(args.end(), {"--net-port-offset", std::to_string(robot.net_port_offset)});
+    }
+    return args;
 }
 
 std::string ListeningAddress(const std::string& line) {
@@ -621,6 +671,8 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
             c.alive = true;
             out << "aibo-match: robot " << r.name << " (" << r.team << ") started, log in "
                 << log.string() << "\n";
+            out << "aibo-match: net: " << r.name << " is " << (r.ip.empty() ? "-" : r.ip)
+                << " on the radio; its port P is host port P + " << r.net_port_offset << "\n";
         }
         robots.push_back(c);
     }
@@ -713,8 +765,13 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
             if (c.name == r.name) end = c.end;
         o << "  " << std::left << std::setw(8) << r.name << std::right << " " << std::setw(4)
           << r.team;
-        if (found)
+        if (found) {
             o << "  touches " << found->touches << ", walked " << found->distance_mm << " mm";
+            if (found->radio_sent + found->radio_received + found->radio_lost > 0) {
+                o << ", radio sent " << found->radio_sent << " received " << found->radio_received
+                  << " lost " << found->radio_lost;
+            }
+        }
         else
             o << "  (not in the summary)";
         o << "; process: " << end << "\n";

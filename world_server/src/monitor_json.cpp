@@ -369,10 +369,12 @@ std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobot
     for (const Robot& robot : state.robots) {
         double head_pan = 0.0;
         std::string name = robot.name;
+        const MonitorRobotInfo* radio = nullptr;
         for (const MonitorRobotInfo& extra : info) {
             if (extra.id != robot.id) continue;
             head_pan = extra.head_pan_rad;
             if (!extra.name.empty()) name = extra.name;
+            radio = &extra;
         }
         if (!first) out += ',';
         first = false;
@@ -392,6 +394,11 @@ std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobot
         out += ",\"width\":";
         AppendNumber(out, robot.width);
         out += robot.frozen ? ",\"frozen\":true" : ",\"frozen\":false";
+        if (radio != nullptr) {
+            out += ",\"radio\":{\"sent\":" + std::to_string(radio->radio_sent) +
+                   ",\"received\":" + std::to_string(radio->radio_received) +
+                   ",\"lost\":" + std::to_string(radio->radio_lost) + "}";
+        }
         out += robot.off_field ? ",\"off_field\":true}" : ",\"off_field\":false}";
     }
     out += "]}";

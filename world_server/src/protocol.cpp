@@ -47,6 +47,11 @@ bool operator==(const Bye& a, const Bye& b) { return a.reason == b.reason; }
 bool operator==(const CameraRequest& a, const CameraRequest& b) {
     return a.request_id == b.request_id;
 }
+bool operator==(const RadioPacket& a, const RadioPacket& b) {
+    return a.tick == b.tick && a.src_address == b.src_address && a.src_port == b.src_port &&
+           a.dst_address == b.dst_address && a.dst_port == b.dst_port && a.payload == b.payload;
+}
+
 bool operator==(const CameraImage& a, const CameraImage& b) {
     return a.request_id == b.request_id && a.tick == b.tick && a.png == b.png;
 }
@@ -61,6 +66,7 @@ MessageType TypeOf(const Message& message) {
         MessageType operator()(const Bye&) const { return MessageType::BYE; }
         MessageType operator()(const CameraRequest&) const { return MessageType::CAMERA_REQUEST; }
         MessageType operator()(const CameraImage&) const { return MessageType::CAMERA_IMAGE; }
+        MessageType operator()(const RadioPacket&) const { return MessageType::RADIO_PACKET; }
     };
     return std::visit(Visitor{}, message);
 }
@@ -83,6 +89,8 @@ const char* TypeName(uint8_t type) {
             return "CameraRequest";
         case MessageType::CAMERA_IMAGE:
             return "CameraImage";
+        case MessageType::RADIO_PACKET:
+            return "RadioPacket";
     }
     return "unknown";
 }
@@ -362,6 +370,14 @@ struct PayloadWriter {
         w.U32(m.tick);
         w.Blob(m.png);
     }
+    void operator()(const RadioPacket& m) const {
+        w.U32(m.tick);
+        w.U32(m.src_address);
+        w.U16(m.src_port);
+        w.U32(m.dst_address);
+        w.U16(m.dst_port);
+        w.Str(m.payload, MAX_RADIO_PAYLOAD, "payload");
+    }
 };
 
 std::variant<Message, DecodeError> DecodeHello(Reader& r) {
@@ -483,6 +499,16 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
             m.request_id = r.U32("request id");
             m.tick = r.U32("tick");
             m.png = r.Blob("png");
+            return r.Finish(std::move(m));
+        }
+        case MessageType::RADIO_PACKET: {
+            RadioPacket m;
+            m.tick = r.U32("tick");
+            m.src_address = r.U32("source address");
+            m.src_port = r.U16("source port");
+            m.dst_address = r.U32("destination address");
+            m.dst_port = r.U16("destination port");
+            m.payload = r.Str(MAX_RADIO_PAYLOAD, "payload");
             return r.Finish(std::move(m));
         }
     }

@@ -178,6 +178,8 @@ private:
             m_server.m_host.OnInput(m_robot_id, *tick);
         } else if (auto* image = std::get_if<CameraImage>(&message)) {
             m_server.m_host.OnCameraImage(m_robot_id, *image);
+        } else if (auto* radio = std::get_if<RadioPacket>(&message)) {
+            m_server.m_host.OnRadio(m_robot_id, *radio);
         } else if (auto* bye = std::get_if<Bye>(&message)) {
             Close("said Bye: " + bye->reason, false);
         } else {

@@ -64,7 +64,8 @@ Pose KickOffPose(Team team, size_t n) {
 
 SimulationHost::SimulationHost(SimulationOptions options)
     : m_options(std::move(options)), m_geometry(BuildGeometry(m_options.field)),
-      m_rng(m_options.seed), m_lockstep(std::chrono::duration_cast<Micros>(m_options.late_bound)),
+      m_rng(m_options.seed), m_radio_rng(m_options.seed ^ 0x7261646f696f5f31ULL),
+      m_lockstep(std::chrono::duration_cast<Micros>(m_options.late_bound)),
       m_epoch(std::chrono::steady_clock::now()) {}
 
 SimulationHost::~SimulationHost() = default;
@@ -264,6 +265,97 @@ void SimulationHost::OnLeave(uint32_t robot_id, const std::string& reason) {
     if (!m_realtime) MaybeStepLockstep();
 }
 
+void SimulationHost::OnRadio(uint32_t robot_id, const RadioPacket& packet) {
+    const int id = static_cast<int>(robot_id);
+    const Robot* robot = FindRobot(m_state, id);
+    if (robot == nullptr || robot->frozen) return;
+    const uint64_t open = m_realtime ? m_state.tick : m_lockstep.Tick();
+    if (!m_realtime && packet.tick != open) {
+        m_server->Drop(robot_id, "RadioPacket for tick " + std::to_string(packet.tick) +
+                                     " (tick " + std::to_string(open) + " is open)");
+        return;
+    }
+    Radio& radio = m_radio[id];
+    // More than a frame of 802.11b could carry in one tick is no program's doing.
+    const size_t MAX_PACKETS_PER_TICK = 256;
+    if (radio.this_tick.size() >= MAX_PACKETS_PER_TICK) {
+        m_server->Drop(robot_id, "more than " + std::to_string(MAX_PACKETS_PER_TICK) +
+                                     " RadioPackets in one tick");
+        return;
+    }
+    radio.this_tick.push_back(packet);
+}
+
+void SimulationHost::StepRadio(uint64_t tick) {
+    const FieldSpec& f = m_options.field;
+    const double tick_bits = f.radio_bandwidth_kbps * 1000.0 * f.tick_s;
+    // A robot may save up to 50 ms of its bandwidth, and always one full frame.
+    const double burst_bits = std::max(tick_bits * 0.05 / f.tick_s, 1500.0 * 8.0);
+    std::vector<std::pair<std::string, int>> senders;
+    for (auto& [id, radio] : m_radio) {
+        radio.budget_bits = std::min(radio.budget_bits + tick_bits, burst_bits);
+        if (radio.this_tick.empty()) continue;
+        const Robot* robot = FindRobot(m_state, id);
+        senders.emplace_back(robot ? robot->name : std::string(), id);
+    }
+    std::sort(senders.begin(), senders.end());
+    for (const auto& [name, id] : senders) {
+        Radio& radio = m_radio[id];
+        for (RadioPacket& packet : radio.this_tick) {
+            radio.address = packet.src_address;
+            if (packet.dst_address == 0) continue;  // the robot's announcement of its address
+            ++radio.sent;
+            // UDP, IP and 802.11 headers on top of the payload.
+            const double bits = (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
+            if (bits > radio.budget_bits) {
+                ++radio.lost;
+                continue;
+            }
+            radio.budget_bits -= bits;
+            for (const Robot& other : m_state.robots) {
+                if (other.id == id || other.frozen) continue;
+                // Every robot hears the radio; its IP layer takes what is addressed to it, to
+                // its /24 subnet's broadcast (the league gave each team a subnet of its own) or
+                // to everyone.
+                auto known = m_radio.find(other.id);
+                const uint32_t to = known != m_radio.end() ? known->second.address : 0;
+                const bool everyone = packet.dst_address == RADIO_BROADCAST;
+                const bool subnet = (packet.dst_address & 0xffu) == 0xffu && to != 0 &&
+                                    (to & 0xffffff00u) == (packet.dst_address & 0xffffff00u);
+                const bool addressed = to != 0 && to == packet.dst_address;
+                if (!everyone && !subnet && !addressed) continue;
+                if (m_radio_rng.Uniform01() < f.radio_loss) {
+                    ++m_radio[other.id].lost;
+                    continue;
+                }
+                const double delay_ms =
+                    std::max(0.0, f.radio_latency_ms +
+                                      m_radio_rng.Uniform(-f.radio_jitter_ms, f.radio_jitter_ms));
+                const uint64_t arrives =
+                    tick + static_cast<uint64_t>(delay_ms / (f.tick_s * 1000.0));
+                InFlight flight{arrives, other.id, packet};
+                flight.packet.tick = static_cast<uint32_t>(arrives);
+                m_in_flight.push_back(std::move(flight));
+            }
+        }
+        radio.this_tick.clear();
+    }
+    // Handed over in the order they were sent; the rest stay in flight.
+    std::vector<InFlight> later;
+    for (InFlight& flight : m_in_flight) {
+        if (flight.arrives > tick) {
+            later.push_back(std::move(flight));
+            continue;
+        }
+        const Robot* to = FindRobot(m_state, flight.to);
+        if (to == nullptr || to->frozen) continue;
+        if (m_server && m_server->Send(static_cast<uint32_t>(flight.to), flight.packet)) {
+            ++m_radio[flight.to].received;
+        }
+    }
+    m_in_flight.swap(later);
+}
+
 void SimulationHost::OnCameraImage(uint32_t robot_id, const CameraImage& image) {
     auto it = m_cameras.find(static_cast<int>(robot_id));
     if (it == m_cameras.end()) return;
@@ -320,6 +412,7 @@ void SimulationHost::StepWith(const InputsById& inputs) {
             " : blue " + std::to_string(m_state.score[1]));
     }
     const uint64_t stepped = m_state.tick - 1;
+    StepRadio(stepped);
     if (m_server) {
         m_server->Broadcast([this, stepped](uint32_t robot_id) -> std::optional<WorldTick> {
             const Robot* robot = FindRobot(m_state, static_cast<int>(robot_id));
@@ -419,6 +512,11 @@ std::vector<MonitorRobotInfo> SimulationHost::RobotInfo() const {
         MonitorRobotInfo info;
         info.id = robot.id;
         info.name = robot.name;
+        if (auto r = m_radio.find(robot.id); r != m_radio.end()) {
+            info.radio_sent = r->second.sent;
+            info.radio_received = r->second.received;
+            info.radio_lost = r->second.lost;
+        }
         if (auto it = m_members.find(robot.id); it != m_members.end()) {
             for (const JointAngle& joint : it->second.joints) {
                 if (joint.id == JOINT_HEAD_PAN) info.head_pan_rad = joint.microrad * 1e-6;
@@ -493,7 +591,14 @@ bool SimulationHost::PlaceBall(double x_mm, double y_mm) {
 
 std::vector<RobotRecord> SimulationHost::Records() const {
     std::vector<RobotRecord> out;
-    for (const auto& entry : m_records) out.push_back(entry.second);
+    for (const auto& [id, record] : m_records) {
+        out.push_back(record);
+        if (auto radio = m_radio.find(id); radio != m_radio.end()) {
+            out.back().radio_sent = radio->second.sent;
+            out.back().radio_received = radio->second.received;
+            out.back().radio_lost = radio->second.lost;
+        }
+    }
     return out;
 }
 
@@ -524,6 +629,11 @@ std::string SimulationHost::SummaryJson() const {
             << ", \"team\": \"" << TeamName(r.team) << "\", \"goals\": " << r.goals
             << ", \"ball_touches\": " << r.ball_touches
             << ", \"distance_mm\": " << Fixed(r.distance_walked, 1);
+        if (auto radio = m_radio.find(id); radio != m_radio.end()) {
+            out << ", \"radio\": {\"sent\": " << radio->second.sent
+                << ", \"received\": " << radio->second.received
+                << ", \"lost\": " << radio->second.lost << "}";
+        }
         if (robot) {
             out << ", \"x\": " << Fixed(robot->x, 1) << ", \"y\": " << Fixed(robot->y, 1)
                 << ", \"heading\": " << Fixed(robot->heading, 4)

@@ -71,6 +71,10 @@ const std::size_t MAX_BUFFER_TOTAL = 16u << 20;
 const std::size_t MAX_ENDPOINTS = 256;
 const std::size_t CLOSED_REMEMBERED = 4096;
 const int UDP_MAX_DATAGRAM = 65507;
+// Datagrams an endpoint holds for its program before the oldest is dropped.
+const std::size_t UDP_INBOX = 64;
+// The most one radio datagram carries (a UDP datagram in one 1500-byte frame).
+const std::size_t RADIO_MTU = 1472;
 
 // The error field every request carries right after the antEnvMsg header; the
 // TCP, UDP and DNS enums and antError share its place and size.
@@ -107,6 +111,12 @@ struct Pending {
 };
 using PendingPtr = std::shared_ptr<Pending>;
 
+struct Datagram {
+    Ip4 address = 0;
+    Port port = 0;
+    std::string bytes;
+};
+
 struct Endpoint {
     uint32 index = 0;
     int type = 0;
@@ -123,6 +133,14 @@ struct Endpoint {
     std::unique_ptr<udp::socket> udp_socket;
     std::optional<udp::endpoint> udp_peer;
     Port udp_port = 0;
+    // Datagrams arrived and not yet received by the program, from the host's
+    // socket or the radio; the host socket is read all the time, as a real
+    // stack buffers what comes in.
+    std::deque<Datagram> inbox;
+    std::vector<std::uint8_t> host_read_buffer;
+    udp::endpoint host_read_from;
+    std::uint64_t dropped = 0;
+    std::optional<std::pair<Ip4, Port>> radio_peer;  // the robot-side address Connect named
     // One request of a kind at a time, as on the robot.
     PendingPtr listen, connect, send, receive;
     // DNS: the last answer, for GetAddress and GetAlias.
@@ -162,6 +180,28 @@ struct IpStack::Impl {
     std::size_t buffer_total = 0;
     std::vector<PortMapping> mappings;
     std::set<std::string> noticed;
+    std::function<void(const RadioDatagram&)> radio;
+    std::uint64_t radio_sent = 0;
+    std::uint64_t radio_received = 0;
+
+    // The robots' wireless LAN: broadcasts, and unicasts to another address
+    // of the robot's own subnet that no --net-route sends to the host.
+    bool OverTheRadio(Ip4 destination) const {
+        if (destination == 0xffffffffu || destination == config.Broadcast()) return true;
+        if (destination == config.address || destination == 0) return false;
+        if (config.routes.count(destination) > 0) return false;
+        return (destination & config.netmask) == (config.address & config.netmask);
+    }
+
+    void RadioIn(const RadioDatagram& d) {
+        ++radio_received;
+        for (auto& [index, ep] : endpoints) {
+            if (ep->type == EndpointType_UDP && ep->udp_socket && ep->udp_port == d.dst_port) {
+                Arrive(ep, Datagram{d.src_address, d.src_port, d.payload});
+                return;
+            }
+        }
+    }
 
     Impl(aperios::Kernel& k, NetConfig c) : kernel(k), config(std::move(c)) {
         notice = [](const std::string& text) { std::fprintf(stderr, "aibo-robot: %s\n", text.c_str()); };
@@ -750,7 +790,56 @@ struct IpStack::Impl {
         ep->udp_socket = std::move(socket);
         ep->udp_port = static_cast<Port>(port == 0 ? actual : port);
         if (port != 0) Map("udp", port, config.bind_address, actual);
+        ep->host_read_buffer.resize(UDP_MAX_DATAGRAM);
+        ReadHost(ep);
         return UDP_SUCCESS;
+    }
+
+    void ReadHost(const EndpointPtr& ep) {
+        ep->udp_socket->async_receive_from(
+            asio::buffer(ep->host_read_buffer), ep->host_read_from,
+            [this, ep](const error_code& e, std::size_t n) {
+                if (e == asio::error::operation_aborted || !ep->udp_socket ||
+                    !ep->udp_socket->is_open()) {
+                    return;
+                }
+                if (!e) {
+                    Arrive(ep, Datagram{HostOrder(ep->host_read_from.address()),
+                                        ep->host_read_from.port(),
+                                        std::string(reinterpret_cast<char*>(ep->host_read_buffer.data()), n)});
+                }
+                ReadHost(ep);
+            });
+    }
+
+    // A datagram for the endpoint: to the waiting receive, or into the inbox,
+    // which holds a bounded number, as a socket's buffer does.
+    void Arrive(const EndpointPtr& ep, Datagram d) {
+        if (ep->inbox.size() >= UDP_INBOX) {
+            ep->inbox.pop_front();
+            ++ep->dropped;
+        }
+        ep->inbox.push_back(std::move(d));
+        TryReceive(ep);
+    }
+
+    void TryReceive(const EndpointPtr& ep) {
+        if (!ep->receive || ep->inbox.empty()) return;
+        PendingPtr p = std::move(ep->receive);
+        Datagram d = std::move(ep->inbox.front());
+        ep->inbox.pop_front();
+        UDPEndpointReceiveMsg& r = p->As<UDPEndpointReceiveMsg>();
+        const int n = static_cast<int>(d.bytes.size());
+        // A datagram larger than the buffer is cut to it, and says so.
+        p->got = n < r.size ? n : r.size;
+        p->staging.assign(d.bytes.begin(), d.bytes.begin() + p->got);
+        DeliverReceived(p, r.buffer, r.size, UDP_SUCCESS, UDP_BUFFER_INVALID);
+        int code = p->As<UDPEndpointReceiveMsg>().error;
+        if (code == UDP_SUCCESS && n > r.size) code = UDP_MESSAGE_TOO_LONG;
+        r.size = p->got;
+        r.address = IPAddress(d.address);
+        r.port = d.port;
+        Finish(p, code);
     }
 
     void UdpBind(const EndpointPtr& ep, const PendingPtr& p) {
@@ -783,6 +872,7 @@ struct IpStack::Impl {
             if (int code = UdpOpen(ep, 0, p); code != UDP_SUCCESS) return Finish(p, code);
         }
         ep->udp_peer = *to;
+        ep->radio_peer = std::make_pair(m.address.Address(), m.port);
         Finish(p, UDP_SUCCESS);
     }
 
@@ -795,6 +885,32 @@ struct IpStack::Impl {
             return Finish(p, UDP_BUFFER_INVALID);
         }
         if (m.size > UDP_MAX_DATAGRAM) return Finish(p, UDP_MESSAGE_TOO_LONG);
+        if (!ep->udp_socket) {
+            if (int code = UdpOpen(ep, 0, p); code != UDP_SUCCESS) return Finish(p, code);
+        }
+        // To another robot: over the radio, where there is one (a world).
+        Ip4 destination = m.address.Address();
+        Port destination_port = m.port;
+        if (destination == 0 && destination_port == 0 && ep->radio_peer) {
+            destination = ep->radio_peer->first;
+            destination_port = ep->radio_peer->second;
+        }
+        if (radio && OverTheRadio(destination)) {
+            if (m.size > static_cast<int>(RADIO_MTU)) {
+                Refuse(*p, "UDP datagram of " + std::to_string(m.size) +
+                               " bytes for the radio, over its " + std::to_string(RADIO_MTU));
+                return Finish(p, UDP_MESSAGE_TOO_LONG);
+            }
+            RadioDatagram d;
+            d.src_address = config.address;
+            d.src_port = ep->udp_port;
+            d.dst_address = destination;
+            d.dst_port = destination_port;
+            d.payload.assign(reinterpret_cast<const char*>(m.buffer), static_cast<std::size_t>(m.size));
+            ++radio_sent;
+            radio(d);
+            return Finish(p, UDP_SUCCESS);
+        }
         std::optional<udp::endpoint> to;
         if (m.address.Address() == 0 && m.port == 0) {
             to = ep->udp_peer;
@@ -802,9 +918,6 @@ struct IpStack::Impl {
             to = UdpDestination(m.address.Address(), m.port);
         }
         if (!to) return Finish(p, UDP_ADDRESSERROR);
-        if (!ep->udp_socket) {
-            if (int code = UdpOpen(ep, 0, p); code != UDP_SUCCESS) return Finish(p, code);
-        }
         p->staging.assign(m.buffer, m.buffer + m.size);
         ep->send = p;
         ep->udp_socket->async_send_to(asio::buffer(p->staging), *to,
@@ -825,25 +938,8 @@ struct IpStack::Impl {
                            " bytes outside any shared buffer");
             return Finish(p, UDP_BUFFER_INVALID);
         }
-        p->staging.resize(UDP_MAX_DATAGRAM);
         ep->receive = p;
-        auto from = std::make_shared<udp::endpoint>();
-        ep->udp_socket->async_receive_from(
-            asio::buffer(p->staging), *from, [this, ep, p, from](const error_code& e, std::size_t n) {
-                if (ep->receive != p) return;
-                ep->receive.reset();
-                UDPEndpointReceiveMsg& r = p->As<UDPEndpointReceiveMsg>();
-                if (e) return Finish(p, UdpCode(e));
-                // A datagram larger than the buffer is cut to it, and says so.
-                p->got = static_cast<int>(n) < r.size ? static_cast<int>(n) : r.size;
-                DeliverReceived(p, r.buffer, r.size, UDP_SUCCESS, UDP_BUFFER_INVALID);
-                int code = p->As<UDPEndpointReceiveMsg>().error;
-                if (code == UDP_SUCCESS && static_cast<int>(n) > r.size) code = UDP_MESSAGE_TOO_LONG;
-                r.size = p->got;
-                r.address = IPAddress(HostOrder(from->address()));
-                r.port = from->port();
-                Finish(p, code);
-            });
+        TryReceive(ep);
     }
 
     void UdpClose(const EndpointPtr& ep, const PendingPtr& p) {
@@ -855,6 +951,7 @@ struct IpStack::Impl {
             error_code ignored;
             ep->udp_socket->close(ignored);
         }
+        ep->inbox.clear();
         Forget(ep);
         Finish(p, UDP_SUCCESS);
     }
@@ -1040,6 +1137,13 @@ void IpStack::SetNoticeSink(std::function<void(const std::string&)> sink) {
 void IpStack::SetInterruptCheck(std::function<bool()> interrupted) {
     m_impl->interrupted = std::move(interrupted);
 }
+
+void IpStack::SetRadio(std::function<void(const RadioDatagram&)> send) {
+    m_impl->radio = std::move(send);
+}
+void IpStack::RadioIn(const RadioDatagram& datagram) { m_impl->RadioIn(datagram); }
+std::uint64_t IpStack::RadioSent() const { return m_impl->radio_sent; }
+std::uint64_t IpStack::RadioReceived() const { return m_impl->radio_received; }
 
 const NetConfig& IpStack::Config() const { return m_impl->config; }
 const std::vector<PortMapping>& IpStack::Mappings() const { return m_impl->mappings; }

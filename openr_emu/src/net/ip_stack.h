@@ -23,6 +23,7 @@
 #include <OID.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -39,6 +40,16 @@ struct PortMapping {
     int robot_port = 0;
     std::string host_address;
     int host_port = 0;
+};
+
+// A UDP datagram between robots, on the robots' wireless LAN (the world's
+// radio). Addresses are the robots' own, in host order.
+struct RadioDatagram {
+    Ip4 src_address = 0;
+    std::uint16_t src_port = 0;
+    Ip4 dst_address = 0;  // 255.255.255.255 or the subnet's broadcast: every robot
+    std::uint16_t dst_port = 0;
+    std::string payload;
 };
 
 class IpStack {
@@ -60,6 +71,15 @@ public:
     // Checked while a Call waits for the network (a blocking listen, say):
     // true ends the wait with the request failed.
     void SetInterruptCheck(std::function<bool()> interrupted);
+
+    // With a radio (the robot plays in a world), UDP datagrams to the robot's
+    // subnet (broadcasts, and unicasts to addresses no --net-route sends to
+    // the host) go to `send` instead of the host's sockets; the world's
+    // datagrams for this robot come in through RadioIn.
+    void SetRadio(std::function<void(const RadioDatagram&)> send);
+    void RadioIn(const RadioDatagram& datagram);
+    std::uint64_t RadioSent() const;
+    std::uint64_t RadioReceived() const;
 
     const NetConfig& Config() const;
     const std::vector<PortMapping>& Mappings() const;

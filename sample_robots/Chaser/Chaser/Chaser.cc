@@ -3,6 +3,7 @@
 #include <OPENR/OPENRAPI.h>
 #include <OPENR/core_macro.h>
 #include "Chaser.h"
+#include "entry.h"
 
 static const char* const CAMERA_LOCATOR = "PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1";
 
@@ -20,6 +21,7 @@ OStatus Chaser::DoInit(const OSystemEvent& event) {
         return oFAIL;
     }
     if (!LoadBallColours("Chaser", "BALL_COLOUR", camera_)) return oFAIL;
+    talk_.Open("Chaser");  // without it the Chaser plays on, alone
     return oSUCCESS;
 }
 
@@ -38,6 +40,7 @@ OStatus Chaser::DoStop(const OSystemEvent& event) {
     DEASSERT_READY_TO_ALL_OBSERVER;
     OSYSPRINT(("Chaser: %d images, %d kicks, ball %s at %.0f degrees\n", images_, body_.legs.kicks,
                seen_ ? "seen" : "not seen", bearing_));
+    OSYSPRINT(("Chaser: %d team messages sent\n", talk_.Sent()));
     return oSUCCESS;
 }
 
@@ -58,6 +61,9 @@ void Chaser::Notify(const ONotifyEvent& event) {
         if (!seen_) OSYSPRINT(("Chaser: ball found at %.0f degrees\n", bearing_));
         seen_ = true;
         lastSeen_ = images_;
+        if (images_ % CHASER_TALK_IMAGES == 0) {
+            talk_.Tell(myOID_, Extra_Entry[entryTalkCont], images_, bearing_, elevation_);
+        }
     } else if (images_ - lastSeen_ > CHASER_LOST_IMAGES) {
         if (seen_) OSYSPRINT(("Chaser: ball lost\n"));
         seen_ = false;
@@ -90,3 +96,5 @@ void Chaser::Ready(const OReadyEvent& event) {
     body_.SendNext(subject[sbjMove]);
     subject[sbjMove]->NotifyObservers();
 }
+
+void Chaser::TalkCont(ANTENVMSG msg) { talk_.SendCont(msg); }

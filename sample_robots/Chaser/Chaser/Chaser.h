@@ -15,6 +15,7 @@
 #include "def.h"
 #include "BallSight.h"
 #include "PlayerBody.h"
+#include "TeamTalk.h"
 
 const double CHASER_GAIN = 0.6;              // share of the ball's image angle the head turns
 const double CHASER_AHEAD_DEG = 15.0;        // ball bearing within this: walk straight
@@ -23,6 +24,7 @@ const double CHASER_CLOSE_TILT_DEG = -45.0;  // the ball this far below the hori
 const int CHASER_CLOSE_PIXELS = 300;         // and this large in layer C
 const double CHASER_KICK_DEG = 25.0;         // and within this bearing: kick
 const int CHASER_LOST_IMAGES = 25;           // a second
+const int CHASER_TALK_IMAGES = 5;            // a sighting to the team every 0.2 s
 const int CHASER_LOOK_IMAGES = 60;           // the head alone looks round first
 
 class Chaser : public OObject {
@@ -40,9 +42,11 @@ public:
 
     void Ready(const OReadyEvent& event);
     void Notify(const ONotifyEvent& event);
+    void TalkCont(ANTENVMSG msg);
 
 private:
     PlayerBody body_;
+    TeamTalk talk_;  // tells the teammates where it sees the ball
     OPrimitiveID camera_;
     int images_;
     int lastSeen_;      // the image the ball was last seen in

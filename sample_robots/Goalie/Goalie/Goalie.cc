@@ -3,12 +3,13 @@
 #include <OPENR/OPENRAPI.h>
 #include <OPENR/core_macro.h>
 #include "Goalie.h"
+#include "entry.h"
 
 static const char* const CAMERA_LOCATOR = "PRM:/r1/c1/c2/c3/i1-FbkImageSensor:F1";
 
 Goalie::Goalie()
     : camera_(oprimitiveID_UNDEF), images_(0), lastSeen_(0), bearing_(0.0), elevation_(0.0),
-      seen_(false) {}
+      seen_(false), lastHeard_(-1000), lookingOut_(false) {}
 
 OStatus Goalie::DoInit(const OSystemEvent& event) {
     NEW_ALL_SUBJECT_AND_OBSERVER;
@@ -20,6 +21,7 @@ OStatus Goalie::DoInit(const OSystemEvent& event) {
         return oFAIL;
     }
     if (!LoadBallColours("Goalie", "BALL_COLOUR", camera_)) return oFAIL;
+    talk_.Open("Goalie");  // without it the Goalie keeps goal on its own camera
     return oSUCCESS;
 }
 
@@ -30,6 +32,7 @@ OStatus Goalie::DoStart(const OSystemEvent& event) {
     subject[sbjMove]->NotifyObservers();
     ENABLE_ALL_SUBJECT;
     ASSERT_READY_TO_ALL_OBSERVER;
+    talk_.Listen(myOID_, Extra_Entry[entryHearCont]);
     return oSUCCESS;
 }
 
@@ -38,6 +41,7 @@ OStatus Goalie::DoStop(const OSystemEvent& event) {
     DEASSERT_READY_TO_ALL_OBSERVER;
     OSYSPRINT(("Goalie: %d images, %d kicks, ball %s at %.0f degrees\n", images_, body_.legs.kicks,
                seen_ ? "seen" : "not seen", bearing_));
+    OSYSPRINT(("Goalie: %d team messages heard\n", talk_.HeardCount()));
     return oSUCCESS;
 }
 
@@ -61,7 +65,16 @@ void Goalie::Notify(const ONotifyEvent& event) {
         if (seen_) OSYSPRINT(("Goalie: ball lost\n"));
         seen_ = false;
     }
-    if (!seen_) {
+    bool teamSees = !seen_ && images_ - lastHeard_ <= GOALIE_TEAM_IMAGES;
+    if (!seen_ && teamSees != lookingOut_) {
+        OSYSPRINT(("Goalie: %s\n", teamSees ? "a teammate sees the ball; looking out for it"
+                                              : "sweeping for the ball"));
+        lookingOut_ = teamSees;
+    }
+    if (teamSees) {
+        // Out on the field, where the teammate is at it.
+        body_.AimHead(-15.0, 0.0);
+    } else if (!seen_) {
         // Sweeping, now far and now near.
         body_.AimHead((images_ / 80) % 2 ? -55.0 : -15.0, PLAYER_PAN_LIMIT * sin(images_ * 0.04));
     }
@@ -85,4 +98,17 @@ void Goalie::Ready(const OReadyEvent& event) {
     if (!event.IsAssert()) return;
     body_.SendNext(subject[sbjMove]);
     subject[sbjMove]->NotifyObservers();
+}
+
+void Goalie::HearCont(ANTENVMSG msg) {
+    TeamSighting s;
+    if (talk_.Heard(msg, &s)) {
+        SystemTime now;
+        GetSystemTime(&now);
+        OSYSPRINT(("Goalie: heard %s: ball at %.1f degrees (its image %d) at %lu.%06lu s\n",
+                   s.sender, s.bearingDeg, s.image, (unsigned long)now.seconds,
+                   (unsigned long)now.useconds));
+        lastHeard_ = images_;
+    }
+    talk_.Listen(myOID_, Extra_Entry[entryHearCont]);
 }

@@ -5,7 +5,9 @@
 // (head tilted well down) it walks at and kicks away with the fore leg on
 // the ball's side, for a few steps at most, and then walks back as far as
 // it came, so that it does not leave its area. With the ball out of sight it
-// stands and sweeps its head.
+// stands and sweeps its head, unless a teammate (the Chaser, over TeamTalk)
+// said it sees the ball in the last second: the ball is then out on the
+// field, and the Goalie looks out ahead for it instead.
 #ifndef Goalie_h_DEFINED
 #define Goalie_h_DEFINED
 
@@ -15,6 +17,7 @@
 #include "def.h"
 #include "BallSight.h"
 #include "PlayerBody.h"
+#include "TeamTalk.h"
 
 const double GOALIE_GAIN = 0.6;
 const double GOALIE_FACE_DEG = 25.0;         // ball bearing beyond this: turn to it
@@ -22,6 +25,7 @@ const double GOALIE_CLOSE_TILT_DEG = -35.0;  // the ball this far below the hori
 const double GOALIE_KICK_DEG = 25.0;
 const int GOALIE_MAX_WALK_CYCLES = 3;  // about 225 mm out of the goal
 const int GOALIE_LOST_IMAGES = 25;
+const int GOALIE_TEAM_IMAGES = 25;  // a teammate's sighting counts for a second
 
 class Goalie : public OObject {
 public:
@@ -38,9 +42,13 @@ public:
 
     void Ready(const OReadyEvent& event);
     void Notify(const ONotifyEvent& event);
+    void HearCont(ANTENVMSG msg);
 
 private:
     PlayerBody body_;
+    TeamTalk talk_;
+    int lastHeard_;  // the image at which a teammate last reported the ball
+    bool lookingOut_;
     OPrimitiveID camera_;
     int images_;
     int lastSeen_;

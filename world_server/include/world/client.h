@@ -40,6 +40,8 @@ public:
     // The latest CameraRequest ReceiveTick met and nobody took yet, once. The world asks at
     // most once per robot until answered, so keeping only the latest loses nothing.
     std::optional<CameraRequest> TakeCameraRequest();
+    // The RadioPackets ReceiveTick met since the last call, in the order they came.
+    std::vector<RadioPacket> TakeRadio();
 
     // Says Bye (if connected) and closes.
     void Leave(const std::string& reason);
@@ -54,6 +56,7 @@ private:
     std::unique_ptr<Impl> m_impl;
     std::string m_error;
     std::optional<CameraRequest> m_camera_request;
+    std::vector<RadioPacket> m_radio;
 };
 
 }  // namespace world

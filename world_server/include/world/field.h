@@ -75,6 +75,17 @@ struct FieldSpec {
     double max_robot_speed = 5000.0;    // mm/s, 40 mm in an 8 ms tick
     double max_robot_turn_rate = 12.5;  // rad/s, 0.1 rad in an 8 ms tick
 
+    // The robots' wireless LAN (802.11b through the access point), as the world carries
+    // their UDP datagrams: a delay drawn uniformly from latency +- jitter, a loss drawn per
+    // packet and receiver, and each robot's sending capped to a bandwidth. Defaults from
+    // measurements, see docs/network.md: about 6 Mbit/s of UDP goodput for one 11 Mbit/s
+    // 802.11b station (Heusse et al., "Performance anomaly of 802.11b", INFOCOM 2003) shared
+    // by the 8 robots of a match, and a few milliseconds of delay on an idle cell.
+    double radio_latency_ms = 3.0;
+    double radio_jitter_ms = 2.0;
+    double radio_loss = 0.01;
+    double radio_bandwidth_kbps = 750.0;
+
     double HalfLength() const { return field_length / 2.0; }
     double HalfWidth() const { return field_width / 2.0; }
 };

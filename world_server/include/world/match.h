@@ -62,6 +62,7 @@ struct MatchWorld {
     double duration_s = 20.0;
     int port = 0;
     std::string record;  // empty: no recording
+    std::string field;   // a .world file (field, physics, radio); empty: the built-in one
     int line = 0;        // 0 when the file has no world line
 };
 
@@ -72,6 +73,13 @@ struct MatchRobot {
     double x_mm = 0.0;
     double y_mm = 0.0;
     double heading_deg = 0.0;
+    // The robot's network: its address on the robots' wireless LAN (ip=, default
+    // 10.0.1.N for red and 10.0.2.N for blue, N = 101 for the first robot line, 102 for the
+    // second, ...: each team a subnet of its own) and the offset of its
+    // ports on the host (net_port_offset=, default 1000 + 100 per line before it), so two
+    // robots that listen on one port never meet on the host.
+    std::string ip;
+    int net_port_offset = 0;
     int line = 0;
 };
 
@@ -98,6 +106,8 @@ struct RobotSummary {
     std::string name;
     int touches = 0;
     double distance_mm = 0.0;
+    // Its datagrams on the radio ("radio NAME sent N received M lost K"; absent: none).
+    long long radio_sent = 0, radio_received = 0, radio_lost = 0;
 };
 
 struct GoalRecord {

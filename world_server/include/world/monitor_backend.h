@@ -17,6 +17,11 @@ struct MonitorRobotInfo {
     int id = 0;
     std::string name;
     double head_pan_rad = 0.0;  // where the head looks, relative to the body
+    // Its datagrams on the radio: sent, delivered to it, and lost (on the way to it, or
+    // over its bandwidth).
+    uint64_t radio_sent = 0;
+    uint64_t radio_received = 0;
+    uint64_t radio_lost = 0;
 };
 
 class MonitorBackend {

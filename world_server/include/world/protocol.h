@@ -17,6 +17,11 @@
 // program does not run the camera) before its next RobotTick. These two types were added
 // without a version change: they are new type bytes, so no frame of version 1 changes meaning,
 // and a peer that never sends a CameraRequest never receives a CameraImage.
+//
+// The robots' wireless LAN travels in the lock-step too, as RadioPacket (a new type byte, the
+// same rule): a robot sends the UDP datagrams its program sent during a tick before that
+// tick's RobotTick; the world applies the link model and hands each to the robots it reaches
+// before the WorldTick of the tick it arrives in. Nothing else passes between robots.
 #pragma once
 
 #include <cstddef>
@@ -54,6 +59,7 @@ enum class MessageType : uint8_t {
     BYE = 6,
     CAMERA_REQUEST = 7,
     CAMERA_IMAGE = 8,
+    RADIO_PACKET = 9,
 };
 
 // Team is the world's (state.h): red defends the goal at -x. It travels as one byte.
@@ -164,8 +170,27 @@ struct CameraImage {
     std::string png;
 };
 
-using Message =
-    std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye, CameraRequest, CameraImage>;
+// The most a RadioPacket carries: a UDP datagram in one 802.11 frame of 1500 bytes.
+constexpr size_t MAX_RADIO_PAYLOAD = 1472;
+// The destination of a packet for every robot in reach.
+constexpr uint32_t RADIO_BROADCAST = 0xffffffffu;
+
+// A UDP datagram on the robots' wireless LAN. Robot to world: sent by the robot's program
+// during tick `tick`. World to robot: arriving in tick `tick`. Addresses are IPv4 in host
+// order, the robots' own (their WLANCONF.TXT), never the host's. A packet to address 0
+// carries nothing: a robot sends one when it joins, so that the world knows its address
+// before its program sends anything.
+struct RadioPacket {
+    uint32_t tick = 0;
+    uint32_t src_address = 0;
+    uint16_t src_port = 0;
+    uint32_t dst_address = 0;  // RADIO_BROADCAST: every other robot
+    uint16_t dst_port = 0;
+    std::string payload;
+};
+
+using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye, CameraRequest,
+                             CameraImage, RadioPacket>;
 
 bool operator==(const Pose& a, const Pose& b);
 bool operator==(const JointAngle& a, const JointAngle& b);
@@ -181,6 +206,7 @@ bool operator==(const WorldTick& a, const WorldTick& b);
 bool operator==(const Bye& a, const Bye& b);
 bool operator==(const CameraRequest& a, const CameraRequest& b);
 bool operator==(const CameraImage& a, const CameraImage& b);
+bool operator==(const RadioPacket& a, const RadioPacket& b);
 
 // The type byte a message travels with.
 MessageType TypeOf(const Message& message);

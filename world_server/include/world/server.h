@@ -48,6 +48,8 @@ public:
     virtual void OnInput(uint32_t robot_id, const RobotTick& tick) = 0;
     // A joined robot answered a CameraRequest. A host that never asks ignores it.
     virtual void OnCameraImage(uint32_t robot_id, const CameraImage& image) {}
+    // A UDP datagram a robot's program sent to other robots (the radio).
+    virtual void OnRadio(uint32_t robot_id, const RadioPacket& packet) {}
     // A joined robot is gone: it closed, its frames were garbled, or the server dropped it.
     // Its id is no longer valid for Send. Not called for a robot that never joined.
     virtual void OnLeave(uint32_t robot_id, const std::string& reason) = 0;

@@ -95,6 +95,8 @@ struct RobotRecord {
     bool left = false;             // it left (or was dropped) before the end
     std::string leave_reason;
     bool dropped_late = false;
+    // Its datagrams on the radio: sent, delivered to it, lost (to it, or over its bandwidth).
+    uint64_t radio_sent = 0, radio_received = 0, radio_lost = 0;
 };
 
 class SimulationHost : public WorldHost, public MonitorBackend {
@@ -108,6 +110,7 @@ public:
     void OnInput(uint32_t robot_id, const RobotTick& tick) override;
     void OnLeave(uint32_t robot_id, const std::string& reason) override;
     void OnCameraImage(uint32_t robot_id, const CameraImage& image) override;
+    void OnRadio(uint32_t robot_id, const RadioPacket& packet) override;
     void OnStop() override;
 
     // MonitorBackend.
@@ -148,6 +151,22 @@ private:
     struct Member {
         std::vector<JointAngle> joints;  // the last it sent
     };
+    // One robot's side of the radio.
+    struct Radio {
+        uint32_t address = 0;               // the robot's own, from its packets
+        std::vector<RadioPacket> this_tick;  // sent in the open tick, in order
+        double budget_bits = 0.0;            // what its bandwidth still carries
+        uint64_t sent = 0, received = 0, lost = 0;
+    };
+    struct InFlight {
+        uint64_t arrives = 0;  // the tick before whose WorldTick it is handed over
+        int to = 0;
+        RadioPacket packet;
+    };
+    // The radio's work at each step: this tick's packets through the link model (in the
+    // order of the senders' names, so the draws do not follow the OS), then handing over
+    // what arrives now, before the WorldTicks.
+    void StepRadio(uint64_t tick);
 
     RobotInput ToInput(const Robot& robot, const RobotTick& tick) const;
     // Steps one tick with these inputs and sends every robot its WorldTick.
@@ -167,6 +186,7 @@ private:
     SimulationOptions m_options;
     FieldGeometry m_geometry;
     Rng m_rng;
+    Rng m_radio_rng;  // apart from m_rng: radio traffic does not change the ball's kicks
     WorldState m_state;
     Server* m_server = nullptr;
     std::unique_ptr<boost::asio::steady_timer> m_timer;
@@ -174,6 +194,8 @@ private:
     std::unique_ptr<RealTimeClock> m_realtime;
     std::map<int, Member> m_members;
     std::map<int, Camera> m_cameras;  // connected robots only
+    std::map<int, Radio> m_radio;
+    std::vector<InFlight> m_in_flight;
     uint32_t m_next_camera_request = 1;
     std::map<int, RobotRecord> m_records;
     std::string m_place_refusal;
