@@ -402,6 +402,21 @@ TEST(WorldHost, SameSeedAndInputsGiveTheSameWorld) {
     EXPECT_NE(summary.find("\"ticks\": 300"), std::string::npos) << summary;
 }
 
+TEST(WorldHost, InRealTimeATickTheWorldHasNotReachedClosesTheRobot) {
+    world::SimulationOptions options;
+    options.realtime = true;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    ASSERT_TRUE(a.client->Send(Walk(a.tick + 1000000, 1.0)));
+    std::optional<world::WorldTick> tick;
+    do {
+        tick = a.client->ReceiveTick(WAIT);
+    } while (tick);
+    EXPECT_NE(a.client->Error().find("RobotTick: tick 1000000 after tick 0"), std::string::npos)
+        << a.client->Error();
+    EXPECT_FALSE(world.FindLog({"(a)", "closed", "tick 1000000"}).empty());
+}
+
 TEST(WorldHost, RealTimeStepsWithoutWaitingAndReusesTheLastInput) {
     world::SimulationOptions options = Placed({{"a", {0.0, 0.0, 0.0}}});
     options.realtime = true;

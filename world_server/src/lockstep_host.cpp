@@ -2,10 +2,10 @@
 // what it must get right is who is waited for, when a tick closes, and who is dropped.
 #include "world/lockstep_host.h"
 
-#include "world/input_check.h"
-
 #include <cmath>
 #include <vector>
+
+#include "world/input_check.h"
 
 namespace world {
 

@@ -5,8 +5,6 @@
 // so that a handler that runs after Stop() finds its objects alive and the stopped flag set.
 #include "world/monitor.h"
 
-#include "accept_backoff.h"
-
 #include <cmath>
 #include <deque>
 #include <fstream>
@@ -21,6 +19,8 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+
+#include "accept_backoff.h"
 
 namespace world {
 

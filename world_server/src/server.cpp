@@ -3,8 +3,6 @@
 // through shared_from_this(), so a session lives exactly as long as an operation needs it.
 #include "world/server.h"
 
-#include "accept_backoff.h"
-
 #include <array>
 #include <deque>
 #include <future>
@@ -17,6 +15,8 @@
 #include <boost/asio/read.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/asio/write.hpp>
+
+#include "accept_backoff.h"
 
 namespace world {
 

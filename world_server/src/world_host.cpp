@@ -2,12 +2,12 @@
 // ticking and pausing are in world_host.h.
 #include "world/world_host.h"
 
-#include "world/input_check.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+
+#include "world/input_check.h"
 
 namespace world {
 
@@ -216,7 +216,19 @@ void SimulationHost::OnInput(uint32_t robot_id, const RobotTick& tick) {
         m_server->Drop(robot_id, *bad);
         return;
     }
-    m_members[id].joints = tick.joints;
+    Member& member = m_members[id];
+    if (m_realtime) {
+        // The world does not wait, but a robot still counts up from its Welcome: a tick before
+        // its last, or past any the world has stepped, is not the world's count.
+        if (tick.tick < member.last_tick || tick.tick > m_state.tick) {
+            m_server->Drop(robot_id, "RobotTick: tick " + std::to_string(tick.tick) +
+                                         " after tick " + std::to_string(member.last_tick) +
+                                         ", the world at tick " + std::to_string(m_state.tick));
+            return;
+        }
+        member.last_tick = tick.tick;
+    }
+    member.joints = tick.joints;
     const RobotInput input = ToInput(*robot, tick);
     if (m_realtime) {
         m_realtime->Submit(id, input);

@@ -147,6 +147,7 @@ private:
     };
     struct Member {
         std::vector<JointAngle> joints;  // the last it sent
+        uint32_t last_tick = 0;          // real time: the tick of its last RobotTick
     };
 
     RobotInput ToInput(const Robot& robot, const RobotTick& tick) const;
