@@ -6,7 +6,8 @@ set(AIBO_PARSER_LIBS aibo::world world_match world_monitor aibo::world_protocol 
 aibo_add_test(NAME parsers_fuzz_test SOURCES parsers_fuzz_test.cpp LIBS ${AIBO_PARSER_LIBS})
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   # Linked, not compiled in: for coverage-guided runs configure the whole build with
-  # -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link so that the parsers' libraries are instrumented.
+  # -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link so that the parsers' libraries are instrumented,
+  # or compile the parsers in, as the run in world_server/README.md did.
   add_executable(parsers_fuzz parsers_fuzz.cpp)
   target_include_directories(parsers_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(parsers_fuzz PRIVATE ${AIBO_PARSER_LIBS})
