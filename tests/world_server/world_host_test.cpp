@@ -407,14 +407,15 @@ TEST(WorldHost, InRealTimeATickTheWorldHasNotReachedClosesTheRobot) {
     options.realtime = true;
     HostFixture world(options);
     FakeRobot a = Join(world, "a");
+    // The world may have stepped before the robot joined: its count starts at its Welcome.
+    const std::string ahead = "RobotTick: tick " + std::to_string(a.tick + 1000000) + " after";
     ASSERT_TRUE(a.client->Send(Walk(a.tick + 1000000, 1.0)));
     std::optional<world::WorldTick> tick;
     do {
         tick = a.client->ReceiveTick(WAIT);
     } while (tick);
-    EXPECT_NE(a.client->Error().find("RobotTick: tick 1000000 after tick 0"), std::string::npos)
-        << a.client->Error();
-    EXPECT_FALSE(world.FindLog({"(a)", "closed", "tick 1000000"}).empty());
+    EXPECT_NE(a.client->Error().find(ahead), std::string::npos) << a.client->Error();
+    EXPECT_FALSE(world.FindLog({"(a)", "closed", ahead}).empty());
 }
 
 TEST(WorldHost, RealTimeStepsWithoutWaitingAndReusesTheLastInput) {
