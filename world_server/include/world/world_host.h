@@ -150,6 +150,7 @@ private:
     };
     struct Member {
         std::vector<JointAngle> joints;  // the last it sent
+        uint32_t last_tick = 0;          // real time: the tick of its last RobotTick
     };
     // One robot's side of the radio.
     struct Radio {
