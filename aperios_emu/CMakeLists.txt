@@ -14,6 +14,8 @@ add_library(aperios SHARED
   src/loader.cpp
   src/runner.cpp
   src/crash.cpp
+  src/ms_files.c
+  src/ms_files.cpp
   $<TARGET_OBJECTS:aperios_config>)
 add_library(aibo::aperios ALIAS aperios)
 target_include_directories(aperios PUBLIC include ${CMAKE_SOURCE_DIR}/openr_emu/include)

@@ -80,8 +80,7 @@ set(OPENR_LIB_DIR "${OPENR_SDK_ROOT}/OPEN_R/lib")
 #   -fsigned-char          char is signed on the AIBO's MIPS, as on x86 but not on ARM hosts.
 #   -fno-strict-aliasing   gcc 3.3-era code type-puns freely (*(int*) tags, raw buffers).
 #   -fwrapv                and expects signed overflow to wrap.
-#   -U_FORTIFY_SOURCE      fortified headers turn open() into __open_2() and the like,
-#                          which would slip past the /MS/... --wrap list below.
+#   -U_FORTIFY_SOURCE      the robot's libc had no fortified calls (open() as __open_2()).
 #   -D__OPENR_EMU__        lets code tell the emulator from the robot.
 set(OPENR_COMMON_FLAGS -fPIC -fsigned-char -fno-strict-aliasing -fwrapv -U_FORTIFY_SOURCE
                        -D__OPENR_EMU__)
@@ -119,15 +118,11 @@ endif()
 # Include folders, relative to the SDK root, put after the caller's own -I.
 set(OPENR_INCLUDE_SUBDIRS OPEN_R/include/R4000 OPEN_R/include)
 
-# Linking. libOPENR defines __wrap_<f> for each of these and maps /MS/... paths onto the
-# memory-stick tree.
-set(OPENR_WRAP_SYMBOLS open open64 fopen fopen64 opendir stat lstat access unlink remove
-                       rename mkdir rmdir)
-list(TRANSFORM OPENR_WRAP_SYMBOLS PREPEND "--wrap=" OUTPUT_VARIABLE _openr_wraps)
-list(JOIN _openr_wraps "," _openr_wraps)
-set(OPENR_LINK_FLAGS -Wl,--no-undefined "-Wl,${_openr_wraps}")
-# Always linked after the caller's libraries (mkbin: unless --nodefaultlib). OPENR is here
-# because it holds the __wrap_ functions the link flags refer to.
+# Linking. /MS/... paths need nothing here: libaperios defines the libc file calls for the
+# whole process (aperios_emu/src/ms_files.c), so the object's calls, libstdc++'s and every
+# other library's reach the memory-stick tree alike.
+set(OPENR_LINK_FLAGS -Wl,--no-undefined)
+# Always linked after the caller's libraries (mkbin: unless --nodefaultlib).
 set(OPENR_DEFAULT_LIBS OPENR aperios stdc++ m)
 # What every Sony sample Makefile passes to mkbin; openr_add_object links them by default.
 set(OPENR_OBJECT_LIBS ObjectComm OPENR)

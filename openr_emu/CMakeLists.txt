@@ -12,7 +12,6 @@ add_library(OPENR SHARED
   src/openr/oobject.cpp
   src/openr/syslog.cpp
   src/openr/designdata.cpp
-  src/openr/ms_files.cpp
   src/body/ers210_primitives.cpp
   src/body/joints.cpp
   src/body/sensors.cpp

@@ -60,3 +60,12 @@ add_dependencies(team_test aibo-robot sample_robots)
 aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp
               LIBS aibo::world_net)
 add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)
+
+# /MS files reached through libraries: std::ifstream and zlib's gzopen in a robot object.
+openr_add_object(TARGET FileProbe STUB_CFG robots/FileProbe/stub.cfg
+                 OCF robots/FileProbe/fileProbe.ocf SOURCES robots/FileProbe/FileProbe.cc
+                 INCLUDE_DIRS robots/FileProbe LIBS z BIN_NAME FILEPRB.BIN)
+openr_add_memory_stick(TARGET FileProbe_ms DIR FileProbe/MS
+                       CONF_DIR robots/FileProbe/MS/OPEN-R/MW/CONF OBJECTS FileProbe)
+aibo_add_test(NAME ms_files_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ms_files_boot_test.cpp)
+add_dependencies(ms_files_boot_test aibo-robot FileProbe_ms)

@@ -156,7 +156,8 @@ TEST(Mkbin, RejectsBadFieldValueOnItsLine) {
 
 TEST(Mkbin, LinksAnObjectThatLoadsAndExportsItsOcfName) {
     ScratchDir dir;
-    // fopen is redirected to libOPENR's __wrap_fopen; --no-undefined proves it is there.
+    // fopen stays libc's own call (libaperios defines it for the whole process, not mkbin);
+    // --no-undefined proves every call the object makes has a definition.
     dir.Write("Probe.cc",
               "#include <stdio.h>\n"
               "extern \"C\" int ProbeOpen() { FILE* f = fopen(\"/MS/OPEN-R/x\", \"r\");"
@@ -168,7 +169,8 @@ TEST(Mkbin, LinksAnObjectThatLoadsAndExportsItsOcfName) {
     RunResult link = RunShell(cd + Quote(Mkbin()) + " -v -p " + Quote(SDK_ROOT) +
                               " -o probe.bin Probe.o probe.ocf -lObjectComm -lOPENR");
     ASSERT_EQ(link.exit_code, 0) << link.output;
-    EXPECT_NE(link.output.find("--wrap=fopen"), std::string::npos) << link.output;
+    EXPECT_NE(link.output.find("--no-undefined"), std::string::npos) << link.output;
+    EXPECT_EQ(link.output.find("--wrap="), std::string::npos) << link.output;
 
     void* handle = dlopen((dir.path() / "probe.bin").c_str(), RTLD_NOW | RTLD_LOCAL);
     ASSERT_NE(handle, nullptr) << dlerror();

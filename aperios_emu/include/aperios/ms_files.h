@@ -1,36 +1,29 @@
-// ms_files.h: the libc file calls that robot objects reach through /MS
-// paths, and the wrappers that map them onto the host's memory-stick folder.
-//
-// Robot code opens files by their robot path ("/MS/OPEN-R/MW/DATA/P/X.WAV").
-// mkbin links every robot object with `-Wl,--wrap=NAME` for each call below
-// (the list is OPENR_WRAP_SYMBOLS in cmake/OpenR.cmake, its only copy),
-// so the object's references to NAME go to __wrap_NAME in libOPENR.so
-// (openr_emu/src/openr/ms_files.cpp), which maps /MS paths with
-// aperios::ProcessMsRoot() and then calls libc. Paths outside /MS pass
-// through unchanged; a /MS path that does not resolve fails with ENOENT.
+/* ms_files.h: how the robot's process maps "/MS/..." paths in every file call.
+ *
+ * Robot code opens files by their robot path ("/MS/OPEN-R/MW/DATA/P/X.WAV"),
+ * itself or through any library (std::ifstream, libxml2, zlib). libaperios.so
+ * defines the libc file entry points (open, fopen, stat, opendir, mkdir,
+ * rename, ... in aperios_emu/src/ms_files.c), which every library of the
+ * process binds to before libc's; each maps its path with AperiosMapMsPath
+ * and calls libc's own definition. Paths outside /MS pass through unchanged;
+ * a /MS path that does not resolve fails with ENOENT.
+ *
+ * C and C++ alike include this header. */
 #pragma once
 
-#include <dirent.h>
-#include <sys/stat.h>
-#include <sys/types.h>
-
-#include <cstdio>
-
-
-// The wrappers, with the signatures of the calls they stand for. open and
-// open64 take a mode after flags when flags hold O_CREAT or O_TMPFILE.
+#ifdef __cplusplus
 extern "C" {
-int __wrap_open(const char* path, int flags, ...);
-int __wrap_open64(const char* path, int flags, ...);
-FILE* __wrap_fopen(const char* path, const char* mode);
-FILE* __wrap_fopen64(const char* path, const char* mode);
-DIR* __wrap_opendir(const char* path);
-int __wrap_stat(const char* path, struct stat* buf);
-int __wrap_lstat(const char* path, struct stat* buf);
-int __wrap_access(const char* path, int amode);
-int __wrap_unlink(const char* path);
-int __wrap_remove(const char* path);
-int __wrap_rename(const char* old_path, const char* new_path);
-int __wrap_mkdir(const char* path, mode_t mode);
-int __wrap_rmdir(const char* path);
+#endif
+
+/* Maps one path of a file call through aperios::ProcessMsRoot().
+ *   0   not a robot path (or one met while mapping another): pass it on as it is;
+ *   1   a robot path: *host is the host path, malloc()ed, for the caller to free();
+ *  -1   a robot path that does not resolve (or no stick is set): errno is set.
+ * create is nonzero when the call may create the last component (open with
+ * O_CREAT, fopen for writing, mkdir, rename's target): its parent must exist,
+ * and an entry of the same name in another case is reused, as on FAT. */
+int AperiosMapMsPath(const char* path, int create, char** host);
+
+#ifdef __cplusplus
 }
+#endif

@@ -44,7 +44,7 @@ private:
 };
 
 // The one process-wide setting of this library: the memory stick that the
-// file-call wrappers robot objects are linked with (openr_emu ms_files.cpp)
+// process's libc file entry points (aperios_emu/src/ms_files.c)
 // map /MS paths through. The runner sets it once at boot, before any object
 // is loaded; tests may set it between cases. nullopt clears it, after which
 // every /MS path fails with ENOENT. Not safe against concurrent calls: a

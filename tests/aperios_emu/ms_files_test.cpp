@@ -1,9 +1,9 @@
-// Tests the file-call wrappers of libOPENR (openr_emu/src/openr/ms_files.cpp).
-// This binary is linked like a robot object, with --wrap for every call in
-// OPENR_LINK_FLAGS (see ms_files.cmake), so the plain fopen(),
-// open(), stat() ... below go through the wrappers: /MS paths reach the stick
-// folder set with SetProcessMsRoot, matched ignoring case; other paths pass
-// through; an unresolved /MS path fails with ENOENT.
+// Tests the libc file entry points of libaperios (aperios_emu/src/ms_files.c,
+// ms_files.cpp). This binary links libaperios and nothing else special, as
+// the runner does, so its plain fopen(), open(), stat() ..., libstdc++'s
+// std::ifstream and zlib's gzopen all go through them: /MS paths reach the
+// stick folder set with SetProcessMsRoot, matched ignoring case; other paths
+// pass through; an unresolved /MS path fails with ENOENT.
 #include "aperios/ms_files.h"
 
 #include <dirent.h>
@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -257,14 +258,104 @@ TEST_F(MsFilesTest, WithoutAStickEveryRobotPathFails) {
     EXPECT_EQ(access((m_scratch / "outside.txt").c_str(), F_OK), 0);
 }
 
-TEST_F(MsFilesTest, WrappersCanBeCalledDirectly) {
-    // The symbols robot objects are bound to, called by name.
+TEST_F(MsFilesTest, StdStreamsOpenRobotPaths) {
+    // libstdc++'s basic_filebuf::open calls fopen inside libstdc++.so.
+    std::ifstream in("/ms/open-r/mw/data/p/hello.txt");
+    ASSERT_TRUE(in.is_open());
+    std::string word;
+    in >> word;
+    EXPECT_EQ(word, "hello");
+
+    std::ofstream("/MS/OPEN-R/MW/DATA/E/Stream.Txt") << "streamed";
+    EXPECT_EQ(ReadAll(m_root / "OPEN-R/MW/DATA/E/Stream.Txt"), "streamed");
+
+    std::ifstream missing("/MS/OPEN-R/MW/DATA/P/LOST.WAV");
+    EXPECT_FALSE(missing.is_open());
+}
+
+TEST_F(MsFilesTest, AHostLibraryOpensRobotPaths) {
+    // zlib opens with its own open() call, inside libz.so.
+    gzFile out = gzopen("/MS/OPEN-R/MW/DATA/E/PACKED.GZ", "wb");
+    ASSERT_NE(out, nullptr) << strerror(errno);
+    EXPECT_EQ(gzputs(out, "packed"), 6);
+    EXPECT_EQ(gzclose(out), Z_OK);
+    ASSERT_TRUE(fs::exists(m_root / "OPEN-R/MW/DATA/E/PACKED.GZ"));
+
+    gzFile in = gzopen("/ms/open-r/mw/data/e/packed.gz", "rb");
+    ASSERT_NE(in, nullptr) << strerror(errno);
+    char buf[16] = {};
+    EXPECT_EQ(gzread(in, buf, sizeof buf - 1), 6);
+    EXPECT_STREQ(buf, "packed");
+    gzclose(in);
+}
+
+TEST_F(MsFilesTest, TheAtCallsAndStatxMapAbsoluteRobotPaths) {
+    int fd = openat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/P/hello.txt", O_RDONLY);
+    ASSERT_GE(fd, 0) << strerror(errno);
+    close(fd);
     struct stat st;
-    ASSERT_EQ(__wrap_stat("/MS/OPEN-R/MW/DATA/P/HELLO.TXT", &st), 0) << strerror(errno);
+    ASSERT_EQ(fstatat(AT_FDCWD, "/ms/open-r/mw/data/p/HELLO.txt", &st, 0), 0) << strerror(errno);
     EXPECT_EQ(st.st_size, 5);
-    FILE* f = __wrap_fopen("/ms/open-r/mw/data/p/hello.txt", "r");
-    ASSERT_NE(f, nullptr) << strerror(errno);
-    fclose(f);
+    struct statx stx;
+    ASSERT_EQ(statx(AT_FDCWD, "/MS/open-r/MW/data/P/Hello.Txt", 0, STATX_SIZE, &stx), 0)
+        << strerror(errno);
+    EXPECT_EQ(stx.stx_size, 5u);
+    EXPECT_EQ(faccessat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/P/HELLO.TXT", R_OK, 0), 0);
+    ASSERT_EQ(mkdirat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/E/AtDir", 0755), 0) << strerror(errno);
+    EXPECT_TRUE(fs::is_directory(m_root / "OPEN-R/MW/DATA/E/AtDir"));
+    ASSERT_EQ(unlinkat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/E/ATDIR", AT_REMOVEDIR), 0)
+        << strerror(errno);
+    EXPECT_FALSE(fs::exists(m_root / "OPEN-R/MW/DATA/E/AtDir"));
+    errno = 0;
+    EXPECT_EQ(openat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/P/LOST.WAV", O_RDONLY), -1);
+    EXPECT_EQ(errno, ENOENT);
+}
+
+}  // namespace
+
+// The entry points of older and fortified builds, which host libraries may call. glibc
+// 2.33 and newer declare none of the __xstat family, so they are declared here.
+extern "C" {
+int __xstat(int ver, const char* path, struct stat* buf);
+int __lxstat(int ver, const char* path, struct stat* buf);
+int __open_2(const char* path, int flags);
+}
+
+namespace {
+
+TEST_F(MsFilesTest, OldAndFortifiedEntryPointsMapToo) {
+    struct stat st;
+    ASSERT_EQ(__xstat(1, "/MS/OPEN-R/MW/DATA/P/hello.txt", &st), 0) << strerror(errno);
+    EXPECT_EQ(st.st_size, 5);
+    ASSERT_EQ(__lxstat(1, "/ms/open-r/mw/data/p/HELLO.TXT", &st), 0) << strerror(errno);
+    EXPECT_TRUE(S_ISREG(st.st_mode));
+    int fd = __open_2("/ms/open-r/mw/data/p/hello.txt", O_RDONLY);
+    ASSERT_GE(fd, 0) << strerror(errno);
+    close(fd);
+}
+
+TEST_F(MsFilesTest, ScandirListsAStickFolder) {
+    dirent** names = nullptr;
+    int n = scandir("/ms/OPEN-R/mw/DATA/p", &names, nullptr, alphasort);
+    ASSERT_GE(n, 0) << strerror(errno);
+    std::set<std::string> listed;
+    for (int i = 0; i < n; ++i) {
+        listed.insert(names[i]->d_name);
+        free(names[i]);
+    }
+    free(names);
+    EXPECT_EQ(listed.count("HELLO.TXT"), 1u);
+}
+
+TEST_F(MsFilesTest, TheMappingCallAnswersEachCase) {
+    char* host = nullptr;
+    ASSERT_EQ(AperiosMapMsPath("/MS/OPEN-R/MW/DATA/P/hello.txt", 0, &host), 1);
+    EXPECT_EQ(fs::path(host), m_data / "HELLO.TXT");
+    free(host);
+    EXPECT_EQ(AperiosMapMsPath("/work/file", 0, &host), 0);
+    errno = 0;
+    EXPECT_EQ(AperiosMapMsPath("/MS/NOPE/x", 1, &host), -1);
+    EXPECT_EQ(errno, ENOENT);
 }
 
 }  // namespace
