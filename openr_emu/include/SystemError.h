@@ -3,6 +3,28 @@
 #define _SystemError_h_DEFINED
 
 #define sSUCCESS 0
+
+// The virtual CPU's errors count down from -1.
+#define VCPUErrorBase -1
+#define mcCBIND (VCPUErrorBase - 0)
+#define mcCTXTBUSY (VCPUErrorBase - 1)
+#define mcCTXTSUSPEND (VCPUErrorBase - 2)
+#define mcHARDMSG (VCPUErrorBase - 3)
+#define mcINSTALLED (VCPUErrorBase - 4)
+#define mcINVENTRY (VCPUErrorBase - 5)
+#define mcINVMODE (VCPUErrorBase - 6)
+#define mcINVSELECT (VCPUErrorBase - 7)
+#define mcINVSTAT (VCPUErrorBase - 8)
+#define mcINVTMP (VCPUErrorBase - 9)
+#define mcMFAILED (VCPUErrorBase - 10)
+#define mcNOBASE (VCPUErrorBase - 11)
+#define mcNOMETA (VCPUErrorBase - 12)
+#define mcNOTEMP (VCPUErrorBase - 13)
+#define mcPRIMITIVE (VCPUErrorBase - 14)
+#define mcRFAILED (VCPUErrorBase - 15)
+#define errVCPUINVINST (VCPUErrorBase - 16)
+#define errPLIBINVINDEX (VCPUErrorBase - 17)
+
 #define sErrorBASE 0
 #define SystemCommonErrorBase (sErrorBASE + 0)
 #define sUNDEF (SystemCommonErrorBase + 1)
@@ -14,5 +36,13 @@
 #define sINVALIDOID (SystemCommonErrorBase + 7)
 #define sNOTIMPLYET (SystemCommonErrorBase + 9)
 #define SystemErrorBase (sErrorBASE + 10)
+#define VCPUAPIErrorBase (sErrorBASE + 400)
+#define GlobalLibAPIErrorBase (sErrorBASE + 600)
+#define errVCPUTCSREENTER (VCPUAPIErrorBase + 0)  // entered a time-critical section twice
+#define errVCPUTCSREEXIT (VCPUAPIErrorBase + 1)   // left one before entering it
+#define GlobalLibErrorBase (sErrorBASE + 600)
+#define SystemInternalErrorBase (sErrorBASE + 1000)
+#define RTCDriverErrorBase (SystemInternalErrorBase + 20000)
+#define APISpecificErrorBase (sErrorBASE + 2000)
 
 #endif

@@ -74,6 +74,54 @@
 #include <Internet.h>
 #include <TCPEndpointMsg.h>
 #include <UDPEndpointMsg.h>
+// Aperios' and the libraries' insides: the names exist, with Sony's includes.
+#include <AnalyzerAPI.h>
+#include <AnalyzerError.h>
+#include <AnalyzerTypes.h>
+#include <BaseRegister.h>
+#include <CPURegisterInfo.h>
+#include <ContextInfo.h>
+#include <EventInfo.h>
+#include <ExecSpaceInfo.h>
+#include <MAVTypes.h>
+#include <MetaSpaceConf.h>
+#include <ObletDependencyDescr.h>
+#include <ObletDependencyDescrList.h>
+#include <ObletInitInfo.h>
+#include <ObletManagerTypes.h>
+#include <ObletSpec.h>
+#include <Params.h>
+#include <RegistryTypes.h>
+#include <RelocationInfo.h>
+#include <SegmentInfo.h>
+#include <SnapShotHdr.h>
+#include <ThreadInfo.h>
+#include <escseqs.h>
+#include <R4000/CPU.h>
+#include <R4000/FPU.h>
+#include <R4000/FixedPtr.h>
+#include <R4000/MIPSRelocationEntry.h>
+#include <R4000/MIPSRelocationEntryTable.h>
+#include <R4000/MIPSRelocationInfo.h>
+#include <R4000/MIPSRelocationType.h>
+#include <OPENR/ArrayStack.h>
+#include <OPENR/DataManager.h>
+#include <OPENR/FastAllocator.h>
+#include <OPENR/MemoryMapAgent.h>
+#include <OPENR/ODeque.h>
+#include <OPENR/OPENRServices.h>
+#include <OPENR/OPair.h>
+#include <OPENR/OQueue.h>
+#include <OPENR/OShmPtr.h>
+#include <OPENR/OShmPtrBase.h>
+#include <OPENR/OVRData.h>
+#include <OPENR/SharedMemoryAllocator.h>
+#include <OPENR/SharedMemoryHeader.h>
+#include <OPENR/ShmNormalAllocator.h>
+#include <OPENR/ShmUnitAllocator.h>
+#include <OPENR/StackAllocator.h>
+// Util.h last: its min and max macros would break the standard headers after it.
+#include <Util.h>
 
 // Every member of the templates, as C++98 sees them.
 template class OList<int, 4>;

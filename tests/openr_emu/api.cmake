@@ -25,8 +25,11 @@ file(GLOB_RECURSE _aibo_sdk_headers RELATIVE ${CMAKE_SOURCE_DIR}/openr_emu/inclu
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/all_headers_98.cpp _aibo_all_headers_98)
 set(_aibo_missing_headers)
 foreach(header IN LISTS _aibo_sdk_headers)
-  if(header STREQUAL "OPENR/core_macro.h")
+  if(header STREQUAL "OPENR/core_macro.h" OR header STREQUAL "OPENR/core_macro2.h")
     continue() # includes the object's generated entry.h
+  endif()
+  if(header STREQUAL "OPENR/ObserverInfo.h")
+    continue() # warns, as Sony's does, that the name has changed
   endif()
   string(FIND "${_aibo_all_headers_98}" "#include <${header}>" _aibo_at)
   if(_aibo_at EQUAL -1)

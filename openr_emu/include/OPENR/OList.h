@@ -11,6 +11,7 @@
 
 #include <OPENR/ODebug.h>
 #include <OPENR/OTLStatus.h>
+#include <Types.h>
 
 const int olistNULL = -1;
 

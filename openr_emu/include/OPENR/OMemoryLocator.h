@@ -3,6 +3,9 @@
 #define _OMemoryLocator_h_DEFINED
 
 #include <Types.h>
+#include <iostream>
+#include <MCOOP.h>
+#include <OID.h>
 
 struct OMemoryLocator {
     MemoryRegionID memID;

@@ -18,6 +18,8 @@ using std::list;
 #include <OPENR/ObjcommMessages.h>
 #include <OPENR/ObjcommEvent.h>
 #include <OPENR/OSubjectInfo.h>
+#include <OPENR/DataManager.h>
+#include <OPENR/MemoryMapAgent.h>
 
 typedef list<OSubjectInfo>::iterator SubjectIterator;
 typedef list<OSubjectInfo>::const_iterator SubjectConstIterator;

@@ -16,6 +16,7 @@
 #include <OPENR/OTime.h>
 #include <OPENR/OPower.h>
 #include <OPENR/MWInformationTypes.h>
+#include <OPENR/OVRData.h>
 
 typedef longword OMessageType;
 

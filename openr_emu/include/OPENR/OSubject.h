@@ -15,6 +15,8 @@ using std::list;
 #include <OPENR/ObjcommTypes.h>
 #include <OPENR/ObjcommMessages.h>
 #include <OPENR/OObserverInfo.h>
+#include <map>
+#include <OPENR/OShmPtr.h>
 
 typedef list<OObserverInfo>::iterator ObserverIterator;
 typedef list<OObserverInfo>::const_iterator ObserverConstIterator;

@@ -13,6 +13,7 @@
 #include <OPENR/OMemoryLocator.h>
 #include <OPENR/ObjcommTypes.h>
 #include <OPENR/RCRegion.h>
+#include <OPENR/SharedMemoryAllocator.h>
 
 const OMessageType omsgCONTROL = OMessageSystemBase + 12;
 const OMessageType omsgCONTROL_REPLY = OMessageSystemBase + 13;

@@ -11,6 +11,9 @@
 using std::cout;
 using std::endl;
 #include <Types.h>
+#include <OPENR/SharedMemoryHeader.h>
+#include <OPENR/SharedMemoryAllocator.h>
+#include <OPENR/StackAllocator.h>
 
 typedef unsigned int offset_t;
 
