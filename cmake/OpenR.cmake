@@ -115,8 +115,11 @@ if(C IN_LIST _openr_languages)
   endif()
 endif()
 
-# Include folders, relative to the SDK root, put after the caller's own -I.
-set(OPENR_INCLUDE_SUBDIRS OPEN_R/include/R4000 OPEN_R/include)
+# Include folders, relative to the SDK root, put after the caller's own -I. OPEN_R/include/gcc33
+# holds what the era's toolchain gave that the host's does not: g++ 3.3's backward headers
+# (iostream.h, vector.h, ...), an <iostream> that brings <cstdlib>, <cstdio>, <cstring> and
+# <cmath> along as g++ 3.3's did, newlib's stricmp family in <string.h>, <sys/syslimits.h>.
+set(OPENR_INCLUDE_SUBDIRS OPEN_R/include/R4000 OPEN_R/include OPEN_R/include/gcc33)
 
 # Linking. /MS/... paths need nothing here: libaperios defines the libc file calls for the
 # whole process (aperios_emu/src/ms_files.c), so the object's calls, libstdc++'s and every

@@ -233,6 +233,110 @@ TEST(CompilerWrapper, CAcceptsGnu89Code) {
     EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
+// g++ 3.3's <iostream> brought the C library along: W3AIBO calls malloc and fopen, other
+// code sin, fabs and M_PI, with nothing else included.
+TEST(CompilerWrapper, IostreamBringsTheCLibraryAlongAsGcc33s) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Along.cc",
+                                "#include <iostream>\n"
+                                "int Along(const char* path) {\n"
+                                "    char* buf = (char*)malloc(16);\n"
+                                "    strcpy(buf, \"x\");\n"
+                                "    FILE* f = fopen(path, \"r\");\n"
+                                "    if (f) fclose(f);\n"
+                                "    printf(\"%f\\n\", sin(M_PI) + fabs(-1.0) + atoi(buf));\n"
+                                "    free(buf);\n"
+                                "    return abs(-3) + (int)floor(2.5) + (int)strlen(\"ab\");\n"
+                                "}\n");
+    RunResult cc = RunShell(Quote(Tool("g++")) + " -c " + Quote(source.string()) + " -o " +
+                            Quote((dir.path() / "Along.o").string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+}
+
+TEST(CompilerWrapper, HasGcc33sBackwardHeaders) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Backward.cc",
+                                "#include <iostream.h>\n"
+                                "#include <vector.h>\n"
+                                "#include <multiset.h>\n"
+                                "#include <map.h>\n"
+                                "#include <list.h>\n"
+                                "#include <fstream.h>\n"
+                                "#include <algo.h>\n"
+                                "#include <stream.h>\n"
+                                "int Backward() {\n"
+                                "    vector<int> v(3, 1);\n"
+                                "    multiset<int> s(v.begin(), v.end());\n"
+                                "    map<int, list<int> > m;\n"
+                                "    ifstream in(\"/dev/null\");\n"
+                                "    cout << s.size() << endl;\n"
+                                "    return max((int)s.size(), (int)m.size());\n"
+                                "}\n");
+    RunResult cc = RunShell(Quote(Tool("g++")) + " -fsyntax-only " + Quote(source.string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+    // Our own code never sees them: the folder is on the wrappers' include path only.
+    RunResult host = RunShell("g++ -fsyntax-only -I" + Quote(SDK_ROOT + "/OPEN_R/include") + " " +
+                              Quote(source.string()));
+    EXPECT_NE(host.exit_code, 0) << host.output;
+}
+
+// newlib, the robot's C library, spelled the case-insensitive comparisons the DOS way and
+// had <sys/syslimits.h>; C code gets C99's <complex.h> still.
+TEST(CompilerWrapper, HasNewlibsStringMacrosAndSyslimits) {
+    ScratchDir dir;
+    const char* code =
+        "#include <string.h>\n"
+        "#include <sys/syslimits.h>\n"
+        "int Compare(const char* a, const char* b) {\n"
+        "    char path[PATH_MAX + NAME_MAX];\n"
+        "    path[0] = 0;\n"
+        "    return stricmp(a, b) + strnicmp(a, b, 2) + strcmpi(a, b) + strncmpi(a, b, 1) +\n"
+        "           (int)sizeof path;\n"
+        "}\n";
+    for (const char* tool : {"g++", "gcc"}) {
+        SCOPED_TRACE(tool);
+        fs::path source = dir.Write(std::string("Newlib.") + (tool[1] == '+' ? "cc" : "c"), code);
+        RunResult cc = RunShell(Quote(Tool(tool)) + " -Werror=implicit-function-declaration "
+                                "-fsyntax-only " + Quote(source.string()));
+        EXPECT_EQ(cc.exit_code, 0) << cc.output;
+    }
+    fs::path c99 = dir.Write("Complex.c",
+                             "#include <complex.h>\n"
+                             "double Norm(double complex z) { return cabs(z); }\n");
+    RunResult cc = RunShell(Quote(Tool("gcc")) + " -fsyntax-only " + Quote(c99.string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+    fs::path run = dir.Write("Stricmp.cc",
+                             "#include <string.h>\n"
+                             "int main() { return stricmp(\"OPEN-R\", \"open-r\") == 0 &&\n"
+                             "                    strnicmp(\"MSx\", \"msY\", 2) == 0 ? 0 : 1; }\n");
+    fs::path exe = dir.path() / "stricmp";
+    RunResult link = RunShell(Quote(Tool("g++")) + " " + Quote(run.string()) + " -o " +
+                              Quote(exe.string()) + " && " + Quote(exe.string()));
+    EXPECT_EQ(link.exit_code, 0) << link.output;
+}
+
+// Sony's Crash calls asm("mfc0 $2, $12"): the host cannot assemble it, and the wrapper says
+// which file holds it instead of leaving only the assembler's complaint.
+TEST(CompilerWrapper, NamesTheFileThatHoldsMipsAssembly) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Coprocessor.cc",
+                                "void UseCoprocessor() { asm(\"mfc0 $2, $12\"); }\n");
+    RunResult cc = RunShell("cd " + Quote(dir.path().string()) + " && " + Quote(Tool("g++")) +
+                            " -O2 -c Coprocessor.cc -o Coprocessor.o");
+    EXPECT_NE(cc.exit_code, 0) << cc.output;
+    EXPECT_NE(cc.output.find("Coprocessor.cc: error: this file holds MIPS assembly"),
+              std::string::npos)
+        << cc.output;
+    EXPECT_FALSE(fs::exists(dir.path() / "Coprocessor.o"));
+    // Other failures keep the compiler's own word, and no such sentence.
+    fs::path broken = dir.Write("Broken.cc", "int Broken() { return undeclared; }\n");
+    RunResult bad = RunShell(Quote(Tool("g++")) + " -c " + Quote(broken.string()) + " -o " +
+                             Quote((dir.path() / "Broken.o").string()));
+    EXPECT_NE(bad.exit_code, 0);
+    EXPECT_NE(bad.output.find("undeclared"), std::string::npos) << bad.output;
+    EXPECT_EQ(bad.output.find("MIPS assembly"), std::string::npos) << bad.output;
+}
+
 TEST(SdkRoot, WorksAfterBeingMovedOrCalledThroughALink) {
     ScratchDir dir;
     fs::path moved = dir.path() / "moved sdk";

@@ -28,6 +28,9 @@ foreach(header IN LISTS _aibo_sdk_headers)
   if(header STREQUAL "OPENR/core_macro.h" OR header STREQUAL "OPENR/core_macro2.h")
     continue() # includes the object's generated entry.h
   endif()
+  if(header MATCHES "^gcc33/")
+    continue() # the era's toolchain headers, on the robot-code include path only
+  endif()
   if(header STREQUAL "OPENR/ObserverInfo.h")
     continue() # warns, as Sony's does, that the name has changed
   endif()

@@ -1,0 +1,10 @@
+// alloc.h: g++ 3.3's backward header, which made the standard names it
+// brings along visible without std::.
+#ifndef AIBO_GCC33_ALLOC_H
+#define AIBO_GCC33_ALLOC_H
+
+#include <memory>
+
+using std::allocator;
+
+#endif

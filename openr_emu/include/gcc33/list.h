@@ -1,0 +1,10 @@
+// list.h: g++ 3.3's backward header, which made the standard names it
+// brings along visible without std::.
+#ifndef AIBO_GCC33_LIST_H
+#define AIBO_GCC33_LIST_H
+
+#include <list>
+
+using std::list;
+
+#endif

@@ -1,0 +1,10 @@
+// multimap.h: g++ 3.3's backward header, which made the standard names it
+// brings along visible without std::.
+#ifndef AIBO_GCC33_MULTIMAP_H
+#define AIBO_GCC33_MULTIMAP_H
+
+#include <map>
+
+using std::multimap;
+
+#endif

@@ -1,0 +1,10 @@
+// set.h: g++ 3.3's backward header, which made the standard names it
+// brings along visible without std::.
+#ifndef AIBO_GCC33_SET_H
+#define AIBO_GCC33_SET_H
+
+#include <set>
+
+using std::set;
+
+#endif

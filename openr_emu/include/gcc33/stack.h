@@ -1,0 +1,10 @@
+// stack.h: g++ 3.3's backward header, which made the standard names it
+// brings along visible without std::.
+#ifndef AIBO_GCC33_STACK_H
+#define AIBO_GCC33_STACK_H
+
+#include <stack>
+
+using std::stack;
+
+#endif
