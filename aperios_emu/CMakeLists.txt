@@ -15,6 +15,7 @@ add_library(aperios SHARED
   src/runner.cpp
   src/crash.cpp
   src/ms_files.c
+  src/low_memory.cpp
   src/ms_files.cpp
   $<TARGET_OBJECTS:aperios_config>)
 add_library(aibo::aperios ALIAS aperios)
@@ -29,3 +30,6 @@ target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectc
                                          aibo::openr_camera world_host)
 target_compile_definitions(aibo-robot PRIVATE AIBO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 aibo_target_warnings(aibo-robot)
+# Linked at a fixed low address, so that its heap lies below 4 GiB (src/low_memory.cpp).
+set_target_properties(aibo-robot PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_link_options(aibo-robot PRIVATE -no-pie)

@@ -90,6 +90,21 @@ inline sError Find(char* name, Selector* meth) { return FindSelector(name, meth)
 inline sError Receive(RID rBoxID, void* msg, size_t sizeOfMsg, RelativeTime* timeout) {
     return Receive(rBoxID, msg, sizeOfMsg, (size_t*)NULL, timeout);
 }
+
+// size_t was 32 bits on the robot: code of the era passes an unsigned int* where these take
+// a size_t* (Tekkotsu's MMCombo, SndPlay and SoundManager call GetPageSize so).
+inline sError GetPageSize(unsigned int* size) {
+    size_t wide = 0;
+    sError result = GetPageSize(size != NULL ? &wide : (size_t*)NULL);
+    if (size != NULL) *size = (unsigned int)wide;
+    return result;
+}
+inline sError GetFreeMemorySize(unsigned int* size) {
+    size_t wide = 0;
+    sError result = GetFreeMemorySize(size != NULL ? &wide : (size_t*)NULL);
+    if (size != NULL) *size = (unsigned int)wide;
+    return result;
+}
 #endif
 
 #endif /* _MCOOP_h_DEFINED */

@@ -69,3 +69,11 @@ openr_add_memory_stick(TARGET FileProbe_ms DIR FileProbe/MS
                        CONF_DIR robots/FileProbe/MS/OPEN-R/MW/CONF OBJECTS FileProbe)
 aibo_add_test(NAME ms_files_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ms_files_boot_test.cpp)
 add_dependencies(ms_files_boot_test aibo-robot FileProbe_ms)
+
+# 32-bit habits on a 64-bit host: unsigned int* for size_t*, pointers kept in an int.
+openr_add_object(TARGET Narrow STUB_CFG robots/Narrow/stub.cfg OCF robots/Narrow/narrow.ocf
+                 SOURCES robots/Narrow/Narrow.cc INCLUDE_DIRS robots/Narrow BIN_NAME NARROW.BIN)
+openr_add_memory_stick(TARGET Narrow_ms DIR Narrow/MS CONF_DIR robots/Narrow/MS/OPEN-R/MW/CONF
+                       OBJECTS Narrow)
+aibo_add_test(NAME narrow_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/narrow_boot_test.cpp)
+add_dependencies(narrow_boot_test aibo-robot Narrow_ms)
