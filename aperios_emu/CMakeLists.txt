@@ -12,6 +12,7 @@ add_library(aperios SHARED
   src/kernel.cpp
   src/mcoop.cpp
   src/loader.cpp
+  src/elf_hash.cpp
   src/runner.cpp
   src/crash.cpp
   src/ms_files.c

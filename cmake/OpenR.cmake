@@ -82,8 +82,13 @@ set(OPENR_LIB_DIR "${OPENR_SDK_ROOT}/OPEN_R/lib")
 #   -fwrapv                and expects signed overflow to wrap.
 #   -U_FORTIFY_SOURCE      the robot's libc had no fortified calls (open() as __open_2()).
 #   -D__OPENR_EMU__        lets code tell the emulator from the robot.
+#   -fno-builtin-strcmp, -fno-builtin-strncmp, -fno-builtin-memcmp
+#                          g++ 12 folds strcmp(objectName, "MainObj") at compile time when
+#                          objectName is stubgen's const char* const; the era's compiler did
+#                          not, and Tekkotsu renames the object in the linked BIN afterwards.
 set(OPENR_COMMON_FLAGS -fPIC -fsigned-char -fno-strict-aliasing -fwrapv -U_FORTIFY_SOURCE
-                       -D__OPENR_EMU__)
+                       -D__OPENR_EMU__ -fno-builtin-strcmp -fno-builtin-strncmp
+                       -fno-builtin-memcmp)
 # C++, as g++ 3.3 took it: C++98 with GNU extensions; -fpermissive turns what g++ 3.3
 # accepted (unqualified calls into dependent bases, void* to int casts, a member named like
 # its type) into warnings; narrowing in aggregate initialisers is C++11's rule, not 3.3's.

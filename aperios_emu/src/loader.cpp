@@ -1,6 +1,8 @@
 // The object loader: gzip, memfd, dlopen, ObjectEntryTable.
 #include "aperios/loader.h"
 
+#include "aperios/elf_hash.h"
+
 #include <ObjectEntryTable.h>
 #include <dlfcn.h>
 #include <sys/mman.h>
@@ -99,6 +101,14 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
                                         "ELF",
                                         4) != 0) {
         result.error = host_file.string() + " is not an object built by mkbin (no ELF header)";
+        return result;
+    }
+
+    // A BIN whose names were patched after linking (Tekkotsu's strswap) needs its symbol
+    // hash tables made to match the names again, or its own symbols are not found.
+    std::string rehash_error;
+    if (RehashDynamicSymbols(&bytes, &rehash_error) == RehashResult::MALFORMED) {
+        result.error = host_file.string() + ": " + rehash_error;
         return result;
     }
 

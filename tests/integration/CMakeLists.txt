@@ -77,3 +77,11 @@ openr_add_memory_stick(TARGET Narrow_ms DIR Narrow/MS CONF_DIR robots/Narrow/MS/
                        OBJECTS Narrow)
 aibo_add_test(NAME narrow_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/narrow_boot_test.cpp)
 add_dependencies(narrow_boot_test aibo-robot Narrow_ms)
+
+# A BIN renamed after linking, as Tekkotsu's strswap makes MainObj and MotoObj of MMCombo.
+openr_add_object(TARGET SwapObj STUB_CFG robots/SwapObj/stub.cfg OCF robots/SwapObj/swapObj.ocf
+                 SOURCES robots/SwapObj/SwapObj.cc INCLUDE_DIRS robots/SwapObj BIN_NAME SWAPOBJ.BIN)
+openr_add_memory_stick(TARGET SwapObj_ms DIR SwapObj/MS
+                       CONF_DIR robots/SwapObj/MS/OPEN-R/MW/CONF OBJECTS SwapObj)
+aibo_add_test(NAME renamed_bin_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/renamed_bin_test.cpp)
+add_dependencies(renamed_bin_test aibo-robot SwapObj_ms)
