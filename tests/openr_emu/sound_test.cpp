@@ -369,6 +369,22 @@ TEST_F(AudioTest, SpeakerPlaysBackToBackAndAsksWhenOneHasPlayed) {
     EXPECT_LT(ready_at[2] - played[0].at, 64100);
 }
 
+// Every buffer that has played is answered with a ready, even when the ready for the one
+// before went unanswered: Sony's BallTrackingHead sends LOST.WAV only on the ready after
+// FOUND.WAV's last buffer.
+TEST_F(AudioTest, SpeakerIsReadyAfterTheLastBufferToo) {
+    const WavFormat mono8k{1, 8000, 8};
+    for (int i = 0; i < 2; ++i) AddSound(mono8k, std::vector<std::uint8_t>(256, 0));
+    ConnectSpeaker();
+    Start();
+    kernel.RunUntil(200000);
+    ASSERT_EQ(played.size(), 2u);
+    // At connect, after the first buffer (nothing more to send), after the second.
+    ASSERT_EQ(ready_at.size(), 3u);
+    EXPECT_GE(ready_at[2] - played[0].at, 64000);
+    EXPECT_LT(ready_at[2] - played[0].at, 64100);
+}
+
 // On the robot the speaker runs before any program starts: its first ready
 // goes out when a subject connects, not when the audio object starts.
 TEST_F(AudioTest, SpeakerIsReadyOnceASubjectConnects) {

@@ -153,7 +153,9 @@ void VirtualAudio::OnConnect(void* msg) {
     g_audio->m_speaker->ConnectHandler(*static_cast<OConnectMessage*>(msg));
     for (SubjectConstIterator it = g_audio->m_speaker->begin(); it != g_audio->m_speaker->end();
          ++it) {
-        g_audio->Ask(g_audio->ChannelFor(*it));
+        std::size_t channel = g_audio->ChannelFor(*it);
+        // Each subject once: another subject's connection is no news to this one.
+        if (!g_audio->m_channels[channel].asked) g_audio->Ask(channel);
     }
 }
 
@@ -195,9 +197,10 @@ std::size_t VirtualAudio::ChannelFor(const SubjectID& subject) {
     return m_channels.size() - 1;
 }
 
+// Every call asserts ready: the robot answers each buffer that has played, whether or not
+// the subject answered the ready before.
 void VirtualAudio::Ask(std::size_t channel) {
     Channel& c = m_channels[channel];
-    if (c.asked) return;
     c.asked = true;
     m_speaker->AssertReady(c.subject);
 }
@@ -263,7 +266,6 @@ void VirtualAudio::Receive(const ONotifyEvent& event) {
     std::size_t channel = ChannelFor(event.SenderID());
     const aperios::ObjectInfo* sender = m_kernel.Object(event.SenderID().oid);
     m_from = sender ? sender->name : "?";
-    m_channels[channel].asked = false;
     bool kept = false;
     for (int i = 0; i < event.NumOfData(); ++i) {
         RCRegion* region = event.RCData(i);

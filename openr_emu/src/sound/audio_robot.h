@@ -7,7 +7,8 @@
 // without gaps. The speaker asserts ready to a subject once when it connects
 // (so that it arrives before the program's DoStart, as on the robot) and then
 // each time one of its vectors has finished playing (Level2 §3.2: "After the
-// output of the received data is finished, a READY EVENT is sent"), so a
+// output of the received data is finished, a READY EVENT is sent"), whether
+// or not the subject answered the ready before, so a
 // subject that primes two regions, as Sony's SoundPlay does, keeps one
 // waiting behind the one playing. The ERS-210's speaker plays linear PCM
 // mono at 8000 Hz 8-bit (signed samples) or 16000 Hz 16-bit; a sound element
@@ -97,7 +98,7 @@ private:
     };
     struct Channel {
         SubjectID subject;
-        bool asked = false;  // asserted ready, no notify since
+        bool asked = false;  // asserted ready at least once (at connect)
     };
 
     static void OnHook(void* msg);
