@@ -141,6 +141,7 @@ int Runner::Boot() {
         }
     }
     m_kernel.SetDesignDb(design_db);
+    m_kernel.SetRobotDesign(m_options.design);
 
     // Every object file must be there before any is loaded.
     std::vector<std::filesystem::path> files;

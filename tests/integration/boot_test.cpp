@@ -41,6 +41,22 @@ TEST_F(BootTest, HelloGreetsAtStartAndLogsAtStop) {
         << lines[1];
 }
 
+// OPENR::GetRobotDesign answers with the design the run boots as.
+TEST_F(BootTest, HelloGreetsAsTheDesignGiven) {
+    RunResult r = RunRobot(BuiltTree("Hello"), "--duration 1 --design ERS-220", scratch);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("Hello from an emulated ERS-220!"), std::string::npos) << r.out;
+}
+
+TEST_F(BootTest, HelpNamesEveryOption) {
+    RunResult r = RunRobot(BuiltTree("Hello"), "--help", scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    for (const char* option : {"--pause-at SECONDS", "--trace outputs=FILE", "--trace joints=FILE",
+                               "--trace body=FILE", "--trace messages=FILE", "--design NAME"}) {
+        EXPECT_NE(r.out.find(option), std::string::npos) << option << "\n" << r.out;
+    }
+}
+
 TEST_F(BootTest, PingPongRunsTheHandshakeThroughRealObjects) {
     RunResult r = RunRobot(BuiltTree("PingPong"), "--duration 1", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;

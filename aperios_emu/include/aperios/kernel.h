@@ -132,6 +132,9 @@ public:
         if (it == m_design_db.end()) return std::nullopt;
         return it->second;
     }
+    // The robot design the run boots as (aibo-robot --design; OPENR::GetRobotDesign).
+    void SetRobotDesign(std::string design) { m_robot_design = std::move(design); }
+    const std::string& RobotDesign() const { return m_robot_design; }
 
     // --- the robot's console (OSYSPRINT, OSYSLOG): stdout unless redirected
     void ConsoleWrite(std::string_view text);
@@ -202,6 +205,7 @@ private:
     std::set<std::pair<std::size_t, Selector>> m_reported_missing;  // logged once each
     std::map<std::string, OServiceEntry> m_services;
     std::map<std::string, std::string> m_design_db;
+    std::string m_robot_design = "ERS-210";
     std::map<MemoryRegionID, std::unique_ptr<std::uint8_t[]>> m_regions;
     MemoryRegionID m_next_region = 1;
 

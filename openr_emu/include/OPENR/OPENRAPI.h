@@ -156,7 +156,8 @@ inline OStatus FindDesignData(const char* keyword, ODesignDataID* dataID, byte**
 }
 // Frees what FindDesignData loaded; oINVALID_ARG for an unknown dataID.
 OStatus DeleteDesignData(ODesignDataID dataID);
-// Copies "ERS-210" (at most orobotdesignNAME_MAX + 1 bytes) to robotDesign;
+// Copies the robot design the run boots as ("ERS-210", or aibo-robot's --design; at most
+// orobotdesignNAME_MAX + 1 bytes) to robotDesign;
 // oSUCCESS, or oINVALID_ARG for a null pointer.
 OStatus GetRobotDesign(char* robotDesign);
 // Not emulated yet: *status = omemorystickUNDEF, oNOT_SUPPORTED.

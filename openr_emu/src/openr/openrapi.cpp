@@ -30,6 +30,8 @@
 #include <set>
 #include <string>
 
+#include "aperios/kernel.h"
+
 #include "../body/ers210_primitives.h"
 #include "../body/joints.h"
 #include "../body/sensors.h"
@@ -1191,7 +1193,9 @@ OStatus UnobservePowerStatus(const OServiceEntry& entry) {
 
 OStatus GetRobotDesign(char* robotDesign) {
     if (robotDesign == NULL) return oINVALID_ARG;
-    std::strcpy(robotDesign, "ERS-210");
+    const aperios::Kernel* k = aperios::ActiveKernel();
+    const std::string design = k != nullptr ? k->RobotDesign() : std::string("ERS-210");
+    std::snprintf(robotDesign, orobotdesignNAME_MAX + 1, "%s", design.c_str());
     return oSUCCESS;
 }
 
