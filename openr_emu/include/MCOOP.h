@@ -92,17 +92,29 @@ inline sError Receive(RID rBoxID, void* msg, size_t sizeOfMsg, RelativeTime* tim
 }
 
 // size_t was 32 bits on the robot: code of the era passes an unsigned int* where these take
-// a size_t* (Tekkotsu's MMCombo, SndPlay and SoundManager call GetPageSize so).
-inline sError GetPageSize(unsigned int* size) {
+// a size_t* (Tekkotsu's MMCombo, SndPlay and SoundManager call GetPageSize so). Templates, so
+// that a size_t* or a NULL still picks the call itself.
+template <class T>
+inline sError GetPageSize(T* size) {
     size_t wide = 0;
     sError result = GetPageSize(size != NULL ? &wide : (size_t*)NULL);
-    if (size != NULL) *size = (unsigned int)wide;
+    if (size != NULL) *size = (T)wide;
     return result;
 }
-inline sError GetFreeMemorySize(unsigned int* size) {
+template <class T>
+inline sError GetFreeMemorySize(T* size) {
     size_t wide = 0;
     sError result = GetFreeMemorySize(size != NULL ? &wide : (size_t*)NULL);
-    if (size != NULL) *size = (unsigned int)wide;
+    if (size != NULL) *size = (T)wide;
+    return result;
+}
+template <class T>
+inline sError Receive(RID rBoxID, void* msg, size_t sizeOfMsg, T* sizeOfReceivedMsg,
+                      RelativeTime* timeout = NULL) {
+    size_t wide = 0;
+    sError result = Receive(rBoxID, msg, sizeOfMsg,
+                            sizeOfReceivedMsg != NULL ? &wide : (size_t*)NULL, timeout);
+    if (sizeOfReceivedMsg != NULL) *sizeOfReceivedMsg = (T)wide;
     return result;
 }
 #endif

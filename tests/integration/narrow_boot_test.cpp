@@ -10,6 +10,9 @@ namespace aibo_test {
 namespace {
 
 TEST(NarrowBootTest, ThirtyTwoBitCallsAndPointerCastsWork) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "the sanitizer's allocator places the heap high";
+#endif
     std::filesystem::path scratch = ScratchDir("narrow_boot");
     RunResult r = RunRobot(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Narrow/MS",
                            "--duration 0.1", scratch);

@@ -253,6 +253,34 @@ TEST(CompilerWrapper, IostreamBringsTheCLibraryAlongAsGcc33s) {
     EXPECT_EQ(cc.exit_code, 0) << cc.output;
 }
 
+// size_t was 32 bits on the robot: the calls that take a size_t* take an unsigned int* as
+// Tekkotsu passes it, and a size_t* or a NULL still compile as before.
+TEST(CompilerWrapper, SizeCallsTakeThirtyTwoBitSizes) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Sizes.cc",
+                                "#include <MCOOP.h>\n"
+                                "#include <OPENR/OPENRAPI.h>\n"
+                                "int Sizes(RID rbox, char* buf) {\n"
+                                "    unsigned int page, free_size, got, design_size;\n"
+                                "    size_t wide;\n"
+                                "    ODesignDataID id;\n"
+                                "    byte* data;\n"
+                                "    GetPageSize(&page);\n"
+                                "    GetPageSize(&wide);\n"
+                                "    GetPageSize(NULL);\n"
+                                "    GetFreeMemorySize(&free_size);\n"
+                                "    Receive(rbox, buf, 8, &got, NULL);\n"
+                                "    Receive(rbox, buf, 8, &wide);\n"
+                                "    Receive(rbox, buf, 8, NULL, NULL);\n"
+                                "    Receive(rbox, buf, 8, (RelativeTime*)NULL);\n"
+                                "    OPENR::FindDesignData(\"X\", &id, &data, &design_size);\n"
+                                "    OPENR::FindDesignData(\"X\", &id, &data, &wide);\n"
+                                "    return (int)(page + free_size + got + design_size);\n"
+                                "}\n");
+    RunResult cc = RunShell(Quote(Tool("g++")) + " -Werror -fsyntax-only " + Quote(source.string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+}
+
 TEST(CompilerWrapper, HasGcc33sBackwardHeaders) {
     ScratchDir dir;
     fs::path source = dir.Write("Backward.cc",

@@ -146,12 +146,13 @@ OStatus UnobservePowerStatus(const OServiceEntry& entry);
 // odesignkeywordCPUINFO, an OCPUInfo). oNOT_FOUND, oDESIGNDATA_SIZE_ZERO,
 // oNO_MEMORY or oFAIL on failure.
 OStatus FindDesignData(const char* keyword, ODesignDataID* dataID, byte** data, size_t* size);
-// size_t was 32 bits on the robot, so code of the era passes an unsigned int* for size.
-inline OStatus FindDesignData(const char* keyword, ODesignDataID* dataID, byte** data,
-                              unsigned int* size) {
+// size_t was 32 bits on the robot, so code of the era passes an unsigned int* for size (a
+// template, so that a size_t* or a NULL still picks the call itself).
+template <class T>
+inline OStatus FindDesignData(const char* keyword, ODesignDataID* dataID, byte** data, T* size) {
     size_t wide = 0;
     OStatus result = FindDesignData(keyword, dataID, data, size != 0 ? &wide : (size_t*)0);
-    if (size != 0) *size = (unsigned int)wide;
+    if (size != 0) *size = (T)wide;
     return result;
 }
 // Frees what FindDesignData loaded; oINVALID_ARG for an unknown dataID.
