@@ -14,6 +14,11 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#ifdef AIBO_HAVE_LIBXML2
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#endif
+
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -288,6 +293,21 @@ TEST_F(MsFilesTest, AHostLibraryOpensRobotPaths) {
     EXPECT_STREQ(buf, "packed");
     gzclose(in);
 }
+
+#ifdef AIBO_HAVE_LIBXML2
+TEST_F(MsFilesTest, LibxmlReadsAndWritesRobotPaths) {
+    std::ofstream(m_data / "CAMERA.XML") << "<camera><gain>mid</gain></camera>\n";
+    xmlDocPtr doc = xmlReadFile("/ms/open-r/mw/data/p/camera.xml", nullptr, XML_PARSE_NONET);
+    ASSERT_NE(doc, nullptr);
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    ASSERT_NE(root, nullptr);
+    EXPECT_STREQ(reinterpret_cast<const char*>(root->name), "camera");
+    EXPECT_GT(xmlSaveFile("/MS/OPEN-R/MW/DATA/E/Saved.Xml", doc), 0);
+    xmlFreeDoc(doc);
+    EXPECT_NE(ReadAll(m_root / "OPEN-R/MW/DATA/E/Saved.Xml").find("<gain>mid</gain>"),
+              std::string::npos);
+}
+#endif
 
 TEST_F(MsFilesTest, TheAtCallsAndStatxMapAbsoluteRobotPaths) {
     int fd = openat(AT_FDCWD, "/MS/OPEN-R/MW/DATA/P/hello.txt", O_RDONLY);
