@@ -28,5 +28,7 @@ typedef struct {
     longword value;
 } TID;
 #endif
+// Sony's name for the record; TID is its typedef there.
+typedef TID BaseTID;
 
 #endif

@@ -61,6 +61,11 @@ struct OControlReplyMessage {
 };
 
 #define MAX_NUM_DATA 13
+// The most OMemoryLocators one ready message unlocks, and the size of a message with its
+// data inline (libObjectComm's own formats; the emulator's messages do not use them).
+const int objcommMAX_NUM_UNLOCK = 29;
+#define MAX_MESSAGE_SIZE 256
+#define HEADER_SIZE (sizeof(OMessageType) + sizeof(SubjectID) + sizeof(int) + sizeof(size_t))
 
 struct OReadyMessage {
     OMessageType msgType;
