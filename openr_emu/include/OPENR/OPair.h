@@ -1,8 +1,21 @@
-// OPair.h: A pair of the OPEN-R template library.
-//
-// Part of Sony's libraries' insides, which the emulator's libraries do not share; the
-// name exists, with Sony's includes, so that code including it still compiles.
+// OPair.h: OPair<T1, T2>, the OPEN-R template library's pair: first and second.
 #ifndef _OPair_h_DEFINED
 #define _OPair_h_DEFINED
+
+template <class T1, class T2>
+struct OPair {
+    T1 first;
+    T2 second;
+
+    OPair() {}
+    OPair(const T1& a, const T2& b) : first(a), second(b) {}
+    const OPair& operator=(const OPair<T1, T2>& other) {
+        if (this != &other) {
+            first = other.first;
+            second = other.second;
+        }
+        return *this;
+    }
+};
 
 #endif  // _OPair_h_DEFINED
