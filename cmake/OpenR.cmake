@@ -80,11 +80,15 @@ set(OPENR_LIB_DIR "${OPENR_SDK_ROOT}/OPEN_R/lib")
 #   -fsigned-char          char is signed on the AIBO's MIPS, as on x86 but not on ARM hosts.
 #   -fno-strict-aliasing   gcc 3.3-era code type-puns freely (*(int*) tags, raw buffers).
 #   -fwrapv                and expects signed overflow to wrap.
-#   -U_FORTIFY_SOURCE      fortified headers turn open() into __open_2() and the like,
-#                          which would slip past the /MS/... --wrap list below.
+#   -U_FORTIFY_SOURCE      the robot's libc had no fortified calls (open() as __open_2()).
 #   -D__OPENR_EMU__        lets code tell the emulator from the robot.
+#   -fno-builtin-strcmp, -fno-builtin-strncmp, -fno-builtin-memcmp
+#                          g++ 12 folds strcmp(objectName, "MainObj") at compile time when
+#                          objectName is stubgen's const char* const; the era's compiler did
+#                          not, and Tekkotsu renames the object in the linked BIN afterwards.
 set(OPENR_COMMON_FLAGS -fPIC -fsigned-char -fno-strict-aliasing -fwrapv -U_FORTIFY_SOURCE
-                       -D__OPENR_EMU__)
+                       -D__OPENR_EMU__ -fno-builtin-strcmp -fno-builtin-strncmp
+                       -fno-builtin-memcmp)
 # C++, as g++ 3.3 took it: C++98 with GNU extensions; -fpermissive turns what g++ 3.3
 # accepted (unqualified calls into dependent bases, void* to int casts, a member named like
 # its type) into warnings; narrowing in aggregate initialisers is C++11's rule, not 3.3's.
@@ -116,18 +120,17 @@ if(C IN_LIST _openr_languages)
   endif()
 endif()
 
-# Include folders, relative to the SDK root, put after the caller's own -I.
-set(OPENR_INCLUDE_SUBDIRS OPEN_R/include/R4000 OPEN_R/include)
+# Include folders, relative to the SDK root, put after the caller's own -I. OPEN_R/include/gcc33
+# holds what the era's toolchain gave that the host's does not: g++ 3.3's backward headers
+# (iostream.h, vector.h, ...), an <iostream> that brings <cstdlib>, <cstdio>, <cstring> and
+# <cmath> along as g++ 3.3's did, newlib's stricmp family in <string.h>, <sys/syslimits.h>.
+set(OPENR_INCLUDE_SUBDIRS OPEN_R/include/R4000 OPEN_R/include OPEN_R/include/gcc33)
 
-# Linking. libOPENR defines __wrap_<f> for each of these and maps /MS/... paths onto the
-# memory-stick tree.
-set(OPENR_WRAP_SYMBOLS open open64 fopen fopen64 opendir stat lstat access unlink remove
-                       rename mkdir rmdir)
-list(TRANSFORM OPENR_WRAP_SYMBOLS PREPEND "--wrap=" OUTPUT_VARIABLE _openr_wraps)
-list(JOIN _openr_wraps "," _openr_wraps)
-set(OPENR_LINK_FLAGS -Wl,--no-undefined "-Wl,${_openr_wraps}")
-# Always linked after the caller's libraries (mkbin: unless --nodefaultlib). OPENR is here
-# because it holds the __wrap_ functions the link flags refer to.
+# Linking. /MS/... paths need nothing here: libaperios defines the libc file calls for the
+# whole process (aperios_emu/src/ms_files.c), so the object's calls, libstdc++'s and every
+# other library's reach the memory-stick tree alike.
+set(OPENR_LINK_FLAGS -Wl,--no-undefined)
+# Always linked after the caller's libraries (mkbin: unless --nodefaultlib).
 set(OPENR_DEFAULT_LIBS OPENR aperios stdc++ m)
 # What every Sony sample Makefile passes to mkbin; openr_add_object links them by default.
 set(OPENR_OBJECT_LIBS ObjectComm OPENR)

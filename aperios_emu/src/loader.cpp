@@ -1,6 +1,8 @@
 // The object loader: gzip, memfd, dlopen, ObjectEntryTable.
 #include "aperios/loader.h"
 
+#include "aperios/elf_hash.h"
+
 #include <ObjectEntryTable.h>
 #include <dlfcn.h>
 #include <elf.h>
@@ -165,6 +167,14 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
     }
     if (std::string bad = CheckElf(bytes); !bad.empty()) {
         result.error = host_file.string() + ": " + bad;
+        return result;
+    }
+
+    // A BIN whose names were patched after linking (Tekkotsu's strswap) needs its symbol
+    // hash tables made to match the names again, or its own symbols are not found.
+    std::string rehash_error;
+    if (RehashDynamicSymbols(&bytes, &rehash_error) == RehashResult::MALFORMED) {
+        result.error = host_file.string() + ": " + rehash_error;
         return result;
     }
 

@@ -167,6 +167,7 @@ int Runner::Boot() {
         }
     }
     m_kernel.SetDesignDb(design_db);
+    m_kernel.SetRobotDesign(m_options.design);
 
     // The system objects the emulator provides are not loaded from the stick.
     auto provided = [this](const ObjectCfgEntry& e) {

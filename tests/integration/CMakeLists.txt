@@ -81,3 +81,28 @@ openr_add_memory_stick(TARGET GwTalker_ms DIR GwTalker/MS CONF_DIR robots/GwTalk
 openr_add_memory_stick(TARGET GwListener_ms DIR GwListener/MS
                        CONF_DIR robots/GwListener/MS/OPEN-R/MW/CONF OBJECTS GwListener)
 add_dependencies(net_test GwTalker_ms GwListener_ms)
+
+# /MS files reached through libraries: std::ifstream and zlib's gzopen in a robot object.
+openr_add_object(TARGET FileProbe STUB_CFG robots/FileProbe/stub.cfg
+                 OCF robots/FileProbe/fileProbe.ocf SOURCES robots/FileProbe/FileProbe.cc
+                 INCLUDE_DIRS robots/FileProbe LIBS z BIN_NAME FILEPRB.BIN)
+openr_add_memory_stick(TARGET FileProbe_ms DIR FileProbe/MS
+                       CONF_DIR robots/FileProbe/MS/OPEN-R/MW/CONF OBJECTS FileProbe)
+aibo_add_test(NAME ms_files_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ms_files_boot_test.cpp)
+add_dependencies(ms_files_boot_test aibo-robot FileProbe_ms)
+
+# 32-bit habits on a 64-bit host: unsigned int* for size_t*, pointers kept in an int.
+openr_add_object(TARGET Narrow STUB_CFG robots/Narrow/stub.cfg OCF robots/Narrow/narrow.ocf
+                 SOURCES robots/Narrow/Narrow.cc INCLUDE_DIRS robots/Narrow BIN_NAME NARROW.BIN)
+openr_add_memory_stick(TARGET Narrow_ms DIR Narrow/MS CONF_DIR robots/Narrow/MS/OPEN-R/MW/CONF
+                       OBJECTS Narrow)
+aibo_add_test(NAME narrow_boot_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/narrow_boot_test.cpp)
+add_dependencies(narrow_boot_test aibo-robot Narrow_ms)
+
+# A BIN renamed after linking, as Tekkotsu's strswap makes MainObj and MotoObj of MMCombo.
+openr_add_object(TARGET SwapObj STUB_CFG robots/SwapObj/stub.cfg OCF robots/SwapObj/swapObj.ocf
+                 SOURCES robots/SwapObj/SwapObj.cc INCLUDE_DIRS robots/SwapObj BIN_NAME SWAPOBJ.BIN)
+openr_add_memory_stick(TARGET SwapObj_ms DIR SwapObj/MS
+                       CONF_DIR robots/SwapObj/MS/OPEN-R/MW/CONF OBJECTS SwapObj)
+aibo_add_test(NAME renamed_bin_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/renamed_bin_test.cpp)
+add_dependencies(renamed_bin_test aibo-robot SwapObj_ms)

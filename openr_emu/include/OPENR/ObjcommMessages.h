@@ -13,6 +13,7 @@
 #include <OPENR/OMemoryLocator.h>
 #include <OPENR/ObjcommTypes.h>
 #include <OPENR/RCRegion.h>
+#include <OPENR/SharedMemoryAllocator.h>
 
 const OMessageType omsgCONTROL = OMessageSystemBase + 12;
 const OMessageType omsgCONTROL_REPLY = OMessageSystemBase + 13;
@@ -60,6 +61,11 @@ struct OControlReplyMessage {
 };
 
 #define MAX_NUM_DATA 13
+// The most OMemoryLocators one ready message unlocks, and the size of a message with its
+// data inline (libObjectComm's own formats; the emulator's messages do not use them).
+const int objcommMAX_NUM_UNLOCK = 29;
+#define MAX_MESSAGE_SIZE 256
+#define HEADER_SIZE (sizeof(OMessageType) + sizeof(SubjectID) + sizeof(int) + sizeof(size_t))
 
 struct OReadyMessage {
     OMessageType msgType;
