@@ -21,6 +21,8 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -462,6 +464,46 @@ TEST(NetConfigTest, WlanConfAndHostsAreReadWithTheirLines) {
     ASSERT_EQ(errors.size(), 2u);
     EXPECT_EQ(errors[0], "HOSTS:3: error: not an IPv4 address: \"10.0.1.x\"");
     EXPECT_EQ(errors[1], "HOSTS:4: error: 10.0.1.3 has no host name");
+}
+
+TEST(NetConfigTest, TheCardsSettingsAreReadAndCheckedWithTheirLines) {
+    NetConfig config;
+    EXPECT_EQ(config.ap_mode, 2);  // WLANDFLT.TXT's values until a file says otherwise
+    EXPECT_EQ(config.channel, 3);
+    EXPECT_TRUE(config.wep_enable);
+    std::vector<std::string> errors;
+    openr::net::ParseWlanConf(
+        "APMODE = 0\nCHANNEL=11\nWEPENABLE=0\nWEPKEY=0x414924f32\n"
+        "CHANNEL=15\nAPMODE=x\n",
+        "WLANCONF.TXT", &config, &errors);
+    EXPECT_EQ(config.ap_mode, 0);
+    EXPECT_EQ(config.channel, 11);
+    EXPECT_FALSE(config.wep_enable);
+    EXPECT_EQ(config.wep_key, "0x414924f32");
+    ASSERT_EQ(errors.size(), 2u);
+    EXPECT_EQ(errors[0],
+              "WLANCONF.TXT:5: error: CHANNEL: expected a number from 1 to 14, found \"15\"");
+    EXPECT_EQ(errors[1],
+              "WLANCONF.TXT:6: error: APMODE: expected a number from 0 to 2, found \"x\"");
+}
+
+// The robot reads WLANDFLT.TXT when the stick has no WLANCONF.TXT, and only then.
+TEST(NetConfigTest, WlanDfltIsReadWhenThereIsNoWlanConf) {
+    const std::filesystem::path ms =
+        std::filesystem::temp_directory_path() / ("ip_stack_test_ms_" + std::to_string(getpid()));
+    const std::filesystem::path conf = ms / "OPEN-R" / "SYSTEM" / "CONF";
+    std::filesystem::create_directories(conf);
+    std::ofstream(conf / "wlandflt.txt") << "ETHER_IP=10.0.1.21\nCHANNEL=6\n";
+    std::vector<std::string> errors;
+    NetConfig config = openr::net::LoadNetConfig(ms, &errors);
+    EXPECT_TRUE(errors.empty());
+    EXPECT_EQ(config.address, 0x0a000115u);
+    EXPECT_EQ(config.channel, 6);
+    std::ofstream(conf / "WLANCONF.TXT") << "ETHER_IP=10.0.1.22\n";
+    config = openr::net::LoadNetConfig(ms, &errors);
+    EXPECT_EQ(config.address, 0x0a000116u);
+    EXPECT_EQ(config.channel, 3);
+    std::filesystem::remove_all(ms);
 }
 
 TEST(NetConfigTest, RoutesSendTheRobotsOwnAddressToTheBindAddress) {

@@ -2,6 +2,7 @@
 #include "net/net_config.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -83,6 +84,17 @@ void ParseWlanConf(const std::string& text, const std::string& file, NetConfig* 
         auto address = [&](Ip4* out) {
             if (!ParseIp4(value, out)) error(key + ": not an IPv4 address: \"" + value + "\"");
         };
+        auto number_in = [&](int low, int high, int* out) {
+            char* end = nullptr;
+            long n = std::strtol(value.c_str(), &end, 10);
+            if (value.empty() || *end != '\0' || n < low || n > high) {
+                error(key + ": expected a number from " + std::to_string(low) + " to " +
+                      std::to_string(high) + ", found \"" + value + "\"");
+                return false;
+            }
+            *out = static_cast<int>(n);
+            return true;
+        };
         if (key == "HOSTNAME") {
             config->hostname = value;
         } else if (key == "ETHER_IP") {
@@ -95,6 +107,15 @@ void ParseWlanConf(const std::string& text, const std::string& file, NetConfig* 
             config->essid = value;
         } else if (key == "DNS_DEFDNAME") {
             config->domain = value;
+        } else if (key == "APMODE") {
+            number_in(0, 2, &config->ap_mode);
+        } else if (key == "CHANNEL") {
+            number_in(1, 14, &config->channel);
+        } else if (key == "WEPENABLE") {
+            int enable = 0;
+            if (number_in(0, 1, &enable)) config->wep_enable = enable != 0;
+        } else if (key == "WEPKEY") {
+            config->wep_key = value;
         } else if (key.rfind("DNS_SERVER_", 0) == 0) {
             Ip4 server = 0;
             if (ParseIp4(value, &server)) {
@@ -136,9 +157,9 @@ void ParseHosts(const std::string& text, const std::string& file, NetConfig* con
 NetConfig LoadNetConfig(const std::filesystem::path& ms_root, std::vector<std::string>* errors) {
     NetConfig config;
     aperios::MsPath ms(ms_root);
-    if (auto wlan = ms.Resolve("/MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT")) {
-        ParseWlanConf(ReadAll(*wlan), wlan->string(), &config, errors);
-    }
+    auto wlan = ms.Resolve("/MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT");
+    if (!wlan) wlan = ms.Resolve("/MS/OPEN-R/SYSTEM/CONF/WLANDFLT.TXT");
+    if (wlan) ParseWlanConf(ReadAll(*wlan), wlan->string(), &config, errors);
     if (auto hosts = ms.Resolve("/MS/OPEN-R/SYSTEM/CONF/HOSTS")) {
         ParseHosts(ReadAll(*hosts), hosts->string(), &config, errors);
     }

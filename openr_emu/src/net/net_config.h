@@ -43,6 +43,12 @@ struct NetConfig {
     std::vector<Ip4> name_servers;
     std::string domain;
     std::string essid = "AIBONET";
+    // The wireless card's settings (libERA201D1 reports them; the host's
+    // network does not depend on them). Defaults: Sony's WLANDFLT.TXT.
+    int ap_mode = 2;                // APMODE: 0 ad hoc demo mode, 1 infrastructure, 2 automatic
+    int channel = 3;                // CHANNEL: 1..14, the ad hoc channel
+    bool wep_enable = true;         // WEPENABLE: 0 or 1
+    std::string wep_key = "AIBO2";  // WEPKEY
     std::vector<HostEntry> hosts;
 
     // The emulator's mapping onto the host.
@@ -61,7 +67,8 @@ struct NetConfig {
 };
 
 // Reads WLANCONF.TXT and HOSTS from the tree's /MS/OPEN-R/SYSTEM/CONF (both
-// optional). Bad lines are reported as FILE:LINE: error: ... in errors.
+// optional). As on the robot, WLANDFLT.TXT is read instead when there is no
+// WLANCONF.TXT. Bad lines are reported as FILE:LINE: error: ... in errors.
 NetConfig LoadNetConfig(const std::filesystem::path& ms_root, std::vector<std::string>* errors);
 
 // Parses the two files' texts (for tests); file names are for messages.
