@@ -31,7 +31,7 @@
 #   aibo_ocf_name. BIN_NAME (default: the upper-cased target name cut to 8 characters, plus
 #   .BIN) is the file name on the memory stick. LIBS come before the default libraries, as a
 #   Makefile's -l flags do on mkbin's command line; Sony-only libraries this SDK lacks
-#   (libInternet, ...) are left out with a notice, as mkbin does. INCLUDE_DIRS come before
+#   (libapsys, ...) are left out with a notice, as mkbin does. INCLUDE_DIRS come before
 #   the SDK's include folders, like a Makefile's -I. Options a caller adds afterwards with
 #   target_compile_options(name PRIVATE ...) follow the SDK's, so e.g. a -std there wins.
 #
@@ -133,7 +133,7 @@ set(OPENR_DEFAULT_LIBS OPENR aperios stdc++ m)
 set(OPENR_OBJECT_LIBS ObjectComm OPENR)
 # Libraries of Sony's SDK that this SDK does not provide (yet): skipped with a notice when
 # they are not found, so that Makefiles naming them still link.
-set(OPENR_SONY_ONLY_LIBS Internet antMCOOP ERA201D1 apsys OFSpub mcoopstub)
+set(OPENR_SONY_ONLY_LIBS apsys OFSpub mcoopstub)
 
 # ---------------------------------------------------------------------------------------
 # Helpers.

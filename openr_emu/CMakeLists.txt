@@ -26,9 +26,10 @@ add_library(OPENR SHARED
   src/body/camera_pose.cpp
   src/body/psd.cpp
   src/body/touch.cpp
+  src/net/process_net.cpp
   $<TARGET_OBJECTS:openr_api>)
 add_library(aibo::openr ALIAS OPENR)
-target_include_directories(OPENR PUBLIC include)
+target_include_directories(OPENR PUBLIC include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(OPENR PUBLIC aibo::aperios)
 # The image sensor's filter and colour detection engine (camera_model, static).
 target_link_libraries(OPENR PRIVATE aibo::camera)
@@ -53,8 +54,13 @@ target_include_directories(openr_body PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(openr_body PUBLIC aibo::openr aibo::objectcomm aibo::aperios)
 aibo_target_warnings(openr_body)
 
-# libantMCOOP.so: the program's side of ANT, the network stack.
+# libantMCOOP.so: the program's side of ANT, the network stack (and libInternet,
+# its addresses).
 add_subdirectory(src/ant)
+
+# libERA201D1.so: the wireless LAN card's driver API, answered from the robot's
+# WLAN settings.
+add_subdirectory(src/era201d1)
 
 # The IPStack system object over the host's sockets (Boost.Asio, header-only),
 # linked into the runner.

@@ -22,6 +22,7 @@
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
 #include "net/ip_stack.h"
+#include "net/process_net.h"
 #include "sound/audio_robot.h"
 #include "world_link.h"
 
@@ -461,6 +462,8 @@ int main(int argc, char** argv) {
         ip_stack = std::make_unique<openr::net::IpStack>(kernel, std::move(loaded));
         ip_stack->SetInterruptCheck([] { return aperios::Runner::Interrupted(); });
         ip_stack->Install();
+        // libERA201D1 (linked into objects) reports the same settings.
+        openr::net::SetProcessNetConfig(ip_stack->Config());
         // The stack gets no lifecycle hooks: it is up before any object's DoInit
         // and goes with the process.
         return std::vector<OID>{oid, audio_oid};

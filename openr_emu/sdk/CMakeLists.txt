@@ -4,7 +4,8 @@
 #   bin/mipsel-linux-{gcc,g++,c++,cpp,ld,as,ar,nm,ranlib,strip,objcopy,objdump,...}
 #                       wrappers over the host toolchain
 #   OPEN_R/include/     the SDK headers (copied from openr_emu/include)
-#   OPEN_R/lib/         libaperios.so, libOPENR.so, libObjectComm.so (built there directly)
+#   OPEN_R/lib/         libaperios.so, libOPENR.so, libObjectComm.so, libantMCOOP.so,
+#                       libERA201D1.so (built there directly), libInternet.so (a link script)
 #   OPEN_R/bin/         mkbin, stubgen2, gzcp
 #   cmake/OpenR.cmake   openr_add_object() for teams using CMake
 #
@@ -144,7 +145,7 @@ add_custom_target(sdk_tools ALL
 # --- The whole root. ----------------------------------------------------------------------
 add_custom_target(sdk ALL COMMENT "SDK root ${AIBO_SDK_ROOT}")
 add_dependencies(sdk sdk_headers sdk_tools)
-foreach(target aperios OPENR ObjectComm antMCOOP stubgen2)
+foreach(target aperios OPENR ObjectComm antMCOOP ERA201D1 stubgen2)
   if(TARGET ${target})
     add_dependencies(sdk ${target})
   else()
@@ -158,13 +159,16 @@ install(DIRECTORY DESTINATION OPEN_R/include/R4000)
 install(PROGRAMS ${tool_files} DESTINATION bin)
 install(PROGRAMS ${stage}/OPEN_R/bin/mkbin ${stage}/OPEN_R/bin/gzcp DESTINATION OPEN_R/bin)
 install(FILES ${aibo_emu_SOURCE_DIR}/cmake/OpenR.cmake DESTINATION cmake)
-foreach(lib aperios OPENR ObjectComm antMCOOP)
+foreach(lib aperios OPENR ObjectComm antMCOOP ERA201D1)
   if(TARGET ${lib})
     # They find each other next to themselves once installed.
     set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
     install(TARGETS ${lib} LIBRARY DESTINATION OPEN_R/lib)
   endif()
 endforeach()
+if(AIBO_LIBINTERNET_SCRIPT)
+  install(FILES ${AIBO_LIBINTERNET_SCRIPT} DESTINATION OPEN_R/lib)
+endif()
 # stubgen2 installs itself into OPEN_R/bin (aperios_emu/stubgen).
 if(TARGET aibo-robot)
   install(TARGETS aibo-robot RUNTIME DESTINATION bin)

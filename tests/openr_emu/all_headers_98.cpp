@@ -74,6 +74,12 @@
 #include <Internet.h>
 #include <TCPEndpointMsg.h>
 #include <UDPEndpointMsg.h>
+#include <ERA201D1.h>
+#include <EtherDriverMsg.h>
+#include <EtherTypes.h>
+#include <HWAddress.h>
+#include <IPv4Types.h>
+#include <WLANDriverMsg.h>
 
 // Every member of the templates, as C++98 sees them.
 template class OList<int, 4>;
@@ -110,6 +116,13 @@ int AllHeaders98Use(OCommandVectorData* cmd, OFbkImageVectorData* fbk, OCdtVecto
     list.PushBack(hits);
     OList<int, 4>::Iterator last = list.End();
     for (OList<int, 4>::Iterator it = list.Begin(); it != last; ++it) hits += *it;
+    EtherDriverGetMACAddressMsg mac;
+    mac.address = EtherMACAddress(0x02, 0, 10, 0, 1, 100);
+    if (mac.address.IsMulticast() || mac.address.IsBroadcast()) hits++;
+    std::cout << mac.address << etherStatusStr(ETHER_OK);
+    HWAddress hw;
+    hw.Init();
+
     return hits + (int)boot.bitmap + (int)wb.camparam + (int)volume.volume +
            (int)(status.robotStatus & orsbPAUSE);
 }
