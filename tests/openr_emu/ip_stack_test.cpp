@@ -423,6 +423,29 @@ TEST_F(IpStackTest, TheNameServiceAnswersFromTheHostTable) {
     EXPECT_STREQ(domain.name, "lab");
 }
 
+// Sony's DNSLookUp adds a '.' to every name with a dot in it and tests
+// n_address, not the error, on the reply.
+TEST_F(IpStackTest, FullyQualifiedNamesEndInADotAndFailuresHaveNoAddress) {
+    antModuleRef ep = Endpoint(EndpointType_DNS);
+    DNSEndpointGetHostByNameMsg fqdn(ep, "pc.lab.");
+    fqdn.Call(ref, sizeof(fqdn));
+    ASSERT_EQ(fqdn.error, DNS_SUCCESS);
+    EXPECT_EQ(fqdn.host_address, IPAddress(10, 0, 1, 2));
+    EXPECT_STREQ(fqdn.name, "pc.lab");
+    DNSEndpointGetHostByNameMsg unknown(ep, "www.lab.");
+    unknown.n_address = 7;
+    unknown.Call(ref, sizeof(unknown));
+    EXPECT_EQ(unknown.error, DNS_HOST_NOT_FOUND);
+    EXPECT_EQ(unknown.n_address, 0);
+    EXPECT_STREQ(unknown.name, "www.lab.");
+    DNSEndpointGetHostByAddrMsg byAddr(ep, IPAddress(10, 0, 1, 99));
+    byAddr.n_address = 7;
+    byAddr.Call(ref, sizeof(byAddr));
+    EXPECT_EQ(byAddr.error, DNS_HOST_NOT_FOUND);
+    EXPECT_EQ(byAddr.n_address, 0);
+    EXPECT_EQ(byAddr.host_address, IPAddress(10, 0, 1, 99));
+}
+
 TEST_F(IpStackTest, AWrongSizeIsRefusedWithOneLine) {
     antEnvCreateEndpointMsg create(EndpointType_TCP);
     create.error = ANT_SUCCESS;

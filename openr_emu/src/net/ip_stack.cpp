@@ -882,15 +882,19 @@ struct IpStack::Impl {
         }
     }
 
-    // The robot's own name and localhost are in every table.
-    std::optional<HostEntry> Lookup(const std::string& name) const {
+    // The robot's own name and localhost are in every table. A name ending in
+    // '.' is fully qualified (RFC 1912; Sony's DNSLookUp adds the dot): it is
+    // looked up without the dot and never completed with the default domain.
+    std::optional<HostEntry> Lookup(std::string name) const {
+        const bool absolute = name.size() > 1 && name.back() == '.';
+        if (absolute) name.pop_back();
         if (const HostEntry* h = config.FindHost(name)) return *h;
         std::string fqdn = config.domain.empty() ? "" : config.hostname + "." + config.domain;
         if (name == config.hostname || (!fqdn.empty() && name == fqdn)) {
             return HostEntry{config.address, config.hostname, {}};
         }
         if (name == "localhost") return HostEntry{0x7f000001, "localhost", {}};
-        if (!config.domain.empty() && name.find('.') == std::string::npos) {
+        if (!absolute && !config.domain.empty() && name.find('.') == std::string::npos) {
             if (const HostEntry* h = config.FindHost(name + "." + config.domain)) return *h;
         }
         return std::nullopt;
@@ -914,7 +918,7 @@ struct IpStack::Impl {
         char name[MAXDNAME + 1] = {};
         std::memcpy(name, m.name, MAXDNAME);
         ep->last_host = Lookup(name);
-        if (!ep->last_host) return Finish(p, DNS_HOST_NOT_FOUND);
+        if (!ep->last_host) return NotFound(m, p);
         FillHost(m, *ep->last_host);
         Finish(p, DNS_SUCCESS);
     }
@@ -933,9 +937,18 @@ struct IpStack::Impl {
         } else if (address == 0x7f000001) {
             ep->last_host = HostEntry{address, "localhost", {}};
         }
-        if (!ep->last_host) return Finish(p, DNS_HOST_NOT_FOUND);
+        if (!ep->last_host) return NotFound(m, p);
         FillHost(m, *ep->last_host);
         Finish(p, DNS_SUCCESS);
+    }
+
+    // Programs test n_address rather than the error (Sony's DNSLookUp does), so
+    // a failed lookup says it found no address; the query stays as it was.
+    template <typename Msg>
+    void NotFound(Msg& m, const PendingPtr& p) {
+        m.n_address = 0;
+        m.n_alias = 0;
+        Finish(p, DNS_HOST_NOT_FOUND);
     }
 
     void DnsAddress(const EndpointPtr& ep, const PendingPtr& p) {
