@@ -259,6 +259,46 @@ TEST_F(IpStackTest, TcpEchoWithAHostClient) {
     EXPECT_EQ(lines, 1);
 }
 
+// Sony's TinyFTPD sends its last reply and closes without waiting for the
+// send's answer: a graceful close delivers all of it first, answers the send
+// with success, then the close.
+TEST_F(IpStackTest, AGracefulCloseDeliversTheSendInFlight) {
+    byte* data = nullptr;
+    const uint32 size = 1 << 20;
+    Buffer(size, &data);
+    for (uint32 i = 0; i < size; ++i) data[i] = static_cast<byte>(i * 7);
+    HostSocket client(SOCK_STREAM);
+    int small = 4096;  // so that the send cannot all be in the kernel's buffers at once
+    setsockopt(client.fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+    antModuleRef ep = Accept(7011, client);
+    TCPEndpointSendMsg send(ep, data, static_cast<int>(size));
+    send.Send(ref, program, REPLY, sizeof(send));
+    TCPEndpointCloseMsg close(ep);
+    close.Send(ref, program, REPLY, sizeof(close));
+    std::string got;
+    bool eof = false;
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while ((!eof || g_replies.size() < 2) && std::chrono::steady_clock::now() < until) {
+        stack->Poll(1000);
+        kernel.Drain(100);
+        char chunk[65536];
+        ssize_t n = recv(client.fd, chunk, sizeof(chunk), MSG_DONTWAIT);
+        if (n > 0) got.append(chunk, static_cast<size_t>(n));
+        if (n == 0) eof = true;
+    }
+    ASSERT_TRUE(eof);
+    ASSERT_EQ(got.size(), size);
+    EXPECT_EQ(static_cast<byte>(got[size - 1]), static_cast<byte>((size - 1) * 7));
+    ASSERT_EQ(g_replies.size(), 2u);
+    TCPEndpointSendMsg sent = AwaitReply<TCPEndpointSendMsg>();
+    EXPECT_EQ(sent.dstOperation, TCPEndpoint_Operation_Send);
+    EXPECT_EQ(sent.error, TCP_SUCCESS);
+    TCPEndpointCloseMsg closed = AwaitReply<TCPEndpointCloseMsg>();
+    EXPECT_EQ(closed.dstOperation, TCPEndpoint_Operation_Close);
+    EXPECT_EQ(closed.error, TCP_SUCCESS);
+    EXPECT_EQ(stack->EndpointCount(), 0u);
+}
+
 TEST_F(IpStackTest, ReceiveWaitsForSizeMinAcrossSegments) {
     byte* data = nullptr;
     Buffer(64, &data);

@@ -125,6 +125,8 @@ struct Endpoint {
     Port udp_port = 0;
     // One request of a kind at a time, as on the robot.
     PendingPtr listen, connect, send, receive;
+    // A close that waits for the send in flight (see TcpClose).
+    PendingPtr close_after_send;
     // DNS: the last answer, for GetAddress and GetAlias.
     std::optional<HostEntry> last_host;
 };
@@ -607,6 +609,10 @@ struct IpStack::Impl {
                               if (ep->send != p) return;
                               ep->send.reset();
                               Finish(p, TcpCode(e));
+                              if (PendingPtr close = std::move(ep->close_after_send)) {
+                                  CloseSocket(ep, false);
+                                  Finish(close, TCP_SUCCESS);
+                              }
                           });
     }
 
@@ -668,24 +674,36 @@ struct IpStack::Impl {
     void TcpClose(const EndpointPtr& ep, const PendingPtr& p) {
         if (!SizeAtLeast(p, sizeof(TCPEndpointCloseMsg), "TCPEndpointCloseMsg")) return;
         const bool abort = p->As<TCPEndpointCloseMsg>().abort;
-        // What was pending ends first, as the connection goes.
+        // A graceful close delivers what the program already handed over: the
+        // send in flight completes, is answered, and only then does the FIN go
+        // and the close answer (Sony's TinyFTPD sends its 221 reply and closes
+        // at once). Everything else pending ends first, as the connection goes.
+        const bool flush = !abort && ep->send && ep->tcp_socket;
         for (PendingPtr* slot : {&ep->listen, &ep->connect, &ep->send, &ep->receive}) {
+            if (flush && slot == &ep->send) continue;
             if (PendingPtr pending = std::move(*slot)) {
                 if (slot == &ep->receive) pending->As<TCPEndpointReceiveMsg>().sizeMin = 0;
                 Finish(pending, abort ? TCP_CONNECTION_RESET : TCP_CONNECTION_CLOSED);
             }
         }
-        if (ep->tcp_socket) {
-            error_code ignored;
-            if (abort) {
-                ep->tcp_socket->set_option(asio::socket_base::linger(true, 0), ignored);
-            } else {
-                ep->tcp_socket->shutdown(tcp::socket::shutdown_send, ignored);
-            }
-            ep->tcp_socket->close(ignored);
-        }
         Forget(ep);
+        if (flush) {
+            ep->close_after_send = p;
+            return;
+        }
+        CloseSocket(ep, abort);
         Finish(p, TCP_SUCCESS);
+    }
+
+    void CloseSocket(const EndpointPtr& ep, bool abort) {
+        if (!ep->tcp_socket) return;
+        error_code ignored;
+        if (abort) {
+            ep->tcp_socket->set_option(asio::socket_base::linger(true, 0), ignored);
+        } else {
+            ep->tcp_socket->shutdown(tcp::socket::shutdown_send, ignored);
+        }
+        ep->tcp_socket->close(ignored);
     }
 
     void TcpAddress(const EndpointPtr& ep, const PendingPtr& p) {
