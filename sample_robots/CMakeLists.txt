@@ -96,10 +96,19 @@ openr_add_memory_stick(TARGET Goalie_ms DIR Goalie/MS CONF_DIR Goalie/MS/OPEN-R/
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
                                             PowerWatch_ms Crawl_ms Turn_ms Poses_ms BallTrack_ms
                                             MasterSlave_ms SensorPrint_ms Beep_ms
-                                            Chaser_ms Goalie_ms NetEcho_ms)
+                                            Chaser_ms Goalie_ms NetEcho_ms WlanInfo_ms)
 
 openr_add_object(TARGET NetEcho STUB_CFG NetEcho/NetEcho/stub.cfg OCF NetEcho/NetEcho/netEcho.ocf
                  SOURCES NetEcho/NetEcho/NetEcho.cc INCLUDE_DIRS NetEcho/NetEcho
                  LIBS antMCOOP BIN_NAME NETECHO.BIN)
 openr_add_memory_stick(TARGET NetEcho_ms DIR NetEcho/MS CONF_DIR NetEcho/MS/OPEN-R/MW/CONF
                        OBJECTS NetEcho)
+
+# What the wireless LAN card reports (libERA201D1), as Sony's network samples
+# link it: -lInternet -lantMCOOP -lERA201D1.
+openr_add_object(TARGET WlanInfo STUB_CFG WlanInfo/WlanInfo/stub.cfg
+                 OCF WlanInfo/WlanInfo/wlanInfo.ocf SOURCES WlanInfo/WlanInfo/WlanInfo.cc
+                 INCLUDE_DIRS WlanInfo/WlanInfo LIBS Internet antMCOOP ERA201D1
+                 BIN_NAME WLANINFO.BIN)
+openr_add_memory_stick(TARGET WlanInfo_ms DIR WlanInfo/MS CONF_DIR WlanInfo/MS/OPEN-R/MW/CONF
+                       OBJECTS WlanInfo)

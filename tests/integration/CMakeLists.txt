@@ -63,3 +63,6 @@ add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms)
 
 aibo_add_test(NAME net_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/net_test.cpp)
 add_dependencies(net_test aibo-robot NetEcho_ms)
+# libERA201D1 in a booted robot: the card's report follows WLANCONF.TXT.
+aibo_add_test(NAME wlan_info_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/wlan_info_test.cpp)
+add_dependencies(wlan_info_test aibo-robot WlanInfo_ms)
