@@ -113,7 +113,8 @@ TEST(SdkRoot, HasHeadersLibrariesToolsAndCMakeHelper) {
     EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/include/OPENR/OObject.h"));
     EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/include/OPENR/core_macro.h"));
     EXPECT_TRUE(fs::is_directory(root / "OPEN_R/include/R4000"));
-    for (const char* lib : {"libOPENR.so", "libObjectComm.so", "libaperios.so"}) {
+    for (const char* lib : {"libOPENR.so", "libObjectComm.so", "libaperios.so", "libantMCOOP.so",
+                            "libERA201D1.so", "libInternet.so"}) {
         EXPECT_TRUE(fs::is_regular_file(root / "OPEN_R/lib" / lib)) << lib;
     }
     EXPECT_TRUE(IsExecutableFile(root / "OPEN_R/bin/mkbin"));
@@ -186,9 +187,12 @@ TEST(Mkbin, SkipsSonyOnlyLibrariesItDoesNotHave) {
     ASSERT_EQ(RunShell(cd + Quote(Tool("g++")) + " -c Empty.cc -o Empty.o").exit_code, 0);
     RunResult link = RunShell(cd + Quote(Mkbin()) +
                               " -o empty.bin Empty.o empty.ocf"
-                              " -lObjectComm -lOPENR -lInternet -lantMCOOP");
+                              " -lObjectComm -lOPENR -lInternet -lantMCOOP -lERA201D1 -lapsys");
     EXPECT_EQ(link.exit_code, 0) << link.output;
-    EXPECT_NE(link.output.find("libInternet is not provided"), std::string::npos);
+    EXPECT_NE(link.output.find("libapsys is not provided"), std::string::npos) << link.output;
+    // The network's libraries are this SDK's own now.
+    EXPECT_EQ(link.output.find("libInternet is not provided"), std::string::npos) << link.output;
+    EXPECT_EQ(link.output.find("libERA201D1 is not provided"), std::string::npos) << link.output;
 }
 
 TEST(CompilerWrapper, AcceptsGcc33CodeThatStrictCxx17Rejects) {
