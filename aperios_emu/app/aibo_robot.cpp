@@ -23,6 +23,7 @@
 #include "camera/camera_source.h"
 #include "net/ip_stack.h"
 #include "net/tcp_gateway.h"
+#include "net/process_net.h"
 #include "sound/audio_robot.h"
 #include "world_link.h"
 
@@ -516,6 +517,8 @@ int main(int argc, char** argv) {
         ip_stack->SetInterruptCheck([] { return aperios::Runner::Interrupted(); });
         ip_stack->Install();
         if (world_link) world_link->SetStack(ip_stack.get());
+        // libERA201D1 (linked into objects) reports the same settings.
+        openr::net::SetProcessNetConfig(ip_stack->Config());
         // The stack gets no lifecycle hooks: it is up before any object's DoInit
         // and goes with the process.
         std::vector<OID> system{oid, audio_oid};

@@ -106,3 +106,7 @@ openr_add_memory_stick(TARGET SwapObj_ms DIR SwapObj/MS
                        CONF_DIR robots/SwapObj/MS/OPEN-R/MW/CONF OBJECTS SwapObj)
 aibo_add_test(NAME renamed_bin_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/renamed_bin_test.cpp)
 add_dependencies(renamed_bin_test aibo-robot SwapObj_ms)
+
+# libERA201D1 in a booted robot: the card's report follows WLANCONF.TXT.
+aibo_add_test(NAME wlan_info_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/wlan_info_test.cpp)
+add_dependencies(wlan_info_test aibo-robot WlanInfo_ms)

@@ -3,3 +3,9 @@ aibo_add_test(NAME ip_stack_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ip_stack_te
               LIBS aibo::net aibo::antmcoop)
 aibo_add_test(NAME tcp_gateway_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tcp_gateway_test.cpp
               LIBS aibo::net)
+aibo_add_test(NAME internet_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/internet_test.cpp
+              LIBS aibo::antmcoop)
+aibo_add_test(NAME era201d1_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/era201d1_test.cpp
+              LIBS aibo::era201d1 aibo::net)
+aibo_add_test(NAME ether_layout_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ether_layout_test.cpp
+              LIBS aibo::antmcoop)

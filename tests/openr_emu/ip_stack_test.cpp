@@ -21,6 +21,8 @@
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -257,6 +259,46 @@ TEST_F(IpStackTest, TcpEchoWithAHostClient) {
     EXPECT_EQ(lines, 1);
 }
 
+// Sony's TinyFTPD sends its last reply and closes without waiting for the
+// send's answer: a graceful close delivers all of it first, answers the send
+// with success, then the close.
+TEST_F(IpStackTest, AGracefulCloseDeliversTheSendInFlight) {
+    byte* data = nullptr;
+    const uint32 size = 1 << 20;
+    Buffer(size, &data);
+    for (uint32 i = 0; i < size; ++i) data[i] = static_cast<byte>(i * 7);
+    HostSocket client(SOCK_STREAM);
+    int small = 4096;  // so that the send cannot all be in the kernel's buffers at once
+    setsockopt(client.fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof(small));
+    antModuleRef ep = Accept(7011, client);
+    TCPEndpointSendMsg send(ep, data, static_cast<int>(size));
+    send.Send(ref, program, REPLY, sizeof(send));
+    TCPEndpointCloseMsg close(ep);
+    close.Send(ref, program, REPLY, sizeof(close));
+    std::string got;
+    bool eof = false;
+    auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while ((!eof || g_replies.size() < 2) && std::chrono::steady_clock::now() < until) {
+        stack->Poll(1000);
+        kernel.Drain(100);
+        char chunk[65536];
+        ssize_t n = recv(client.fd, chunk, sizeof(chunk), MSG_DONTWAIT);
+        if (n > 0) got.append(chunk, static_cast<size_t>(n));
+        if (n == 0) eof = true;
+    }
+    ASSERT_TRUE(eof);
+    ASSERT_EQ(got.size(), size);
+    EXPECT_EQ(static_cast<byte>(got[size - 1]), static_cast<byte>((size - 1) * 7));
+    ASSERT_EQ(g_replies.size(), 2u);
+    TCPEndpointSendMsg sent = AwaitReply<TCPEndpointSendMsg>();
+    EXPECT_EQ(sent.dstOperation, TCPEndpoint_Operation_Send);
+    EXPECT_EQ(sent.error, TCP_SUCCESS);
+    TCPEndpointCloseMsg closed = AwaitReply<TCPEndpointCloseMsg>();
+    EXPECT_EQ(closed.dstOperation, TCPEndpoint_Operation_Close);
+    EXPECT_EQ(closed.error, TCP_SUCCESS);
+    EXPECT_EQ(stack->EndpointCount(), 0u);
+}
+
 TEST_F(IpStackTest, ReceiveWaitsForSizeMinAcrossSegments) {
     byte* data = nullptr;
     Buffer(64, &data);
@@ -421,6 +463,29 @@ TEST_F(IpStackTest, TheNameServiceAnswersFromTheHostTable) {
     EXPECT_STREQ(domain.name, "lab");
 }
 
+// Sony's DNSLookUp adds a '.' to every name with a dot in it and tests
+// n_address, not the error, on the reply.
+TEST_F(IpStackTest, FullyQualifiedNamesEndInADotAndFailuresHaveNoAddress) {
+    antModuleRef ep = Endpoint(EndpointType_DNS);
+    DNSEndpointGetHostByNameMsg fqdn(ep, "pc.lab.");
+    fqdn.Call(ref, sizeof(fqdn));
+    ASSERT_EQ(fqdn.error, DNS_SUCCESS);
+    EXPECT_EQ(fqdn.host_address, IPAddress(10, 0, 1, 2));
+    EXPECT_STREQ(fqdn.name, "pc.lab");
+    DNSEndpointGetHostByNameMsg unknown(ep, "www.lab.");
+    unknown.n_address = 7;
+    unknown.Call(ref, sizeof(unknown));
+    EXPECT_EQ(unknown.error, DNS_HOST_NOT_FOUND);
+    EXPECT_EQ(unknown.n_address, 0);
+    EXPECT_STREQ(unknown.name, "www.lab.");
+    DNSEndpointGetHostByAddrMsg byAddr(ep, IPAddress(10, 0, 1, 99));
+    byAddr.n_address = 7;
+    byAddr.Call(ref, sizeof(byAddr));
+    EXPECT_EQ(byAddr.error, DNS_HOST_NOT_FOUND);
+    EXPECT_EQ(byAddr.n_address, 0);
+    EXPECT_EQ(byAddr.host_address, IPAddress(10, 0, 1, 99));
+}
+
 TEST_F(IpStackTest, AWrongSizeIsRefusedWithOneLine) {
     antEnvCreateEndpointMsg create(EndpointType_TCP);
     create.error = ANT_SUCCESS;
@@ -504,6 +569,46 @@ TEST(NetConfigTest, WlanConfAndHostsAreReadWithTheirLines) {
     ASSERT_EQ(errors.size(), 2u);
     EXPECT_EQ(errors[0], "HOSTS:3: error: not an IPv4 address: \"10.0.1.x\"");
     EXPECT_EQ(errors[1], "HOSTS:4: error: 10.0.1.3 has no host name");
+}
+
+TEST(NetConfigTest, TheCardsSettingsAreReadAndCheckedWithTheirLines) {
+    NetConfig config;
+    EXPECT_EQ(config.ap_mode, 2);  // WLANDFLT.TXT's values until a file says otherwise
+    EXPECT_EQ(config.channel, 3);
+    EXPECT_TRUE(config.wep_enable);
+    std::vector<std::string> errors;
+    openr::net::ParseWlanConf(
+        "APMODE = 0\nCHANNEL=11\nWEPENABLE=0\nWEPKEY=0x414924f32\n"
+        "CHANNEL=15\nAPMODE=x\n",
+        "WLANCONF.TXT", &config, &errors);
+    EXPECT_EQ(config.ap_mode, 0);
+    EXPECT_EQ(config.channel, 11);
+    EXPECT_FALSE(config.wep_enable);
+    EXPECT_EQ(config.wep_key, "0x414924f32");
+    ASSERT_EQ(errors.size(), 2u);
+    EXPECT_EQ(errors[0],
+              "WLANCONF.TXT:5: error: CHANNEL: expected a number from 1 to 14, found \"15\"");
+    EXPECT_EQ(errors[1],
+              "WLANCONF.TXT:6: error: APMODE: expected a number from 0 to 2, found \"x\"");
+}
+
+// The robot reads WLANDFLT.TXT when the stick has no WLANCONF.TXT, and only then.
+TEST(NetConfigTest, WlanDfltIsReadWhenThereIsNoWlanConf) {
+    const std::filesystem::path ms =
+        std::filesystem::temp_directory_path() / ("ip_stack_test_ms_" + std::to_string(getpid()));
+    const std::filesystem::path conf = ms / "OPEN-R" / "SYSTEM" / "CONF";
+    std::filesystem::create_directories(conf);
+    std::ofstream(conf / "wlandflt.txt") << "ETHER_IP=10.0.1.21\nCHANNEL=6\n";
+    std::vector<std::string> errors;
+    NetConfig config = openr::net::LoadNetConfig(ms, &errors);
+    EXPECT_TRUE(errors.empty());
+    EXPECT_EQ(config.address, 0x0a000115u);
+    EXPECT_EQ(config.channel, 6);
+    std::ofstream(conf / "WLANCONF.TXT") << "ETHER_IP=10.0.1.22\n";
+    config = openr::net::LoadNetConfig(ms, &errors);
+    EXPECT_EQ(config.address, 0x0a000116u);
+    EXPECT_EQ(config.channel, 3);
+    std::filesystem::remove_all(ms);
 }
 
 TEST(NetConfigTest, RoutesSendTheRobotsOwnAddressToTheBindAddress) {

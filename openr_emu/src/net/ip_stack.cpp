@@ -143,6 +143,8 @@ struct Endpoint {
     std::optional<std::pair<Ip4, Port>> radio_peer;  // the robot-side address Connect named
     // One request of a kind at a time, as on the robot.
     PendingPtr listen, connect, send, receive;
+    // A close that waits for the send in flight (see TcpClose).
+    PendingPtr close_after_send;
     // DNS: the last answer, for GetAddress and GetAlias.
     std::optional<HostEntry> last_host;
 };
@@ -647,6 +649,10 @@ struct IpStack::Impl {
                               if (ep->send != p) return;
                               ep->send.reset();
                               Finish(p, TcpCode(e));
+                              if (PendingPtr close = std::move(ep->close_after_send)) {
+                                  CloseSocket(ep, false);
+                                  Finish(close, TCP_SUCCESS);
+                              }
                           });
     }
 
@@ -708,24 +714,36 @@ struct IpStack::Impl {
     void TcpClose(const EndpointPtr& ep, const PendingPtr& p) {
         if (!SizeAtLeast(p, sizeof(TCPEndpointCloseMsg), "TCPEndpointCloseMsg")) return;
         const bool abort = p->As<TCPEndpointCloseMsg>().abort;
-        // What was pending ends first, as the connection goes.
+        // A graceful close delivers what the program already handed over: the
+        // send in flight completes, is answered, and only then does the FIN go
+        // and the close answer (Sony's TinyFTPD sends its 221 reply and closes
+        // at once). Everything else pending ends first, as the connection goes.
+        const bool flush = !abort && ep->send && ep->tcp_socket;
         for (PendingPtr* slot : {&ep->listen, &ep->connect, &ep->send, &ep->receive}) {
+            if (flush && slot == &ep->send) continue;
             if (PendingPtr pending = std::move(*slot)) {
                 if (slot == &ep->receive) pending->As<TCPEndpointReceiveMsg>().sizeMin = 0;
                 Finish(pending, abort ? TCP_CONNECTION_RESET : TCP_CONNECTION_CLOSED);
             }
         }
-        if (ep->tcp_socket) {
-            error_code ignored;
-            if (abort) {
-                ep->tcp_socket->set_option(asio::socket_base::linger(true, 0), ignored);
-            } else {
-                ep->tcp_socket->shutdown(tcp::socket::shutdown_send, ignored);
-            }
-            ep->tcp_socket->close(ignored);
-        }
         Forget(ep);
+        if (flush) {
+            ep->close_after_send = p;
+            return;
+        }
+        CloseSocket(ep, abort);
         Finish(p, TCP_SUCCESS);
+    }
+
+    void CloseSocket(const EndpointPtr& ep, bool abort) {
+        if (!ep->tcp_socket) return;
+        error_code ignored;
+        if (abort) {
+            ep->tcp_socket->set_option(asio::socket_base::linger(true, 0), ignored);
+        } else {
+            ep->tcp_socket->shutdown(tcp::socket::shutdown_send, ignored);
+        }
+        ep->tcp_socket->close(ignored);
     }
 
     void TcpAddress(const EndpointPtr& ep, const PendingPtr& p) {
@@ -979,15 +997,19 @@ struct IpStack::Impl {
         }
     }
 
-    // The robot's own name and localhost are in every table.
-    std::optional<HostEntry> Lookup(const std::string& name) const {
+    // The robot's own name and localhost are in every table. A name ending in
+    // '.' is fully qualified (RFC 1912; Sony's DNSLookUp adds the dot): it is
+    // looked up without the dot and never completed with the default domain.
+    std::optional<HostEntry> Lookup(std::string name) const {
+        const bool absolute = name.size() > 1 && name.back() == '.';
+        if (absolute) name.pop_back();
         if (const HostEntry* h = config.FindHost(name)) return *h;
         std::string fqdn = config.domain.empty() ? "" : config.hostname + "." + config.domain;
         if (name == config.hostname || (!fqdn.empty() && name == fqdn)) {
             return HostEntry{config.address, config.hostname, {}};
         }
         if (name == "localhost") return HostEntry{0x7f000001, "localhost", {}};
-        if (!config.domain.empty() && name.find('.') == std::string::npos) {
+        if (!absolute && !config.domain.empty() && name.find('.') == std::string::npos) {
             if (const HostEntry* h = config.FindHost(name + "." + config.domain)) return *h;
         }
         return std::nullopt;
@@ -1011,7 +1033,7 @@ struct IpStack::Impl {
         char name[MAXDNAME + 1] = {};
         std::memcpy(name, m.name, MAXDNAME);
         ep->last_host = Lookup(name);
-        if (!ep->last_host) return Finish(p, DNS_HOST_NOT_FOUND);
+        if (!ep->last_host) return NotFound(m, p);
         FillHost(m, *ep->last_host);
         Finish(p, DNS_SUCCESS);
     }
@@ -1030,9 +1052,18 @@ struct IpStack::Impl {
         } else if (address == 0x7f000001) {
             ep->last_host = HostEntry{address, "localhost", {}};
         }
-        if (!ep->last_host) return Finish(p, DNS_HOST_NOT_FOUND);
+        if (!ep->last_host) return NotFound(m, p);
         FillHost(m, *ep->last_host);
         Finish(p, DNS_SUCCESS);
+    }
+
+    // Programs test n_address rather than the error (Sony's DNSLookUp does), so
+    // a failed lookup says it found no address; the query stays as it was.
+    template <typename Msg>
+    void NotFound(Msg& m, const PendingPtr& p) {
+        m.n_address = 0;
+        m.n_alias = 0;
+        Finish(p, DNS_HOST_NOT_FOUND);
     }
 
     void DnsAddress(const EndpointPtr& ep, const PendingPtr& p) {
