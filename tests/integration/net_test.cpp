@@ -317,11 +317,17 @@ protected:
             field_key = " field=" + (scratch / (tag + ".world")).string();
         }
         const std::string ms = std::string(AIBO_BINARY_DIR) + "/sample_robots/";
+        // Host ports of this match's own: another match may run beside it.
+        const int base = RandomOffset(1000, 40000);
+        auto offset = [base](int k) { return " net_port_offset=" + std::to_string(base + 100 * k); };
         aibo_test::WriteFile(scratch / (tag + ".match"),
                              "world seed=7 realtime=no duration=6 port=0" + field_key + "\n"
-                             "robot name=red1 team=red ms=" + ms + "Chaser/MS start=-1000,0,0\n"
-                             "robot name=red2 team=red ms=" + ms + "Goalie/MS start=-1900,0,0\n"
-                             "robot name=blue1 team=blue ms=" + ms + "Chaser/MS start=1000,0,180\n");
+                             "robot name=red1 team=red ms=" + ms + "Chaser/MS start=-1000,0,0" +
+                                 offset(0) + "\n"
+                             "robot name=red2 team=red ms=" + ms + "Goalie/MS start=-1900,0,0" +
+                                 offset(1) + "\n"
+                             "robot name=blue1 team=blue ms=" + ms + "Chaser/MS start=1000,0,180" +
+                                 offset(2) + "\n");
         aibo_test::RunResult r = aibo_test::RunCommand(
             std::string(AIBO_BIN_DIR) + "/aibo-match '" + (scratch / (tag + ".match")).string() +
                 "' --out '" + out.string() + "'",
