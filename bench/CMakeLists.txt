@@ -89,3 +89,10 @@ target_link_libraries(server_bench PRIVATE aibo::world_net benchmark::benchmark)
 set_target_properties(server_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(server_bench)
 # --- end world server -----------------------------------------------------------------------
+
+# The network: a robot that floods its subnet with broadcasts (bench/net_speed.sh).
+openr_add_object(TARGET RadioFlood STUB_CFG robots/RadioFlood/stub.cfg
+                 OCF robots/RadioFlood/radioFlood.ocf SOURCES robots/RadioFlood/RadioFlood.cc
+                 INCLUDE_DIRS robots/RadioFlood LIBS antMCOOP BIN_NAME RADIOFLD.BIN)
+openr_add_memory_stick(TARGET RadioFlood_ms DIR RadioFlood/MS
+                       CONF_DIR robots/RadioFlood/MS/OPEN-R/MW/CONF OBJECTS RadioFlood)

@@ -289,7 +289,7 @@ void SimulationHost::OnRadio(uint32_t robot_id, const RadioPacket& packet) {
     }
     Radio& radio = m_radio[id];
     // More than a frame of 802.11b could carry in one tick is no program's doing.
-    const size_t MAX_PACKETS_PER_TICK = 256;
+    const size_t MAX_PACKETS_PER_TICK = 512;
     if (radio.this_tick.size() >= MAX_PACKETS_PER_TICK) {
         m_server->Drop(robot_id, "more than " + std::to_string(MAX_PACKETS_PER_TICK) +
                                      " RadioPackets in one tick");
