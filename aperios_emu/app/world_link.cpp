@@ -126,10 +126,19 @@ void WorldLink::OnFrame() {
     }
     std::optional<world::WorldTick> answer;
     bool sent = true;
-    if (m_ticks == 0 && m_stack) {
-        // The world learns this robot's address before its program sends anything.
+    if (m_stack && (m_ticks == 0 || m_stack->Mappings().size() != m_ports_told)) {
+        // The world learns this robot's address before its program sends anything, and its
+        // port map (for the monitor's links) whenever that grows: "tcp 80 20080" a line.
+        std::string ports;
+        for (const openr::net::PortMapping& m : m_stack->Mappings()) {
+            std::string line = m.protocol + " " + std::to_string(m.robot_port) + " " +
+                               std::to_string(m.host_port) + "\n";
+            if (ports.size() + line.size() > world::MAX_RADIO_PAYLOAD) break;
+            ports += line;
+        }
+        m_ports_told = m_stack->Mappings().size();
         m_radio_out.insert(m_radio_out.begin(),
-                           openr::net::RadioDatagram{m_stack->Config().address, 0, 0, 0, ""});
+                           openr::net::RadioDatagram{m_stack->Config().address, 0, 0, 0, ports});
     }
     for (const openr::net::RadioDatagram& d : m_radio_out) {
         world::RadioPacket packet{m_tick, d.src_address, d.src_port, d.dst_address, d.dst_port,

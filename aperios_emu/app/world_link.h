@@ -69,6 +69,7 @@ private:
     std::optional<uint32_t> m_camera_request;  // the request id the panel will answer
     openr::net::IpStack* m_stack = nullptr;
     std::vector<openr::net::RadioDatagram> m_radio_out;  // sent during this frame
+    size_t m_ports_told = 0;  // the stack's port mappings the world knows of
     // The paws over the field at the last frame, for their velocities.
     openr::body::Vec3 m_last_paws[4];
     bool m_has_last_paws = false;

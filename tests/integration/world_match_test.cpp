@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <string>
 #include <thread>
@@ -290,6 +291,36 @@ TEST_F(WorldMatch, TheMonitorShowsTheCameraARobotSendsOnRequest) {
     EXPECT_EQ(u32(20), 288u);
     // An id with no robot has no image.
     EXPECT_NE(HttpGet(monitor_port, "/camera/9.png").find(" 404 "), std::string::npos);
+}
+
+// A robot's ports reach the monitor: NetEcho's TCP and UDP 7007, as the host serves them, and
+// the radio's counts, in /state (the page shows the TCP ones as links).
+TEST_F(WorldMatch, TheMonitorKnowsEachRobotsPortsAndRadio) {
+    std::string port;
+    auto world = StartWorld("--monitor 0", &port);
+    ASSERT_FALSE(port.empty()) << aibo_test::Slurp(m_dir / "world.err");
+    const std::string monitor =
+        WaitFor(m_dir / "world.out", std::regex("monitor at http://127\\.0\\.0\\.1:(\\d+)/"));
+    ASSERT_FALSE(monitor.empty());
+    std::random_device rd;
+    const int offset = 20000 + static_cast<int>(rd() % 30000);
+    auto echo = StartRobot("echo", port, "--net-port-offset " + std::to_string(offset), "NetEcho");
+    const uint16_t monitor_port = static_cast<uint16_t>(std::stoi(monitor));
+    const std::string tcp = "{\"protocol\":\"tcp\",\"robot\":7007,\"host\":" +
+                            std::to_string(7007 + offset) + "}";
+    std::string state;
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < deadline) {
+        state = HttpGet(monitor_port, "/state");
+        if (state.find(tcp) != std::string::npos) break;
+        std::this_thread::sleep_for(50ms);
+    }
+    EXPECT_NE(state.find(tcp), std::string::npos) << state;
+    EXPECT_NE(state.find("{\"protocol\":\"udp\",\"robot\":7007,\"host\":" +
+                         std::to_string(7007 + offset) + "}"),
+              std::string::npos)
+        << state;
+    EXPECT_NE(state.find("\"radio\":{\"sent\":0,"), std::string::npos) << state;
 }
 
 }  // namespace

@@ -71,7 +71,11 @@ public:
         for (const world::Robot& robot : m_state.robots) {
             // The head sweeps left and right, each robot in its own phase.
             double t = static_cast<double>(m_state.tick) * m_spec.tick_s;
-            info.push_back({robot.id, robot.name, 0.8 * std::sin(0.7 * t + robot.id)});
+            world::MonitorRobotInfo robot_info;
+            robot_info.id = robot.id;
+            robot_info.name = robot.name;
+            robot_info.head_pan_rad = 0.8 * std::sin(0.7 * t + robot.id);
+            info.push_back(robot_info);
         }
         return info;
     }

@@ -398,6 +398,15 @@ std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobot
             out += ",\"radio\":{\"sent\":" + std::to_string(radio->radio_sent) +
                    ",\"received\":" + std::to_string(radio->radio_received) +
                    ",\"lost\":" + std::to_string(radio->radio_lost) + "}";
+            out += ",\"ports\":[";
+            for (size_t k = 0; k < radio->ports.size(); ++k) {
+                const MonitorRobotInfo::Port& port = radio->ports[k];
+                if (k > 0) out += ',';
+                out += "{\"protocol\":" + JsonQuote(port.protocol) +
+                       ",\"robot\":" + std::to_string(port.robot_port) +
+                       ",\"host\":" + std::to_string(port.host_port) + "}";
+            }
+            out += "]";
         }
         out += robot.off_field ? ",\"off_field\":true}" : ",\"off_field\":false}";
     }

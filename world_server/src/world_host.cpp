@@ -315,7 +315,19 @@ void SimulationHost::StepRadio(uint64_t tick) {
         Radio& radio = m_radio[id];
         for (RadioPacket& packet : radio.this_tick) {
             radio.address = packet.src_address;
-            if (packet.dst_address == 0) continue;  // the robot's announcement of its address
+            if (packet.dst_address == 0) {
+                // The robot's announcement: its address, and its port map.
+                radio.ports.clear();
+                std::istringstream lines(packet.payload);
+                MonitorRobotInfo::Port port;
+                while (lines >> port.protocol >> port.robot_port >> port.host_port) {
+                    if ((port.protocol == "tcp" || port.protocol == "udp") && port.robot_port > 0 &&
+                        port.robot_port < 65536 && port.host_port > 0 && port.host_port < 65536) {
+                        radio.ports.push_back(port);
+                    }
+                }
+                continue;
+            }
             ++radio.sent;
             // UDP, IP and 802.11 headers on top of the payload.
             const double bits = (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
@@ -528,6 +540,7 @@ std::vector<MonitorRobotInfo> SimulationHost::RobotInfo() const {
             info.radio_sent = r->second.sent;
             info.radio_received = r->second.received;
             info.radio_lost = r->second.lost;
+            info.ports = r->second.ports;
         }
         if (auto it = m_members.find(robot.id); it != m_members.end()) {
             for (const JointAngle& joint : it->second.joints) {

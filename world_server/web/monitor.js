@@ -244,6 +244,7 @@
     const robot = snapshot && snapshot.robots.find((r) => r.id === selectedId);
     if (!robot) {
       el('selected').textContent = 'Click a robot to see its camera.';
+      el('network').textContent = '';
       el('camera').hidden = true;
       return;
     }
@@ -251,6 +252,25 @@
       '): x ' + robot.x.toFixed(0) + ' mm, y ' + robot.y.toFixed(0) + ' mm, heading ' +
       (robot.heading * 180 / Math.PI).toFixed(0) + '\u00b0, head ' +
       ((robot.head_pan || 0) * 180 / Math.PI).toFixed(0) + '\u00b0';
+    // Its network: the radio's counts, and its ports as links (a robot's W3AIBO page, say).
+    const net = el('network');
+    net.textContent = '';
+    if (robot.radio) {
+      net.append('radio: ' + robot.radio.sent + ' sent, ' + robot.radio.received +
+        ' received, ' + robot.radio.lost + ' lost');
+    }
+    for (const port of robot.ports || []) {
+      net.append(document.createElement('br'));
+      if (port.protocol === 'tcp') {
+        const a = document.createElement('a');
+        a.href = 'http://' + location.hostname + ':' + port.host + '/';
+        a.target = '_blank';
+        a.textContent = 'tcp ' + port.robot + ' \u2192 ' + location.hostname + ':' + port.host;
+        net.append(a);
+      } else {
+        net.append('udp ' + port.robot + ' \u2192 ' + location.hostname + ':' + port.host);
+      }
+    }
     el('camera').hidden = false;
   }
 

@@ -22,6 +22,13 @@ struct MonitorRobotInfo {
     uint64_t radio_sent = 0;
     uint64_t radio_received = 0;
     uint64_t radio_lost = 0;
+    // The ports its programs listen on, as served on the host (from its announcement).
+    struct Port {
+        std::string protocol;
+        int robot_port = 0;
+        int host_port = 0;
+    };
+    std::vector<Port> ports = {};
 };
 
 class MonitorBackend {

@@ -177,9 +177,10 @@ constexpr uint32_t RADIO_BROADCAST = 0xffffffffu;
 
 // A UDP datagram on the robots' wireless LAN. Robot to world: sent by the robot's program
 // during tick `tick`. World to robot: arriving in tick `tick`. Addresses are IPv4 in host
-// order, the robots' own (their WLANCONF.TXT), never the host's. A packet to address 0
-// carries nothing: a robot sends one when it joins, so that the world knows its address
-// before its program sends anything.
+// order, the robots' own (their WLANCONF.TXT), never the host's. A packet to address 0 goes
+// to no robot: a robot sends one when it joins, so that the world knows its address before its
+// program sends anything, and again when its port map grows; its payload is that map, a line
+// "tcp|udp ROBOT_PORT HOST_PORT" per port (the monitor links them).
 struct RadioPacket {
     uint32_t tick = 0;
     uint32_t src_address = 0;

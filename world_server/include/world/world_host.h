@@ -158,6 +158,7 @@ private:
         std::vector<RadioPacket> this_tick;  // sent in the open tick, in order
         double budget_bits = 0.0;            // what its bandwidth still carries
         uint64_t sent = 0, received = 0, lost = 0;
+        std::vector<MonitorRobotInfo::Port> ports;  // from its latest announcement
     };
     struct InFlight {
         uint64_t arrives = 0;  // the tick before whose WorldTick it is handed over
