@@ -142,6 +142,9 @@ add_custom_target(sdk_tools ALL
   DEPENDS ${tool_outputs} ${AIBO_SDK_ROOT}/cmake/OpenR.cmake
   COMMENT "SDK tools in ${AIBO_SDK_ROOT}")
 
+# --- The system memory-stick trees teams copy (OPEN_R/MS_ERS200). -------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/system_trees.cmake)
+
 # --- The whole root. ----------------------------------------------------------------------
 add_custom_target(sdk ALL COMMENT "SDK root ${AIBO_SDK_ROOT}")
 add_dependencies(sdk sdk_headers sdk_tools)

@@ -375,4 +375,23 @@ TEST_F(TeamRadioTest, WithEveryPacketLostTheGoalieIsOnItsOwn) {
         << match_out;
 }
 
+// A team's stick as the era's Makefiles made it: the SDK root's system tree (WCONSOLE, with
+// its WLANDFLT.TXT and stand-ins for Sony's system objects), the team's MW/ copied over it.
+TEST_F(NetTest, AStickOnTheSdksSystemTreeBoots) {
+    const std::filesystem::path system =
+        std::filesystem::path(AIBO_SDK_ROOT) / "OPEN_R/MS_ERS200/WCONSOLE/nomemprot/OPEN-R";
+    ASSERT_TRUE(std::filesystem::is_regular_file(system / "SYSTEM/CONF/WLANDFLT.TXT"));
+    ASSERT_TRUE(std::filesystem::is_regular_file(system / "SYSTEM/OBJS/TCPGW.BIN"));
+    const std::filesystem::path ms = scratch / "MS";
+    std::filesystem::create_directories(ms / "OPEN-R");
+    std::filesystem::copy(system, ms / "OPEN-R", std::filesystem::copy_options::recursive);
+    std::filesystem::copy(BuiltTree("NetEcho") / "OPEN-R/MW", ms / "OPEN-R/MW",
+                          std::filesystem::copy_options::recursive |
+                              std::filesystem::copy_options::overwrite_existing);
+    aibo_test::RunResult r = aibo_test::RunRobot(
+        ms, "--duration 0.5 --net-port-offset " + std::to_string(RandomOffset()), scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("NetEcho: echoing on TCP and UDP port 7007"), std::string::npos) << r.out;
+}
+
 }  // namespace
