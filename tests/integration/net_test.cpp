@@ -132,8 +132,10 @@ std::string Echo(int port, const std::string& text) {
     return back;
 }
 
-// An offset of this run's own in [low, low + span), so parallel runs do not meet.
-int RandomOffset(int low = 20000, int span = 30000) {
+// An offset of this run's own in [low, low + span), so parallel runs do not meet; by default
+// the robot's ports land below the host's ephemeral ports (32768 up), which other
+// connections take at random.
+int RandomOffset(int low = 1000, int span = 24000) {
     std::random_device rd;
     return low + static_cast<int>(rd() % static_cast<unsigned>(span));
 }
@@ -318,7 +320,7 @@ protected:
         }
         const std::string ms = std::string(AIBO_BINARY_DIR) + "/sample_robots/";
         // Host ports of this match's own: another match may run beside it.
-        const int base = RandomOffset(1000, 40000);
+        const int base = RandomOffset(1000, 20000);
         auto offset = [base](int k) { return " net_port_offset=" + std::to_string(base + 100 * k); };
         aibo_test::WriteFile(scratch / (tag + ".match"),
                              "world seed=7 realtime=no duration=6 port=0" + field_key + "\n"

@@ -303,7 +303,7 @@ TEST_F(WorldMatch, TheMonitorKnowsEachRobotsPortsAndRadio) {
         WaitFor(m_dir / "world.out", std::regex("monitor at http://127\\.0\\.0\\.1:(\\d+)/"));
     ASSERT_FALSE(monitor.empty());
     std::random_device rd;
-    const int offset = 20000 + static_cast<int>(rd() % 30000);
+    const int offset = 1000 + static_cast<int>(rd() % 24000);  // below the ephemeral ports
     auto echo = StartRobot("echo", port, "--net-port-offset " + std::to_string(offset), "NetEcho");
     const uint16_t monitor_port = static_cast<uint16_t>(std::stoi(monitor));
     const std::string tcp = "{\"protocol\":\"tcp\",\"robot\":7007,\"host\":" +

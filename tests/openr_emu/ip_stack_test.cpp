@@ -97,9 +97,10 @@ protected:
         program = kernel.AddObject("Program", "<test>");
         kernel.SetEntry(program, REPLY, OnReply, "Reply");
         NetConfig config;
-        // A port range of this test's own, so that parallel runs do not meet.
+        // A port range of this test's own, so that parallel runs do not meet, and below
+        // the host's ephemeral ports (32768 up), which other connections take at random.
         std::random_device rd;
-        config.port_offset = 20000 + static_cast<int>(rd() % 20000);
+        config.port_offset = 1000 + static_cast<int>(rd() % 24000);
         std::vector<std::string> errors;
         openr::net::ParseHosts("10.0.1.2 pc.lab pc  # the PC\n", "HOSTS", &config, &errors);
         config.domain = "lab";

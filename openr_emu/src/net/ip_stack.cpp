@@ -250,6 +250,16 @@ struct IpStack::Impl {
         return false;
     }
 
+    // The host port the robot's port is served on (0: any), or nothing, said once, when the
+    // offset takes it out of range.
+    std::optional<int> HostPortOf(int port, const PendingPtr& p) {
+        const int host_port = port == 0 ? 0 : port + config.port_offset;
+        if (host_port >= 0 && host_port <= 65535) return host_port;
+        Refuse(*p, "port " + std::to_string(port) + " + offset " +
+                       std::to_string(config.port_offset) + " is no host port");
+        return std::nullopt;
+    }
+
     void Map(const char* protocol, int robot_port, const std::string& address, int host_port) {
         mappings.push_back(PortMapping{protocol, robot_port, address, host_port});
         notice(std::string("net: ") + protocol + " " + std::to_string(robot_port) + " -> " +
@@ -514,13 +524,12 @@ struct IpStack::Impl {
 
     Acceptor* OpenAcceptor(int port, const PendingPtr& p) {
         if (auto it = acceptors.find(port); it != acceptors.end()) return &it->second;
-        int host_port = port == 0 ? 0 : port + config.port_offset;
-        if (host_port < 0 || host_port > 65535) {
-            Refuse(*p, "port " + std::to_string(port) + " + offset " +
-                           std::to_string(config.port_offset) + " is no host port");
+        std::optional<int> mapped = HostPortOf(port, p);
+        if (!mapped) {
             Finish(p, TCP_ADDRESSERROR);
             return nullptr;
         }
+        const int host_port = *mapped;
         error_code ec;
         auto address = asio::ip::make_address(config.bind_address, ec);
         auto acceptor = std::make_unique<tcp::acceptor>(io);
@@ -787,12 +796,9 @@ struct IpStack::Impl {
 
     // Binds the endpoint's socket to the robot's port (0: any); a code on failure.
     int UdpOpen(const EndpointPtr& ep, int port, const PendingPtr& p) {
-        int host_port = port == 0 ? 0 : port + config.port_offset;
-        if (host_port < 0 || host_port > 65535) {
-            Refuse(*p, "port " + std::to_string(port) + " + offset " +
-                           std::to_string(config.port_offset) + " is no host port");
-            return UDP_ADDRESSERROR;
-        }
+        std::optional<int> mapped = HostPortOf(port, p);
+        if (!mapped) return UDP_ADDRESSERROR;
+        const int host_port = *mapped;
         error_code ec;
         auto address = asio::ip::make_address(config.bind_address, ec);
         auto socket = std::make_unique<udp::socket>(io);
