@@ -299,6 +299,16 @@ TEST_F(LauncherTest, AWorldThatNeverListensIsReported) {
     EXPECT_FALSE(fs::exists(scratch / "args-red1"));
 }
 
+// A world waiting for robots that have all ended (a bad tree, say) would wait for ever.
+TEST_F(LauncherTest, AWorldWaitingForRobotsThatAllEndedIsStopped) {
+    WriteWorld("echo 'listening on 127.0.0.1:45678'\n"
+               "trap 'exit 0' TERM\nwhile :; do sleep 0.1; done\n");
+    auto r = Launch("robot name=crash team=red ms=ms/crash start=0,0,0\n", 40);
+    EXPECT_NE(r.err.find("every robot ended before the match began"), std::string::npos)
+        << r.out << r.err;
+    EXPECT_EQ(r.err.find("ran past"), std::string::npos) << r.err;
+}
+
 TEST_F(LauncherTest, AWorldWithoutASummaryFailsTheMatch) {
     WriteWorld("echo 'listening on 127.0.0.1:45678'\nsleep 0.3\n");
     auto r = Launch("robot name=red1 team=red ms=ms/red1 start=0,0,0\n");

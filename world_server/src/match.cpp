@@ -707,6 +707,15 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
             world_status = StopChild(world_pid, "the world", err);
             world_alive = false;
         }
+        // A world still waiting for its robots waits for ever once every one has ended.
+        bool any_alive = false;
+        for (const Child& c : robots) any_alive = any_alive || c.alive;
+        if (!any_alive && progress.empty() && world_alive && !robots.empty()) {
+            err << "aibo-match: every robot ended before the match began (see their logs in "
+                << options.out_dir.string() << "); stopping the world\n";
+            world_status = StopChild(world_pid, "the world", err);
+            world_alive = false;
+        }
         if (wall > wall_limit && world_alive) {
             err << "aibo-match: the match ran past " << wall_limit
                 << " s of wall time; stopping it\n";
