@@ -257,6 +257,27 @@ TEST(CompilerWrapper, IostreamBringsTheCLibraryAlongAsGcc33s) {
     EXPECT_EQ(cc.exit_code, 0) << cc.output;
 }
 
+// So did its containers: Sony's W3AIBO calls malloc and fopen with only <list> (and Sony's
+// headers) included.
+TEST(CompilerWrapper, ContainersBringTheCLibraryAlongAsGcc33s) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Listed.cc",
+                                "#include <list>\n"
+                                "#include <OPENR/OSyslog.h>\n"
+                                "int Listed(const char* path) {\n"
+                                "    std::list<int> l;\n"
+                                "    char* buf = (char*)malloc(16);\n"
+                                "    FILE* f = fopen(path, \"w\");\n"
+                                "    if (f) fclose(f);\n"
+                                "    memset(buf, 0, 16);\n"
+                                "    free(buf);\n"
+                                "    return (int)l.size() + INT_MAX / INT_MAX;\n"
+                                "}\n");
+    RunResult cc = RunShell(Quote(Tool("g++")) + " -c " + Quote(source.string()) + " -o " +
+                            Quote((dir.path() / "Listed.o").string()));
+    EXPECT_EQ(cc.exit_code, 0) << cc.output;
+}
+
 // size_t was 32 bits on the robot: the calls that take a size_t* take an unsigned int* as
 // Tekkotsu passes it, and a size_t* or a NULL still compile as before.
 TEST(CompilerWrapper, SizeCallsTakeThirtyTwoBitSizes) {
