@@ -115,3 +115,9 @@ openr_add_object(TARGET WlanInfo STUB_CFG WlanInfo/WlanInfo/stub.cfg
                  BIN_NAME WLANINFO.BIN)
 openr_add_memory_stick(TARGET WlanInfo_ms DIR WlanInfo/MS CONF_DIR WlanInfo/MS/OPEN-R/MW/CONF
                        OBJECTS WlanInfo)
+
+openr_add_object(TARGET Console STUB_CFG Console/Console/stub.cfg OCF Console/Console/console.ocf
+                 SOURCES Console/Console/Console.cc INCLUDE_DIRS Console/Console
+                 LIBS antMCOOP BIN_NAME CONSOLE.BIN)
+openr_add_memory_stick(TARGET Console_ms DIR Console/MS CONF_DIR Console/MS/OPEN-R/MW/CONF
+                       OBJECTS Console)

@@ -68,7 +68,7 @@ aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_ma
 add_dependencies(world_match_test aibo-robot aibo-world Crawl_ms BallTrack_ms NetEcho_ms)
 
 aibo_add_test(NAME net_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/net_test.cpp)
-add_dependencies(net_test aibo-robot aibo-world aibo-match NetEcho_ms Chaser_ms Goalie_ms)
+add_dependencies(net_test aibo-robot aibo-world aibo-match NetEcho_ms Console_ms Chaser_ms Goalie_ms)
 
 # Remote Processing through the TCPGateway: a robot side and a PC side.
 openr_add_object(TARGET GwTalker STUB_CFG robots/GwTalker/stub.cfg OCF robots/GwTalker/gwTalker.ocf

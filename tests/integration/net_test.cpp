@@ -396,4 +396,32 @@ TEST_F(NetTest, AStickOnTheSdksSystemTreeBoots) {
     EXPECT_NE(r.out.find("NetEcho: echoing on TCP and UDP port 7007"), std::string::npos) << r.out;
 }
 
+// The Console sample, as a person at a PC uses it: a prompt, commands, quit, and the
+// console takes the next person.
+TEST_F(NetTest, TheConsoleAnswersCommandsAndQuits) {
+    int offset = RandomOffset();
+    RobotProcess robot(BuiltTree("Console"), "--realtime --net-port-offset " + std::to_string(offset),
+                       scratch, "console");
+    int port = robot.HostPort("tcp", 2323);
+    ASSERT_EQ(port, 2323 + offset);
+    for (int person = 0; person < 2; ++person) {
+        int fd = Connect(port);
+        ASSERT_GE(fd, 0);
+        const std::string greeting = "AIBO ERS-210 console; type help\r\naibo> ";
+        EXPECT_EQ(ReadExactly(fd, greeting.size()), greeting);
+        const std::string commands = "echo hello robot\r\nip\nnonsense\nquit\n";
+        send(fd, commands.data(), commands.size(), 0);
+        std::string all;
+        char buffer[512];
+        ssize_t n;
+        while ((n = recv(fd, buffer, sizeof(buffer), 0)) > 0) all.append(buffer, static_cast<size_t>(n));
+        close(fd);
+        EXPECT_EQ(all,
+                  "hello robot\r\naibo> ip 10.0.1.100\r\naibo> unknown command: nonsense "
+                  "(try help)\r\naibo> bye\r\n");
+    }
+    EXPECT_EQ(robot.Stop(), 0) << robot.Err();
+    EXPECT_NE(robot.Out().find("Console: 8 commands"), std::string::npos) << robot.Out();
+}
+
 }  // namespace
