@@ -197,6 +197,35 @@ TEST(Mkbin, SkipsSonyOnlyLibrariesItDoesNotHave) {
     EXPECT_EQ(link.output.find("libERA201D1 is not provided"), std::string::npos) << link.output;
 }
 
+// Frameworks ship prebuilt MIPS libraries (Tekkotsu's aperios/lib: libjpeg, libpng, libxml2,
+// zlib, libregex); mkbin links the host's in their place, or nothing where the host has none
+// (glibc has regex), and says which.
+TEST(Mkbin, LinksTheHostsLibrariesForAFrameworksMipsOnes) {
+    ScratchDir dir;
+    dir.Write("Empty.cc", "int empty_object_marker = 1;\n");
+    dir.Write("empty.ocf", "object empty 3072 16384 128 cache tlb user\n");
+    // An archive whose member is a MIPS ELF object (e_machine 8 at byte 18).
+    std::string elf(64, '\0');
+    elf[0] = 0x7f, elf[1] = 'E', elf[2] = 'L', elf[3] = 'F', elf[4] = 1, elf[5] = 1, elf[6] = 1;
+    elf[16] = 1, elf[18] = 8;
+    dir.Write("m.o", elf);
+    std::string cd = "cd " + Quote(dir.path().string()) + " && ";
+    ASSERT_EQ(RunShell(cd + "mkdir mips && ar rc mips/libz.a m.o && cp mips/libz.a mips/libregexx.a")
+                  .exit_code,
+              0);
+    ASSERT_EQ(RunShell(cd + Quote(Tool("g++")) + " -c Empty.cc -o Empty.o").exit_code, 0);
+    RunResult link = RunShell(cd + Quote(Mkbin()) +
+                              " -o empty.bin Empty.o empty.ocf -Lmips -lz -lregexx -lObjectComm -lOPENR");
+    EXPECT_EQ(link.exit_code, 0) << link.output;
+    EXPECT_NE(link.output.find("mips/libz.a is MIPS code; the host's libz is linked instead ("),
+              std::string::npos)
+        << link.output;
+    EXPECT_NE(link.output.find("mips/libregexx.a is MIPS code and the host has no libregexx; "
+                               "not linked"),
+              std::string::npos)
+        << link.output;
+}
+
 TEST(CompilerWrapper, AcceptsGcc33CodeThatStrictCxx17Rejects) {
     ScratchDir dir;
     fs::path source = dir.Write("Old.cc", GCC33_CODE);
