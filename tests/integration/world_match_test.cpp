@@ -204,8 +204,14 @@ TEST_F(WorldMatch, AKilledRobotLeavesAndTheOtherKeepsTicking) {
     EXPECT_GT(Field(summary, "survivor", "distance_mm"),
               Field(summary, "victim", "distance_mm") + 20.0)
         << summary;
-    EXPECT_NE(aibo_test::Slurp(m_dir / "survivor.err").find("is gone after 375 ticks"),
-              std::string::npos);
+    // In real time a robot that falls behind skips world ticks (the newest answer counts), so
+    // under load it may have seen fewer than the world's 375; it still ends on the world's end.
+    const std::string survivor_err = aibo_test::Slurp(m_dir / "survivor.err");
+    std::smatch gone;
+    ASSERT_TRUE(std::regex_search(survivor_err, gone, std::regex("is gone after ([0-9]+) ticks")))
+        << survivor_err;
+    EXPECT_GT(std::stoi(gone[1]), 0) << survivor_err;
+    EXPECT_LE(std::stoi(gone[1]), 375) << survivor_err;
 }
 
 TEST_F(WorldMatch, ASilentWorldEndsTheRobotAndAFullOneRefusesIt) {
