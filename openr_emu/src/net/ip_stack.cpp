@@ -228,13 +228,7 @@ struct IpStack::Impl {
     // back to the sender's selector for a Send.
     void Finish(const PendingPtr& p, int code) {
         SetError(p->bytes, code);
-        if (p->call) {
-            p->done = true;
-            return;
-        }
-        antEnvMsg& head = p->As<antEnvMsg>();
-        kernel.Send(head.contInfo.GetOID(), head.contInfo.GetSelector(), p->bytes.data(),
-                    p->bytes.size());
+        Answer(p);
     }
 
     // The address range [at, at + size) inside one of this stack's buffers.
@@ -370,7 +364,8 @@ struct IpStack::Impl {
         Answer(p);
     }
 
-    // Sends or completes a request whose error field the handler set itself.
+    // Completes a request as it stands (the registry's handlers set their error, which is
+    // last in those messages, themselves).
     void Answer(const PendingPtr& p) {
         if (p->call) {
             p->done = true;

@@ -87,7 +87,6 @@ enum : Selector {
     CONNECT_CONT,
     RECEIVE_CONT,
     SEND_CONT,
-    CLOSE_CONT,
     RETRY,
     FIRST_SERVICE_ENTRY = 16  // two per link: connect/notify or control/ready
 };
@@ -431,7 +430,6 @@ OID TcpGateway::Install(const std::vector<GatewayLine>& lines) {
     k.SetEntry(g.oid, CONNECT_CONT, Impl::OnConnect, "ConnectCont");
     k.SetEntry(g.oid, RECEIVE_CONT, Impl::OnReceive, "ReceiveCont");
     k.SetEntry(g.oid, SEND_CONT, Impl::OnSend, "SendCont");
-    k.SetEntry(g.oid, CLOSE_CONT, Impl::OnHook, "CloseCont");
     k.SetEntry(g.oid, RETRY, Impl::OnRetry, "Retry");
     static const auto table = Impl::Table(std::make_index_sequence<MAX_LINKS>());
     for (const GatewayLine& line : lines) {
