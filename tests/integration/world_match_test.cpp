@@ -146,7 +146,8 @@ protected:
 TEST_F(WorldMatch, TwoCrawlRobotsWalkForwardInLockStep) {
     std::string port;
     auto world =
-        StartWorld("--ticks 500 --summary '" + (m_dir / "summary.json").string() + "'", &port);
+        StartWorld("--ticks 500 --wait-for 2 --summary '" + (m_dir / "summary.json").string() + "'",
+                   &port);
     ASSERT_FALSE(port.empty()) << aibo_test::Slurp(m_dir / "world.err");
     auto red = StartRobot("red1", port, "--team red");
     auto blue = StartRobot("blue1", port, "--team blue");
@@ -183,7 +184,8 @@ TEST_F(WorldMatch, TwoCrawlRobotsWalkForwardInLockStep) {
 TEST_F(WorldMatch, AKilledRobotLeavesAndTheOtherKeepsTicking) {
     std::string port;
     auto world =
-        StartWorld("--ticks 375 --summary '" + (m_dir / "summary.json").string() + "'", &port);
+        StartWorld("--ticks 375 --wait-for 2 --summary '" + (m_dir / "summary.json").string() + "'",
+                   &port);
     ASSERT_FALSE(port.empty());
     // Paced to the wall clock, so that the match lasts 3 s and the kill lands inside it.
     auto victim = StartRobot("victim", port, "--realtime");
