@@ -64,7 +64,8 @@ add_subdirectory(src/era201d1)
 # The IPStack system object over the host's sockets (Boost.Asio, header-only)
 # and the TCPGateway of Remote Processing OPEN-R, linked into the runner.
 find_package(Boost 1.74 REQUIRED)
-add_library(openr_net STATIC src/net/net_config.cpp src/net/ip_stack.cpp src/net/tcp_gateway.cpp)
+add_library(openr_net STATIC src/net/net_config.cpp src/net/ip_stack.cpp src/net/radio_tcp.cpp
+            src/net/tcp_gateway.cpp)
 add_library(aibo::net ALIAS openr_net)
 target_include_directories(openr_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(openr_net PUBLIC aibo::openr aibo::objectcomm aibo::antmcoop aibo::aperios

@@ -141,8 +141,8 @@ void WorldLink::OnFrame() {
                            openr::net::RadioDatagram{m_stack->Config().address, 0, 0, 0, ports});
     }
     for (const openr::net::RadioDatagram& d : m_radio_out) {
-        world::RadioPacket packet{m_tick, d.src_address, d.src_port, d.dst_address, d.dst_port,
-                                  d.payload};
+        world::RadioPacket packet{m_tick,     d.src_address, d.src_port, d.dst_address,
+                                  d.dst_port, d.payload,     d.protocol};
         if (!m_client.Send(packet)) sent = false;
     }
     m_radio_out.clear();
@@ -171,8 +171,11 @@ void WorldLink::OnFrame() {
     if (m_stack) {
         for (world::RadioPacket& p : m_client.TakeRadio()) {
             m_stack->RadioIn(openr::net::RadioDatagram{p.src_address, p.src_port, p.dst_address,
-                                                      p.dst_port, std::move(p.payload)});
+                                                      p.dst_port, std::move(p.payload),
+                                                      p.protocol});
         }
+        // TCP between robots: its timers run on the robot's frames.
+        m_stack->RadioTick();
     }
     // The world's answer moved the body to the world's pose; the paws follow it.
     const openr::body::BodyPose placed = openr::body::ProcessBody().Pose();

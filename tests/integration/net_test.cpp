@@ -377,6 +377,85 @@ TEST_F(TeamRadioTest, WithEveryPacketLostTheGoalieIsOnItsOwn) {
         << match_out;
 }
 
+// TCP between robots: two robots of one match, the Remote Processing pair of the gateway test,
+// GwTalker at 10.0.1.100 listening and GwListener connecting to it (its HOSTGW.CFG names
+// 10.0.1.100). The connection goes through the world's radio, lost and delayed as its link
+// model says, and still carries each number once, in order; one seed gives one run.
+class RobotTcpTest : public NetTest {
+protected:
+    // Plays the pair for 6 s of world time; the listener's log.
+    std::string Play(const std::string& tag, const std::string& field_text) {
+        std::filesystem::path out = scratch / tag;
+        aibo_test::WriteFile(scratch / (tag + ".world"), field_text);
+        const int base = RandomOffset(1000, 5000);  // 59002 + offset stays a port
+        aibo_test::WriteFile(
+            scratch / (tag + ".match"),
+            "world seed=3 realtime=no duration=6 port=0 field=" +
+                (scratch / (tag + ".world")).string() + "\n"
+                "robot name=talker team=red ip=10.0.1.100 start=-1000,0,0 net_port_offset=" +
+                std::to_string(base) +
+                " ms=" + aibo_test::TestTree("GwTalker").string() + "\n"
+                "robot name=listener team=red ip=10.0.1.101 start=-2000,0,0 net_port_offset=" +
+                std::to_string(base + 100) + " ms=" + aibo_test::TestTree("GwListener").string() +
+                "\n");
+        aibo_test::RunResult r = aibo_test::RunCommand(
+            std::string(AIBO_BIN_DIR) + "/aibo-match '" + (scratch / (tag + ".match")).string() +
+                "' --out '" + out.string() + "'",
+            scratch, 180);
+        EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+        match_out = r.out;
+        talker_log = Slurp(out / "talker.log");
+        return Slurp(out / "listener.log");
+    }
+    // "radio sent N received M lost K" of a robot in the match's table.
+    std::string RadioOf(const std::string& robot) const {
+        std::smatch m;
+        if (!std::regex_search(match_out, m, std::regex(robot + " .*(radio sent [0-9]+ received [0-9]+ lost [0-9]+)"))) {
+            return "";
+        }
+        return m[1];
+    }
+    static void ExpectEachNumberOnceInOrder(const std::string& heard) {
+        size_t at = 0;
+        for (int i = 1; i <= 10; ++i) {
+            const std::string line = "GwListener: heard " + std::to_string(i) + "\n";
+            EXPECT_EQ(heard.find(line), heard.rfind(line)) << heard;
+            const size_t here = heard.find(line);
+            EXPECT_NE(here, std::string::npos) << heard;
+            if (here != std::string::npos) {
+                EXPECT_GE(here, at) << heard;
+                at = here;
+            }
+        }
+        EXPECT_EQ(heard.find("heard 11"), std::string::npos) << heard;
+    }
+    std::string match_out, talker_log;
+};
+
+TEST_F(RobotTcpTest, TheGatewaysTalkOverTheRadio) {
+    const std::string heard = Play("clean", "");
+    ExpectEachNumberOnceInOrder(heard);
+    EXPECT_NE(talker_log.find("GwTalker: sent 10\n"), std::string::npos) << talker_log;
+    // Over the radio, not the host: both robots' datagrams were counted by the world.
+    std::smatch m;
+    const std::string talker = RadioOf("talker");
+    ASSERT_TRUE(std::regex_search(talker, m, std::regex("sent ([0-9]+) received ([0-9]+)")))
+        << match_out;
+    EXPECT_GE(std::stoi(m[1]), 10) << match_out;
+    EXPECT_GE(std::stoi(m[2]), 10) << match_out;
+}
+
+TEST_F(RobotTcpTest, ALossyLinkStillCarriesEveryNumberOnceTheSameWayEachRun) {
+    const std::string heard = Play("lossy", "radio_loss = 0.3\n");
+    ExpectEachNumberOnceInOrder(heard);
+    const std::string first = RadioOf("talker") + " / " + RadioOf("listener");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(first, m, std::regex("lost ([0-9]+) /"))) << match_out;
+    EXPECT_GT(std::stoi(m[1]), 0) << match_out;
+    ExpectEachNumberOnceInOrder(Play("again", "radio_loss = 0.3\n"));
+    EXPECT_EQ(RadioOf("talker") + " / " + RadioOf("listener"), first);
+}
+
 // A team's stick as the era's Makefiles made it: the SDK root's system tree (WCONSOLE, with
 // its WLANDFLT.TXT and stand-ins for Sony's system objects), the team's MW/ copied over it.
 TEST_F(NetTest, AStickOnTheSdksSystemTreeBoots) {

@@ -9,3 +9,5 @@ aibo_add_test(NAME era201d1_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/era201d1_te
               LIBS aibo::era201d1 aibo::net)
 aibo_add_test(NAME ether_layout_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ether_layout_test.cpp
               LIBS aibo::antmcoop)
+aibo_add_test(NAME radio_tcp_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/radio_tcp_test.cpp
+              LIBS aibo::net)

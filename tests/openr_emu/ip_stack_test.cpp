@@ -29,6 +29,7 @@
 
 #include "aperios/kernel.h"
 #include "net/ip_stack.h"
+#include "net/radio_tcp.h"
 #include "net/net_config.h"
 
 namespace {
@@ -546,6 +547,46 @@ TEST_F(IpStackTest, TheRadioCarriesTheSubnetAndDeliversToTheBoundPort) {
     EXPECT_EQ(got.address, IPAddress(10, 0, 1, 101));
     EXPECT_EQ(std::string(reinterpret_cast<char*>(data), 11), "keeper here");
     EXPECT_EQ(stack->RadioReceived(), 2u);
+}
+
+// TCP to a teammate's address goes over the radio as RadioTcp's segments, never to the host;
+// the teammate's RST comes back to the program as Sony's "port unreachable". A Call that
+// would wait for the radio is refused with one line (the robot's frames would stop with it).
+TEST_F(IpStackTest, TcpToATeammateGoesOverTheRadio) {
+    std::vector<openr::net::RadioDatagram> sent;
+    stack->SetRadio([&](const openr::net::RadioDatagram& d) { sent.push_back(d); });
+    antModuleRef ep = Endpoint(EndpointType_TCP);
+    TCPEndpointConnectMsg connect_msg(ep, IP_ADDR_ANY, 0, IPAddress(10, 0, 1, 101), 80);
+    connect_msg.Send(ref, program, REPLY, sizeof(connect_msg));
+    kernel.Drain(10);
+    ASSERT_EQ(sent.size(), 1u);
+    const openr::net::RadioDatagram syn = sent[0];
+    EXPECT_EQ(syn.protocol, openr::net::RADIO_TCP);
+    EXPECT_EQ(syn.dst_address, 0x0a000165u);
+    EXPECT_EQ(syn.dst_port, 80);
+    ASSERT_EQ(syn.payload.size(), openr::net::RadioTcp::HEADER);
+    EXPECT_EQ(syn.payload[0], 2);  // SYN
+    EXPECT_TRUE(g_replies.empty());
+    EXPECT_EQ(stack->RadioConnections(), 1u);
+
+    antModuleRef ep2 = Endpoint(EndpointType_TCP);
+    TCPEndpointConnectMsg blocking(ep2, IP_ADDR_ANY, 0, IPAddress(10, 0, 1, 101), 80);
+    blocking.Call(ref, sizeof(blocking));
+    EXPECT_EQ(blocking.error, TCP_OPERATION_INVALID);
+    ASSERT_EQ(notices.size(), 1u);
+    EXPECT_NE(notices[0].find("use Send"), std::string::npos) << notices[0];
+
+    // The teammate listens on no port 80: RST, acknowledging the SYN.
+    std::string rst(openr::net::RadioTcp::HEADER, '\0');
+    rst[0] = 4 | 16;
+    std::uint32_t ack = (static_cast<std::uint8_t>(syn.payload[4]) << 24 |
+                         static_cast<std::uint8_t>(syn.payload[5]) << 16 |
+                         static_cast<std::uint8_t>(syn.payload[6]) << 8 |
+                         static_cast<std::uint8_t>(syn.payload[7])) + 1;
+    for (int i = 0; i < 4; ++i) rst[8 + i] = static_cast<char>(ack >> (24 - 8 * i));
+    stack->RadioIn({0x0a000165, 80, 0x0a000164, syn.src_port, rst, openr::net::RADIO_TCP});
+    EXPECT_EQ(AwaitReply<TCPEndpointConnectMsg>().error, TCP_PORT_UNREACHABLE);
+    EXPECT_EQ(stack->RadioConnections(), 0u);
 }
 
 TEST(NetConfigTest, WlanConfAndHostsAreReadWithTheirLines) {

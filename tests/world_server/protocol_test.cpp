@@ -63,7 +63,8 @@ std::vector<Message> SampleMessages() {
             world::WorldTick{},
             world::CameraRequest{42},
             world::CameraImage{3, 900, std::string("\x89PNG\r\n\x1a\n\0\0x", 11)},
-            world::CameraImage{}};
+            world::CameraImage{},
+            world::RadioPacket{12, 0x0a000101, 5400, world::RADIO_BROADCAST, 5400, "ball at 10 20"}};
 }
 
 // Decodes one whole frame; the test fails unless it yields exactly one message.
@@ -226,6 +227,29 @@ TEST(WorldProtocol, TrailingBytesFail) {
     world::DecodeError error = DecodeFails(RawFrame(frame[4], payload));
     EXPECT_EQ(error.kind, DecodeErrorKind::TRAILING_BYTES);
     EXPECT_NE(error.reason.find("Bye"), std::string::npos) << error.reason;
+}
+
+// A TCP segment between robots carries its protocol in one byte after the payload; a UDP
+// datagram has none, so its frames are what they were before TCP was carried.
+TEST(WorldProtocol, ARadioPacketsProtocolTravelsOnlyWhenItIsTcp) {
+    world::RadioPacket udp{7, 0x0a000101, 5400, 0x0a000102, 80, "data"};
+    world::RadioPacket tcp = udp;
+    tcp.protocol = world::RADIO_TCP;
+    const std::vector<uint8_t> udp_frame = world::EncodeFrame(udp);
+    const std::vector<uint8_t> tcp_frame = world::EncodeFrame(tcp);
+    EXPECT_EQ(tcp_frame.size(), udp_frame.size() + 1);
+    EXPECT_EQ(tcp_frame.back(), world::RADIO_TCP);
+    Message decoded = DecodeOne(tcp_frame);
+    ASSERT_TRUE(std::holds_alternative<world::RadioPacket>(decoded));
+    EXPECT_EQ(std::get<world::RadioPacket>(decoded).protocol, world::RADIO_TCP);
+    EXPECT_TRUE(decoded == Message{tcp});
+    EXPECT_FALSE(Message{udp} == Message{tcp});
+    // Any other byte there is no protocol the radio carries.
+    std::vector<uint8_t> payload(udp_frame.begin() + world::FRAME_HEADER_SIZE, udp_frame.end());
+    payload.push_back(world::RADIO_UDP);
+    world::DecodeError error = DecodeFails(RawFrame(udp_frame[4], payload));
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_VALUE);
+    EXPECT_NE(error.reason.find("protocol 17"), std::string::npos) << error.reason;
 }
 
 TEST(WorldProtocol, HelloOfAnotherVersionFails) {

@@ -578,3 +578,43 @@ TEST(WorldHost, ANameThatCouldBreakALogLineOrIsTakenIsRefused) {
 }
 
 }  // namespace
+
+// The radio's link model: what a robot sends beyond its bandwidth waits in its card's queue
+// and leaves it as the bandwidth allows, oldest first; what finds the queue full is lost.
+TEST(WorldHostRadio, BeyondItsBandwidthARobotsDatagramsQueueAndAFullQueueLosesThem) {
+    world::SimulationOptions options;
+    world::FieldSpec& f = options.field;
+    f.radio_latency_ms = 0;
+    f.radio_jitter_ms = 0;
+    f.radio_loss = 0;
+    // One 1000-byte datagram (8496 bits with its headers) a tick of 8 ms.
+    f.radio_bandwidth_kbps = 8496.0 / 8.0;
+    f.radio_queue = 10;
+    HostFixture world(options);
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b");
+    for (int i = 0; i < 30; ++i) {
+        world::RadioPacket p;
+        p.tick = a.tick;
+        p.src_address = 0x0a000101;
+        p.src_port = 5000;
+        p.dst_address = world::RADIO_BROADCAST;
+        p.dst_port = 5000;
+        p.payload = std::string(1000, static_cast<char>('A' + i));
+        ASSERT_TRUE(a.client->Send(world::Message{p}));
+    }
+    std::vector<std::string> heard;
+    std::vector<size_t> per_tick;
+    for (int tick = 0; tick < 20; ++tick) {
+        Round({&a, &b}, {Walk(0, 0), Walk(0, 0)});
+        std::vector<world::RadioPacket> got = b.client->TakeRadio();
+        per_tick.push_back(got.size());
+        for (const world::RadioPacket& p : got) heard.push_back(p.payload.substr(0, 1));
+    }
+    // The first ten, in order, one a tick; the other twenty found the queue full.
+    ASSERT_EQ(heard.size(), 10u);
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(heard[i], std::string(1, static_cast<char>('A' + i)));
+    EXPECT_EQ(*std::max_element(per_tick.begin(), per_tick.end()), 1u);
+    const std::string state = world.OnWorld([](auto& h) { return h.SummaryJson(); });
+    EXPECT_NE(state.find("\"sent\": 30, \"received\": 0, \"lost\": 20"), std::string::npos) << state;
+}

@@ -74,8 +74,10 @@ const std::vector<FieldParameter>& FieldParameters() {
          &FieldSpec::radio_jitter_ms, 0.0, 10000.0},
         {"radio_loss", "1", "chance a datagram does not reach a robot", &FieldSpec::radio_loss,
          0.0, 1.0},
-        {"radio_bandwidth_kbps", "kbit/s", "most a robot sends; more is dropped",
+        {"radio_bandwidth_kbps", "kbit/s", "most a robot sends; more waits in its queue",
          &FieldSpec::radio_bandwidth_kbps, 1.0, 1e6},
+        {"radio_queue", "datagrams", "most a robot's card holds to send; more is dropped",
+         &FieldSpec::radio_queue, 0.0, 4096.0},
     };
     return params;
 }

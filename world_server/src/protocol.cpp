@@ -49,7 +49,8 @@ bool operator==(const CameraRequest& a, const CameraRequest& b) {
 }
 bool operator==(const RadioPacket& a, const RadioPacket& b) {
     return a.tick == b.tick && a.src_address == b.src_address && a.src_port == b.src_port &&
-           a.dst_address == b.dst_address && a.dst_port == b.dst_port && a.payload == b.payload;
+           a.dst_address == b.dst_address && a.dst_port == b.dst_port && a.payload == b.payload &&
+           a.protocol == b.protocol;
 }
 
 bool operator==(const CameraImage& a, const CameraImage& b) {
@@ -377,6 +378,7 @@ struct PayloadWriter {
         w.U32(m.dst_address);
         w.U16(m.dst_port);
         w.Str(m.payload, MAX_RADIO_PAYLOAD, "payload");
+        if (m.protocol != RADIO_UDP) w.U8(m.protocol);
     }
 };
 
@@ -509,6 +511,13 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
             m.dst_address = r.U32("destination address");
             m.dst_port = r.U16("destination port");
             m.payload = r.Str(MAX_RADIO_PAYLOAD, "payload");
+            if (!r.Failed() && r.Remaining() > 0) {
+                m.protocol = r.U8("protocol");
+                if (m.protocol != RADIO_TCP) {
+                    r.Fail(DecodeErrorKind::BAD_VALUE,
+                           "protocol " + std::to_string(m.protocol) + ", not 6 (TCP); UDP has none");
+                }
+            }
             return r.Finish(std::move(m));
         }
     }

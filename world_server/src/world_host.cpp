@@ -306,7 +306,7 @@ void SimulationHost::StepRadio(uint64_t tick) {
     std::vector<std::pair<std::string, int>> senders;
     for (auto& [id, radio] : m_radio) {
         radio.budget_bits = std::min(radio.budget_bits + tick_bits, burst_bits);
-        if (radio.this_tick.empty()) continue;
+        if (radio.this_tick.empty() && radio.queue.empty()) continue;
         const Robot* robot = FindRobot(m_state, id);
         senders.emplace_back(robot ? robot->name : std::string(), id);
     }
@@ -329,12 +329,19 @@ void SimulationHost::StepRadio(uint64_t tick) {
                 continue;
             }
             ++radio.sent;
-            // UDP, IP and 802.11 headers on top of the payload.
-            const double bits = (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
-            if (bits > radio.budget_bits) {
-                ++radio.lost;
+            if (radio.queue.size() >= static_cast<size_t>(f.radio_queue)) {
+                ++radio.lost;  // the card's queue is full
                 continue;
             }
+            radio.queue.push_back(std::move(packet));
+        }
+        radio.this_tick.clear();
+        // What the bandwidth carries this tick leaves the queue, oldest first.
+        while (!radio.queue.empty()) {
+            const RadioPacket& packet = radio.queue.front();
+            // UDP, IP and 802.11 headers on top of the payload.
+            const double bits = (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
+            if (bits > radio.budget_bits) break;
             radio.budget_bits -= bits;
             for (const Robot& other : m_state.robots) {
                 if (other.id == id || other.frozen) continue;
@@ -361,8 +368,8 @@ void SimulationHost::StepRadio(uint64_t tick) {
                 flight.packet.tick = static_cast<uint32_t>(arrives);
                 m_in_flight.push_back(std::move(flight));
             }
+            radio.queue.pop_front();
         }
-        radio.this_tick.clear();
     }
     // Handed over in the order they were sent; the rest stay in flight.
     std::vector<InFlight> later;

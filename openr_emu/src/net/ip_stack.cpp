@@ -13,6 +13,7 @@
 #include "net/host_inet_first.h"
 
 #include "net/ip_stack.h"
+#include "net/radio_tcp.h"
 
 #include <DNSEndpointMsg.h>
 #include <EndpointTypes.h>
@@ -75,6 +76,8 @@ const int UDP_MAX_DATAGRAM = 65507;
 const std::size_t UDP_INBOX = 64;
 // The most one radio datagram carries (a UDP datagram in one 1500-byte frame).
 const std::size_t RADIO_MTU = 1472;
+// Bytes a radio TCP connection holds unacknowledged before a send waits for room.
+const std::size_t RADIO_SEND_BUFFER = 64 * 1024;
 
 // The error field every request carries right after the antEnvMsg header; the
 // TCP, UDP and DNS enums and antError share its place and size.
@@ -102,6 +105,7 @@ struct Pending {
     std::vector<std::uint8_t> bytes;
     bool call = false;
     bool done = false;
+    bool radio_wait = false;  // waits for the radio (TCP between robots)
     std::vector<std::uint8_t> staging;  // data sent or being received
     int got = 0;
     template <typename T>
@@ -141,6 +145,8 @@ struct Endpoint {
     udp::endpoint host_read_from;
     std::uint64_t dropped = 0;
     std::optional<std::pair<Ip4, Port>> radio_peer;  // the robot-side address Connect named
+    // TCP to or from another robot: the connection in the stack's RadioTcp.
+    uint32 radio_conn = 0;
     // One request of a kind at a time, as on the robot.
     PendingPtr listen, connect, send, receive;
     // A close that waits for the send in flight (see TcpClose).
@@ -185,6 +191,154 @@ struct IpStack::Impl {
     std::function<void(const RadioDatagram&)> radio;
     std::uint64_t radio_sent = 0;
     std::uint64_t radio_received = 0;
+    std::unique_ptr<RadioTcp> radio_tcp;
+
+    void SetRadio(std::function<void(const RadioDatagram&)> send) {
+        radio = std::move(send);
+        radio_tcp = std::make_unique<RadioTcp>(config.address, RADIO_MTU,
+                                               [this](const RadioDatagram& d) {
+                                                   ++radio_sent;
+                                                   radio(d);
+                                               });
+        radio_tcp->SetListener(
+            [this](std::uint16_t port) {
+                auto a = acceptors.find(port);
+                if (a == acceptors.end()) return RadioTcp::Listen::NOBODY;
+                for (uint32 index : a->second.waiting) {
+                    auto it = endpoints.find(index);
+                    if (it != endpoints.end() && it->second->listen && !it->second->radio_conn) {
+                        return RadioTcp::Listen::ACCEPT;
+                    }
+                }
+                return RadioTcp::Listen::BUSY;
+            },
+            [this](std::uint16_t port, RadioTcp::Id id) {
+                std::deque<uint32>& waiting = acceptors[port].waiting;
+                for (auto w = waiting.begin(); w != waiting.end(); ++w) {
+                    auto it = endpoints.find(*w);
+                    if (it == endpoints.end() || !it->second->listen || it->second->radio_conn) {
+                        continue;
+                    }
+                    it->second->radio_conn = id;
+                    waiting.erase(w);
+                    return;
+                }
+            });
+    }
+
+    // Runs radio TCP's timers, then answers what its connections let go on.
+    void RadioTick() {
+        if (!radio_tcp) return;
+        radio_tcp->Tick(kernel.Now());
+        RadioProgressAll();
+    }
+
+    void RadioProgressAll() {
+        std::vector<EndpointPtr> radio_endpoints;
+        for (auto& [index, ep] : endpoints) {
+            if (ep->radio_conn) radio_endpoints.push_back(ep);
+        }
+        for (const EndpointPtr& ep : radio_endpoints) RadioProgress(ep);
+    }
+
+    static int EndedCode(RadioTcp::State state) {
+        switch (state) {
+            case RadioTcp::State::REFUSED: return TCP_PORT_UNREACHABLE;
+            case RadioTcp::State::TIMED_OUT: return TCP_CONNECTION_TIMEOUT;
+            default: return TCP_CONNECTION_RESET;
+        }
+    }
+
+    // Answers the requests of a radio TCP endpoint that its connection lets complete.
+    void RadioProgress(const EndpointPtr& ep) {
+        const RadioTcp::Id id = ep->radio_conn;
+        if (!id) return;
+        using S = RadioTcp::State;
+        const S state = radio_tcp->StateOf(id);
+        const bool ended = state != S::SYN_SENT && state != S::SYN_RECEIVED && state != S::ESTABLISHED;
+        if (ep->connect) {
+            if (state == S::ESTABLISHED) {
+                PendingPtr p = std::move(ep->connect);
+                ep->connected = true;
+                ep->local_port = radio_tcp->LocalPort(id);
+                TCPEndpointConnectMsg& c = p->As<TCPEndpointConnectMsg>();
+                c.lAddress = IPAddress(config.address);
+                c.lPort = ep->local_port;
+                Finish(p, TCP_SUCCESS);
+            } else if (ended) {
+                PendingPtr p = std::move(ep->connect);
+                radio_tcp->Abort(id);
+                ep->radio_conn = 0;
+                ep->tcp_socket.reset();
+                return Finish(p, EndedCode(state));
+            }
+        }
+        if (ep->listen) {
+            if (state == S::ESTABLISHED) {
+                PendingPtr p = std::move(ep->listen);
+                ep->connected = true;
+                ep->peer_address = radio_tcp->PeerAddress(id);
+                ep->peer_port = radio_tcp->PeerPort(id);
+                ep->local_port = static_cast<Port>(ep->listen_port);
+                TCPEndpointListenMsg& m = p->As<TCPEndpointListenMsg>();
+                m.lAddress = IPAddress(config.address);
+                m.lPort = ep->local_port;
+                m.fAddress = IPAddress(ep->peer_address);
+                m.fPort = ep->peer_port;
+                Finish(p, TCP_SUCCESS);
+            } else if (ended) {
+                // The handshake died half-way: the endpoint listens on.
+                radio_tcp->Abort(id);
+                ep->radio_conn = 0;
+                acceptors[ep->listen_port].waiting.push_front(ep->index);
+                return;
+            }
+        }
+        if (!ep->connected) return;
+        if (ep->send && (ended || radio_tcp->Queued(id) <= RADIO_SEND_BUFFER)) {
+            PendingPtr p = std::move(ep->send);
+            Finish(p, ended ? EndedCode(state) : TCP_SUCCESS);
+        }
+        if (ep->receive) {
+            PendingPtr p = ep->receive;
+            TCPEndpointReceiveMsg& m = p->As<TCPEndpointReceiveMsg>();
+            const std::size_t available = radio_tcp->Available(id);
+            const bool peer_closed = radio_tcp->PeerClosed(id);
+            if (available >= static_cast<std::size_t>(m.sizeMin) ||
+                (available > 0 && (peer_closed || ended))) {
+                ep->receive.reset();
+                p->got = static_cast<int>(radio_tcp->Read(
+                    id, p->staging.data(), static_cast<std::size_t>(m.sizeMax), kernel.Now()));
+                DeliverReceived(p, m.buffer, m.sizeMax, TCP_SUCCESS, TCP_BUFFER_INVALID);
+                m.sizeMin = p->got;
+                Finish(p, p->As<TCPEndpointReceiveMsg>().error);
+            } else if (peer_closed || ended) {
+                ep->receive.reset();
+                if (peer_closed) ep->eof = true;
+                m.sizeMin = 0;
+                Finish(p, peer_closed ? TCP_CONNECTION_CLOSED : EndedCode(state));
+            }
+        }
+    }
+
+    // A Call that must wait for the radio cannot be served: while it blocks, the robot's
+    // frames stop, and with them its world link and the radio itself.
+    bool RefuseRadioCall(const PendingPtr& p) {
+        if (!p->call || p->done || !p->radio_wait) return false;
+        for (auto& [index, ep] : endpoints) {
+            if (ep->connect == p) {
+                radio_tcp->Abort(ep->radio_conn);  // the connect that is refused
+                ep->radio_conn = 0;
+            }
+            for (PendingPtr* slot : {&ep->listen, &ep->connect, &ep->send, &ep->receive}) {
+                if (*slot == p) slot->reset();
+            }
+        }
+        Refuse(*p, "a Call that waits for TCP between robots would stop the robot's frames, "
+                   "and with them the radio; use Send");
+        Finish(p, TCP_OPERATION_INVALID);
+        return true;
+    }
 
     // The robots' wireless LAN: broadcasts, and unicasts to another address
     // of the robot's own subnet that no --net-route sends to the host.
@@ -197,6 +351,11 @@ struct IpStack::Impl {
 
     void RadioIn(const RadioDatagram& d) {
         ++radio_received;
+        if (d.protocol == RADIO_TCP) {
+            if (radio_tcp) radio_tcp->Input(d, kernel.Now());
+            return RadioProgressAll();
+        }
+        if (d.protocol != RADIO_UDP) return;
         for (auto& [index, ep] : endpoints) {
             if (ep->type == EndpointType_UDP && ep->udp_socket && ep->udp_port == d.dst_port) {
                 Arrive(ep, Datagram{d.src_address, d.src_port, d.payload});
@@ -288,6 +447,7 @@ struct IpStack::Impl {
             EndpointRequest(p);
         }
         if (!p->call) return;
+        RefuseRadioCall(p);
         // A Call blocks its caller, and with it the single-threaded robot,
         // until the network answers, as it would on the robot.
         while (!p->done) {
@@ -506,7 +666,7 @@ struct IpStack::Impl {
     void TcpListen(const EndpointPtr& ep, const PendingPtr& p) {
         if (!SizeAtLeast(p, sizeof(TCPEndpointListenMsg), "TCPEndpointListenMsg")) return;
         if (ep->listen || ep->connect) return Finish(p, TCP_CONNECTION_BUSY);
-        if (ep->tcp_socket) return Finish(p, TCP_OPERATION_INVALID);
+        if (ep->tcp_socket || ep->radio_conn) return Finish(p, TCP_OPERATION_INVALID);
         TCPEndpointListenMsg& m = p->As<TCPEndpointListenMsg>();
         int port = m.lPort;
         Acceptor* a = OpenAcceptor(port, p);
@@ -574,7 +734,7 @@ struct IpStack::Impl {
             uint32 index = a.waiting.front();
             a.waiting.pop_front();
             auto it = endpoints.find(index);
-            if (it == endpoints.end() || !it->second->listen) continue;
+            if (it == endpoints.end() || !it->second->listen || it->second->radio_conn) continue;
             EndpointPtr ep = it->second;
             PendingPtr listen = std::move(ep->listen);
             ep->tcp_socket = std::move(a.next);
@@ -600,10 +760,24 @@ struct IpStack::Impl {
     void TcpConnect(const EndpointPtr& ep, const PendingPtr& p) {
         if (!SizeAtLeast(p, sizeof(TCPEndpointConnectMsg), "TCPEndpointConnectMsg")) return;
         if (ep->listen || ep->connect) return Finish(p, TCP_CONNECTION_BUSY);
-        if (ep->tcp_socket) return Finish(p, TCP_OPERATION_INVALID);
+        if (ep->tcp_socket || ep->radio_conn) return Finish(p, TCP_OPERATION_INVALID);
         TCPEndpointConnectMsg& m = p->As<TCPEndpointConnectMsg>();
         Ip4 destination = m.fAddress.Address();
         int port = m.fPort;
+        if (radio && OverTheRadio(destination)) {
+            // Another robot: TCP through the world.
+            if (destination == 0xffffffffu || destination == config.Broadcast() || port <= 0) {
+                Refuse(*p, "connect to " + Ip4Text(destination) + ":" + std::to_string(port) +
+                               ": no such robot");
+                return Finish(p, TCP_ADDRESSERROR);
+            }
+            ep->connect = p;
+            p->radio_wait = true;
+            ep->peer_address = destination;
+            ep->peer_port = m.fPort;
+            ep->radio_conn = radio_tcp->Connect(destination, m.fPort, kernel.Now());
+            return RadioProgress(ep);
+        }
         if (destination == config.address) port += config.port_offset;
         error_code ec;
         auto address = asio::ip::make_address(config.RouteTo(destination), ec);
@@ -646,6 +820,13 @@ struct IpStack::Impl {
             return Finish(p, TCP_BUFFER_INVALID);
         }
         if (m.size == 0) return Finish(p, TCP_SUCCESS);
+        if (ep->radio_conn) {
+            ep->send = p;
+            p->radio_wait = true;
+            radio_tcp->Write(ep->radio_conn, m.buffer, static_cast<std::size_t>(m.size),
+                             kernel.Now());
+            return RadioProgress(ep);
+        }
         p->staging.assign(m.buffer, m.buffer + m.size);
         ep->send = p;
         asio::async_write(*ep->tcp_socket, asio::buffer(p->staging),
@@ -676,6 +857,10 @@ struct IpStack::Impl {
         p->staging.resize(static_cast<std::size_t>(m.sizeMax));
         p->got = 0;
         ep->receive = p;
+        if (ep->radio_conn) {
+            p->radio_wait = true;
+            return RadioProgress(ep);
+        }
         ReadMore(ep, p);
     }
 
@@ -718,6 +903,7 @@ struct IpStack::Impl {
     void TcpClose(const EndpointPtr& ep, const PendingPtr& p) {
         if (!SizeAtLeast(p, sizeof(TCPEndpointCloseMsg), "TCPEndpointCloseMsg")) return;
         const bool abort = p->As<TCPEndpointCloseMsg>().abort;
+        if (ep->radio_conn) return RadioClose(ep, p, abort);
         // A graceful close delivers what the program already handed over: the
         // send in flight completes, is answered, and only then does the FIN go
         // and the close answer (Sony's TinyFTPD sends its 221 reply and closes
@@ -736,6 +922,28 @@ struct IpStack::Impl {
             return;
         }
         CloseSocket(ep, abort);
+        Finish(p, TCP_SUCCESS);
+    }
+
+    // A radio connection's queued bytes stay with RadioTcp, which sends them before its FIN:
+    // a send in flight is done as far as the program can tell.
+    void RadioClose(const EndpointPtr& ep, const PendingPtr& p, bool abort) {
+        for (PendingPtr* slot : {&ep->listen, &ep->connect, &ep->send, &ep->receive}) {
+            if (PendingPtr pending = std::move(*slot)) {
+                int code = abort ? TCP_CONNECTION_RESET : TCP_CONNECTION_CLOSED;
+                if (slot == &ep->send && !abort) code = TCP_SUCCESS;
+                if (slot == &ep->receive) pending->As<TCPEndpointReceiveMsg>().sizeMin = 0;
+                Finish(pending, code);
+            }
+        }
+        const bool handshaking = radio_tcp->StateOf(ep->radio_conn) != RadioTcp::State::ESTABLISHED;
+        if (abort || handshaking) {
+            radio_tcp->Abort(ep->radio_conn);
+        } else {
+            radio_tcp->Close(ep->radio_conn, kernel.Now());
+        }
+        ep->radio_conn = 0;
+        Forget(ep);
         Finish(p, TCP_SUCCESS);
     }
 
@@ -1171,9 +1379,16 @@ void IpStack::SetInterruptCheck(std::function<bool()> interrupted) {
 }
 
 void IpStack::SetRadio(std::function<void(const RadioDatagram&)> send) {
-    m_impl->radio = std::move(send);
+    m_impl->SetRadio(std::move(send));
 }
 void IpStack::RadioIn(const RadioDatagram& datagram) { m_impl->RadioIn(datagram); }
+void IpStack::RadioTick() { m_impl->RadioTick(); }
+std::size_t IpStack::RadioConnections() const {
+    return m_impl->radio_tcp ? m_impl->radio_tcp->Connections() : 0;
+}
+std::uint64_t IpStack::RadioRetransmissions() const {
+    return m_impl->radio_tcp ? m_impl->radio_tcp->Retransmissions() : 0;
+}
 std::uint64_t IpStack::RadioSent() const { return m_impl->radio_sent; }
 std::uint64_t IpStack::RadioReceived() const { return m_impl->radio_received; }
 

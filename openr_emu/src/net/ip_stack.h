@@ -42,14 +42,20 @@ struct PortMapping {
     int host_port = 0;
 };
 
-// A UDP datagram between robots, on the robots' wireless LAN (the world's
-// radio). Addresses are the robots' own, in host order.
+// The IP protocol numbers a RadioDatagram carries.
+constexpr std::uint8_t RADIO_UDP = 17;
+constexpr std::uint8_t RADIO_TCP = 6;  // a segment of RadioTcp (radio_tcp.h)
+
+// A datagram between robots, on the robots' wireless LAN (the world's
+// radio): UDP, or a segment of TCP between robots. Addresses are the robots'
+// own, in host order.
 struct RadioDatagram {
     Ip4 src_address = 0;
     std::uint16_t src_port = 0;
     Ip4 dst_address = 0;  // 255.255.255.255 or the subnet's broadcast: every robot
     std::uint16_t dst_port = 0;
     std::string payload;
+    std::uint8_t protocol = RADIO_UDP;
 };
 
 class IpStack {
@@ -74,10 +80,17 @@ public:
 
     // With a radio (the robot plays in a world), UDP datagrams to the robot's
     // subnet (broadcasts, and unicasts to addresses no --net-route sends to
-    // the host) go to `send` instead of the host's sockets; the world's
-    // datagrams for this robot come in through RadioIn.
+    // the host) go to `send` instead of the host's sockets, and so does TCP
+    // to such an address (RadioTcp's segments); a listen takes connections
+    // from the radio as well as from the host. The world's datagrams for this
+    // robot come in through RadioIn; RadioTick runs TCP's timers (the runner
+    // calls it every frame).
     void SetRadio(std::function<void(const RadioDatagram&)> send);
     void RadioIn(const RadioDatagram& datagram);
+    void RadioTick();
+    // Radio TCP connections open or closing, and segments it sent again.
+    std::size_t RadioConnections() const;
+    std::uint64_t RadioRetransmissions() const;
     std::uint64_t RadioSent() const;
     std::uint64_t RadioReceived() const;
 

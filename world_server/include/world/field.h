@@ -85,6 +85,9 @@ struct FieldSpec {
     double radio_jitter_ms = 2.0;
     double radio_loss = 0.01;
     double radio_bandwidth_kbps = 750.0;
+    // What a robot sends beyond its bandwidth waits in its card's queue, this many datagrams
+    // at most (then is dropped), as a wireless card queues frames while the medium is busy.
+    double radio_queue = 64.0;
 
     double HalfLength() const { return field_length / 2.0; }
     double HalfWidth() const { return field_width / 2.0; }

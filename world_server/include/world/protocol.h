@@ -175,12 +175,19 @@ constexpr size_t MAX_RADIO_PAYLOAD = 1472;
 // The destination of a packet for every robot in reach.
 constexpr uint32_t RADIO_BROADCAST = 0xffffffffu;
 
-// A UDP datagram on the robots' wireless LAN. Robot to world: sent by the robot's program
+// A datagram on the robots' wireless LAN. Robot to world: sent by the robot's program
 // during tick `tick`. World to robot: arriving in tick `tick`. Addresses are IPv4 in host
 // order, the robots' own (their WLANCONF.TXT), never the host's. A packet to address 0 goes
 // to no robot: a robot sends one when it joins, so that the world knows its address before its
 // program sends anything, and again when its port map grows; its payload is that map, a line
 // "tcp|udp ROBOT_PORT HOST_PORT" per port (the monitor links them).
+//
+// `protocol` is the IP protocol the payload belongs to: UDP (17), or TCP (6), a segment of a
+// TCP connection between two robots (the robots' stacks make and read it; the world carries
+// it as it carries UDP). It travels as one byte after the payload, and only when it is not
+// UDP, so that every UDP frame is byte for byte what it was before TCP was carried.
+constexpr uint8_t RADIO_UDP = 17;
+constexpr uint8_t RADIO_TCP = 6;
 struct RadioPacket {
     uint32_t tick = 0;
     uint32_t src_address = 0;
@@ -188,6 +195,7 @@ struct RadioPacket {
     uint32_t dst_address = 0;  // RADIO_BROADCAST: every other robot
     uint16_t dst_port = 0;
     std::string payload;
+    uint8_t protocol = RADIO_UDP;
 };
 
 using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye, CameraRequest,

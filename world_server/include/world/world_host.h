@@ -37,6 +37,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <deque>
 #include <vector>
 
 #include <boost/asio/steady_timer.hpp>
@@ -156,6 +157,7 @@ private:
     struct Radio {
         uint32_t address = 0;               // the robot's own, from its packets
         std::vector<RadioPacket> this_tick;  // sent in the open tick, in order
+        std::deque<RadioPacket> queue;       // waiting for bandwidth, oldest first
         double budget_bits = 0.0;            // what its bandwidth still carries
         uint64_t sent = 0, received = 0, lost = 0;
         std::vector<MonitorRobotInfo::Port> ports;  // from its latest announcement
