@@ -2,9 +2,12 @@
 // the world's reading of a RobotTick in world/world_host.h.
 #include "world_link.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <thread>
 #include <unistd.h>
 
 #include "body/body_state.h"
@@ -71,8 +74,25 @@ std::optional<world::Welcome> WorldLink::Connect(const WorldLinkOptions& options
     world::Hello hello;
     hello.robot_name = options.name;
     hello.team = options.team;
-    std::optional<world::Welcome> welcome =
-        m_client.Connect(options.host, options.port, hello, std::chrono::milliseconds(10000));
+    // A world started beside its robots (a team's script) may not listen yet: a refused
+    // connection is tried again for a few seconds, said once.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    std::optional<world::Welcome> welcome;
+    for (bool said = false;;) {
+        welcome = m_client.Connect(options.host, options.port, hello, std::chrono::milliseconds(10000));
+        if (welcome || m_client.Error().find("refused") == std::string::npos ||
+            m_client.Error().find("refused:") != std::string::npos ||
+            std::chrono::steady_clock::now() > give_up) {
+            break;
+        }
+        if (!said) {
+            std::fprintf(stderr, "aibo-robot: the world at %s:%u does not answer yet (%s); trying again for 5 s\n",
+                         options.host.c_str(), static_cast<unsigned>(options.port),
+                         m_client.Error().c_str());
+            said = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     if (!welcome) {
         *error = m_client.Error();
         return std::nullopt;

@@ -241,6 +241,29 @@ TEST_F(WorldMatch, ASilentWorldEndsTheRobotAndAFullOneRefusesIt) {
         << aibo_test::Slurp(m_dir / "refused.err");
 }
 
+// A robot started before its world (a team's script starts them together) waits for it.
+TEST_F(WorldMatch, ARobotStartedBeforeItsWorldWaitsForIt) {
+    // A port nobody listens on yet: bound, then let go.
+    int fd = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    socklen_t length = sizeof address;
+    getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+    close(fd);
+    const std::string port = std::to_string(ntohs(address.sin_port));
+    auto early = StartRobot("early", port, "");
+    std::this_thread::sleep_for(1s);
+    auto world = std::make_unique<Process>(BIN + "/aibo-world --port " + port + " --ticks 50",
+                                           m_dir / "world.out", m_dir / "world.err");
+    EXPECT_EQ(world->Wait(), 0) << aibo_test::Slurp(m_dir / "world.err");
+    EXPECT_EQ(early->Wait(), 0) << aibo_test::Slurp(m_dir / "early.err");
+    const std::string err = aibo_test::Slurp(m_dir / "early.err");
+    EXPECT_NE(err.find("does not answer yet"), std::string::npos) << err;
+    EXPECT_NE(err.find("joined the world"), std::string::npos) << err;
+}
+
 TEST_F(WorldMatch, TheCameraDrawsTheWorldsBall) {
     // The world's ball lies on the centre spot, 800 mm ahead of the robot and 300 mm to its
     // left; nothing else tells the robot where it is. BallTrack finds it and turns its head
