@@ -35,9 +35,13 @@ class RobotProcess {
 public:
     RobotProcess(const std::filesystem::path& ms, const std::string& args,
                  const std::filesystem::path& scratch, const std::string& tag)
+        : RobotProcess(std::string(AIBO_BIN_DIR) + "/aibo-robot '" + ms.string() + "' " + args,
+                       scratch, tag) {}
+    // Any command line, its stdout and stderr in scratch/TAG.out and .err.
+    RobotProcess(const std::string& command_line, const std::filesystem::path& scratch,
+                 const std::string& tag)
         : m_err(scratch / (tag + ".err")), m_out(scratch / (tag + ".out")) {
-        std::string command = "exec " + std::string(AIBO_BIN_DIR) + "/aibo-robot '" +
-                              ms.string() + "' " + args + " >'" + m_out.string() + "' 2>'" +
+        std::string command = "exec " + command_line + " >'" + m_out.string() + "' 2>'" +
                               m_err.string() + "'";
         m_pid = fork();
         if (m_pid == 0) {
@@ -48,14 +52,16 @@ public:
     ~RobotProcess() { Stop(); }
 
     // The host port a robot port is served on, from the runner's line
-    // "aibo-robot: net: tcp 7007 -> 127.0.0.1:27007"; -1 if it never came.
-    int HostPort(const std::string& protocol, int robot_port) {
+    // "aibo-robot: net: tcp 7007 -> 127.0.0.1:27007" in its stderr (or in `log`, for a
+    // robot of a match); -1 if it never came.
+    int HostPort(const std::string& protocol, int robot_port,
+                 const std::filesystem::path& log = {}) {
         std::regex line("aibo-robot: net: " + protocol + " " + std::to_string(robot_port) +
                         " -> 127\\.0\\.0\\.1:([0-9]+)\n");
         auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
         while (std::chrono::steady_clock::now() < until) {
             std::smatch m;
-            std::string err = Slurp(m_err);
+            std::string err = Slurp(log.empty() ? m_err : log);
             if (std::regex_search(err, m, line)) return std::stoi(m[1]);
             if (waitpid(m_pid, nullptr, WNOHANG) == m_pid) {
                 m_pid = -1;
@@ -197,20 +203,39 @@ TEST_F(NetTest, NetEchoEchoesTcpAndUdpOnTheMappedPort) {
     EXPECT_NE(robot.Out().find("NetEcho: echoing on TCP and UDP port 7007"), std::string::npos);
 }
 
-TEST_F(NetTest, TwoRobotsOnOnePortEachHaveTheirOwnHostPort) {
-    int offset = RandomOffset();
-    RobotProcess one(BuiltTree("NetEcho"), "--realtime --net-port-offset " + std::to_string(offset),
-                     scratch, "one");
-    RobotProcess two(BuiltTree("NetEcho"),
-                     "--realtime --net-port-offset " + std::to_string(offset + 100), scratch, "two");
-    int p1 = one.HostPort("tcp", 7007);
-    int p2 = two.HostPort("tcp", 7007);
-    ASSERT_EQ(p1, 7007 + offset);
-    ASSERT_EQ(p2, 7007 + offset + 100);
+// Two robots of one match both serve port 80 (NetEcho's port from the stick's NETECHO.CFG);
+// aibo-match gives each its own offset, so each is reached on its own host port.
+TEST_F(NetTest, TwoRobotsOfAMatchOnPort80EachHaveTheirOwnHostPort) {
+    auto ms = aibo_test::CopyTree(BuiltTree("NetEcho"), scratch);
+    aibo_test::WriteFile(ms / "OPEN-R/MW/CONF/NETECHO.CFG", "PORT 80\n");
+    const int offset = RandomOffset(1000, 20000);
+    aibo_test::WriteFile(scratch / "two.match",
+                         "world seed=1 realtime=yes duration=60 port=0\n"
+                         "robot name=one team=red start=-1000,0,0 net_port_offset=" +
+                             std::to_string(offset) + " ms=" + ms.string() + "\n"
+                         "robot name=two team=blue start=1000,0,180 net_port_offset=" +
+                             std::to_string(offset + 100) + " ms=" + ms.string() + "\n");
+    RobotProcess match(std::string(AIBO_BIN_DIR) + "/aibo-match '" +
+                           (scratch / "two.match").string() + "' --out '" +
+                           (scratch / "out").string() + "'",
+                       scratch, "match");
+    const int p1 = match.HostPort("tcp", 80, scratch / "out/one.log");
+    const int p2 = match.HostPort("tcp", 80, scratch / "out/two.log");
+    ASSERT_EQ(p1, 80 + offset);
+    ASSERT_EQ(p2, 80 + offset + 100);
     EXPECT_EQ(Echo(p1, "to one"), "to one");
     EXPECT_EQ(Echo(p2, "to two"), "to two");
-    EXPECT_NE(one.Out().find("connection 0 from 127.0.0.1"), std::string::npos) << one.Out();
-    EXPECT_NE(two.Out().find("connection 0 from 127.0.0.1"), std::string::npos) << two.Out();
+    // Ended by hand, as a user ends a match with Ctrl-C.
+    EXPECT_EQ(match.Stop(), 1) << match.Err();
+    EXPECT_NE(match.Err().find("interrupted; stopping the match"), std::string::npos) << match.Err();
+    const std::string one = Slurp(scratch / "out/one.log");
+    const std::string two = Slurp(scratch / "out/two.log");
+    EXPECT_NE(one.find("NetEcho: echoing on TCP and UDP port 80\n"), std::string::npos) << one;
+    EXPECT_NE(one.find("connection 0 from 127.0.0.1"), std::string::npos) << one;
+    EXPECT_NE(two.find("connection 0 from 127.0.0.1"), std::string::npos) << two;
+    // The match's table names the ports.
+    EXPECT_NE(match.Out().find("aibo-match: net: one is 10.0.1.1"), std::string::npos)
+        << match.Out();
 }
 
 TEST_F(NetTest, ClientsThatMisbehaveEndOnlyTheirOwnConnection) {

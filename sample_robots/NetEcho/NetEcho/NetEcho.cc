@@ -1,3 +1,4 @@
+#include <stdio.h>
 #include <string.h>
 #include <OPENR/OSyslog.h>
 #include <OPENR/core_macro.h>
@@ -7,7 +8,7 @@
 #include "NetEcho.h"
 #include "entry.h"
 
-NetEcho::NetEcho() : udpData(0), udpOpen(false)
+NetEcho::NetEcho() : udpData(0), udpOpen(false), port(NETECHO_PORT)
 {
     for (int i = 0; i < NETECHO_CONNECTIONS; i++) {
         connection[i].state = NETECHO_IDLE;
@@ -24,6 +25,7 @@ OStatus NetEcho::DoInit(const OSystemEvent& event)
     SET_ALL_READY_AND_NOTIFY_ENTRY;
 
     ipstack = antStackRef("IPStack");
+    ReadPort();
     for (int i = 0; i < NETECHO_CONNECTIONS; i++) {
         if (!NewBuffer(&connection[i].sendBuffer, &connection[i].sendData) ||
             !NewBuffer(&connection[i].recvBuffer, &connection[i].recvData)) {
@@ -45,7 +47,7 @@ OStatus NetEcho::DoStart(const OSystemEvent& event)
         return oSUCCESS;
     }
     udpEndpoint = create.moduleRef;
-    UDPEndpointBindMsg bind(udpEndpoint, IP_ADDR_ANY, NETECHO_PORT);
+    UDPEndpointBindMsg bind(udpEndpoint, IP_ADDR_ANY, port);
     bind.Call(ipstack, sizeof(bind));
     if (bind.error != UDP_SUCCESS) {
         OSYSLOG1((osyslogERROR, "NetEcho: UDP bind failed (%d)", bind.error));
@@ -53,7 +55,7 @@ OStatus NetEcho::DoStart(const OSystemEvent& event)
     }
     udpOpen = true;
     UdpReceive();
-    OSYSPRINT(("NetEcho: echoing on TCP and UDP port %d\n", NETECHO_PORT));
+    OSYSPRINT(("NetEcho: echoing on TCP and UDP port %d\n", port));
     return oSUCCESS;
 }
 
@@ -94,6 +96,18 @@ bool NetEcho::NewBuffer(antSharedBuffer* buffer, byte** data)
     return true;
 }
 
+void NetEcho::ReadPort()
+{
+    FILE* fp = fopen("/MS/OPEN-R/MW/CONF/NETECHO.CFG", "r");
+    if (fp == 0) return;
+    char line[128];
+    while (fgets(line, sizeof(line), fp) != 0) {
+        int value;
+        if (sscanf(line, "PORT %d", &value) == 1 && value > 0 && value < 65536) port = value;
+    }
+    fclose(fp);
+}
+
 void NetEcho::Listen(int index)
 {
     antEnvCreateEndpointMsg create(EndpointType_TCP, NETECHO_BUFFER_SIZE * 2);
@@ -105,7 +119,7 @@ void NetEcho::Listen(int index)
     connection[index].endpoint = create.moduleRef;
     connection[index].echoed = 0;
 
-    TCPEndpointListenMsg listen(connection[index].endpoint, IP_ADDR_ANY, NETECHO_PORT);
+    TCPEndpointListenMsg listen(connection[index].endpoint, IP_ADDR_ANY, port);
     listen.continuation = (void*)index;
     listen.Send(ipstack, myOID_, Extra_Entry[entryListenCont], sizeof(listen));
     connection[index].state = NETECHO_LISTENING;

@@ -5,7 +5,9 @@
 //
 // TCP port NETECHO_PORT takes NETECHO_CONNECTIONS clients at once; each line
 // of bytes a client sends comes back unchanged. UDP port NETECHO_PORT sends
-// every datagram back to where it came from.
+// every datagram back to where it came from. The port is 7007 unless the
+// stick's /MS/OPEN-R/MW/CONF/NETECHO.CFG says otherwise, in a line
+// "PORT 80" (so robots of one match can each serve the same port).
 #ifndef NetEcho_h_DEFINED
 #define NetEcho_h_DEFINED
 
@@ -15,7 +17,7 @@
 #include <ant.h>
 #include "def.h"
 
-const int  NETECHO_PORT        = 7007;
+const int  NETECHO_PORT        = 7007;  // the default
 const int  NETECHO_CONNECTIONS = 4;
 const int  NETECHO_BUFFER_SIZE = 2048;
 
@@ -59,12 +61,14 @@ public:
 private:
     bool NewBuffer(antSharedBuffer* buffer, byte** data);
     void Listen(int index);
+    void ReadPort();
     void Receive(int index);
     void Close(int index);
     void UdpReceive();
 
     antStackRef       ipstack;
     NetEchoConnection connection[NETECHO_CONNECTIONS];
+    int port;
     antModuleRef      udpEndpoint;
     antSharedBuffer   udpBuffer;
     byte*             udpData;
