@@ -15,6 +15,8 @@ add_library(aperios SHARED
   src/elf_hash.cpp
   src/runner.cpp
   src/crash.cpp
+  src/emon_log.cpp
+  src/fpu.cpp
   src/watchdog.cpp
   src/ms_files.c
   src/low_memory.cpp

@@ -4,16 +4,22 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 #include <execinfo.h>
+#include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
+#include <ucontext.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <typeinfo>
 
+#include "aperios/emon_log.h"
+#include "aperios/fpu.h"
 #include "aperios/kernel.h"
 
 namespace aperios {
@@ -21,6 +27,13 @@ namespace aperios {
 namespace {
 
 const char* g_program = "aibo-robot";
+// Where EMON.LOG goes (host path), empty for none; and the robot's name for it.
+char g_emon_log[4096];
+const char* const EMON_LOG_ROBOT_PATH = "/MS/OPEN-R/EMON.LOG";
+// The stack of the thread that installed the handlers (the kernel's), for EMON.LOG's dump.
+std::uintptr_t g_stack_lo = 0;
+std::uintptr_t g_stack_hi = 0;
+pthread_t g_kernel_thread;
 
 void WriteAll(const char* text) {
     size_t n = std::strlen(text);
@@ -63,16 +76,44 @@ void WriteFrame(int index, void* address, const Kernel* k) {
     WriteAll(line);
 }
 
+// What the report is doing, for a fault inside it.
+const char* volatile g_report_stage = "backtrace";
+
 // A fault while the report walks a broken stack: the report so far stands, and the status is
 // still the object's.
 void OnFaultInReport(int) {
-    WriteAll("  (backtrace cut short: the stack cannot be walked)\n");
+    char line[128];
+    std::snprintf(line, sizeof(line), "  (%s cut short: the stack cannot be walked)\n",
+                  g_report_stage);
+    WriteAll(line);
     _exit(EXIT_OBJECT_CRASHED);
+}
+
+// The robot's exception monitor writes EMON.LOG for a CPU exception (aperios/emon_log.h).
+void WriteEmonLogFile(const EmonFault& fault, const Kernel* k) {
+    if (g_emon_log[0] == 0) return;
+    g_report_stage = "EMON.LOG";
+    int fd = open(g_emon_log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) {
+        char line[256];
+        std::snprintf(line, sizeof(line), "%s: cannot write %s: %s\n", g_program,
+                      EMON_LOG_ROBOT_PATH, strerror(errno));
+        WriteAll(line);
+        return;
+    }
+    const bool own_stack = pthread_equal(pthread_self(), g_kernel_thread) != 0;
+    WriteEmonLog(fd, fault, k, own_stack ? g_stack_lo : 0, own_stack ? g_stack_hi : 0);
+    close(fd);
+    char line[128];
+    std::snprintf(line, sizeof(line), "%s: exception monitor log written to %s\n", g_program,
+                  EMON_LOG_ROBOT_PATH);
+    WriteAll(line);
 }
 
 // Not strictly async-signal-safe (it formats with snprintf), but the process
 // is about to end and a readable report is worth the risk.
-[[noreturn]] void Report(const char* what) {
+// fault: the CPU exception it was, null for faults that are none (abort, exit, ...).
+[[noreturn]] void Report(const char* what, const EmonFault* fault = nullptr) {
     struct sigaction guard;
     std::memset(&guard, 0, sizeof(guard));
     guard.sa_handler = OnFaultInReport;
@@ -106,17 +147,76 @@ void OnFaultInReport(int) {
     void* frames[64];
     int n = backtrace(frames, 64);
     for (int i = 0; i < n; ++i) WriteFrame(i, frames[i], k);
+    if (fault != nullptr) WriteEmonLogFile(*fault, k);
     _exit(EXIT_OBJECT_CRASHED);
 }
 
-void OnSignal(int sig, siginfo_t* info, void*) {
-    char what[128];
+// Whether the faulting access was a write (x86-64's page-fault error code, bit 1).
+bool WasWrite(const void* ucontext) {
+#if defined(__x86_64__)
+    if (ucontext == nullptr) return false;
+    return (static_cast<const ucontext_t*>(ucontext)->uc_mcontext.gregs[REG_ERR] & 2) != 0;
+#else
+    (void)ucontext;
+    return false;
+#endif
+}
+
+// The MIPS exception the host's signal stands for (EmonExceptionName).
+int MipsExceptionCode(int sig, const siginfo_t* info, const void* ucontext) {
+    const bool write = WasWrite(ucontext);
+    switch (sig) {
+        case SIGSEGV:
+            if (info->si_code == SEGV_ACCERR && write) return 1;  // TLB modification
+            return write ? 3 : 2;
+        case SIGBUS:
+            if (info->si_code == BUS_ADRALN) return write ? 5 : 4;
+            return 7;
+        case SIGILL: return 10;
+        case SIGFPE:
+            // Integer division: MIPS code checks its divisor with a trap instruction.
+            if (info->si_code == FPE_INTDIV || info->si_code == FPE_INTOVF) return 13;
+            return 15;
+        default: return 0;
+    }
+}
+
+// What kind of floating-point trap: from the FPU's own state, else from the signal.
+const char* FpeKind(const siginfo_t* info, const void* ucontext) {
+    switch (info->si_code) {
+        case FPE_INTDIV: return "integer division by zero";
+        case FPE_INTOVF: return "integer overflow";
+        default: break;
+    }
+    if (const char* kind = FpuTrapKind(ucontext)) return kind;
+    switch (info->si_code) {
+        case FPE_FLTINV: return "invalid operation";
+        case FPE_FLTDIV: return "division by zero";
+        case FPE_FLTOVF: return "overflow";
+        case FPE_FLTUND: return "underflow";
+        case FPE_FLTRES: return "inexact result";
+        default: return "unknown kind";
+    }
+}
+
+void OnSignal(int sig, siginfo_t* info, void* ucontext) {
+    char what[160];
+    EmonFault fault;
+    fault.exception_code = MipsExceptionCode(sig, info, ucontext);
+    fault.ucontext = ucontext;
     if (sig == SIGSEGV || sig == SIGBUS) {
         std::snprintf(what, sizeof(what), "%s at address %p", strsignal(sig), info->si_addr);
+        fault.has_badvaddr = true;
+        fault.badvaddr = reinterpret_cast<std::uintptr_t>(info->si_addr);
+    } else if (sig == SIGFPE) {
+        const char* kind = FpeKind(info, ucontext);
+        std::snprintf(what, sizeof(what), "%s (%s) at instruction %p", strsignal(sig), kind,
+                      info->si_addr);
+        if (fault.exception_code == 15) fault.fpu_kind = kind;
     } else {
         std::snprintf(what, sizeof(what), "%s", strsignal(sig));
     }
-    Report(what);
+    Report(what, sig == SIGABRT ? nullptr : &fault);
 }
 
 void OnTerminate() {
@@ -152,8 +252,23 @@ void OnExit(int status, void*) {
 
 void ReportObjectFault(const char* what) { Report(what); }
 
+void SetEmonLogFile(const std::filesystem::path& host_path) {
+    std::snprintf(g_emon_log, sizeof(g_emon_log), "%s", host_path.c_str());
+}
+
 void InstallCrashHandlers(const char* program) {
     g_program = program;
+    g_kernel_thread = pthread_self();
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+        void* base = nullptr;
+        size_t size = 0;
+        if (pthread_attr_getstack(&attr, &base, &size) == 0) {
+            g_stack_lo = reinterpret_cast<std::uintptr_t>(base);
+            g_stack_hi = g_stack_lo + size;
+        }
+        pthread_attr_destroy(&attr);
+    }
     // A stack overflow leaves no stack for the handler; give it its own.
     static char alt_stack[64 * 1024];
     stack_t ss;

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <set>
 
+#include "aperios/fpu.h"
+
 namespace aperios {
 
 namespace {
@@ -280,7 +282,13 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     m_current_entry = entry->second.name.c_str();
     const std::uint64_t outer_entry = m_running_entry.load(std::memory_order_relaxed);
     m_running_entry.store(++m_entry_serial, std::memory_order_relaxed);
-    entry->second.fn(data);
+    if (info->IsSystem()) {
+        HostFpuMode fpu;
+        entry->second.fn(data);
+    } else {
+        RobotFpuMode fpu;
+        entry->second.fn(data);
+    }
     m_running_entry.store(outer_entry, std::memory_order_relaxed);
     m_current = saved_current;
     m_current_entry = saved_entry;

@@ -2,6 +2,7 @@
 #include "aperios/loader.h"
 
 #include "aperios/elf_hash.h"
+#include "aperios/fpu.h"
 
 #include <ObjectEntryTable.h>
 #include <dlfcn.h>
@@ -206,7 +207,13 @@ LoadResult LoadObject(Kernel& kernel, const std::filesystem::path& host_file,
     flags |= RTLD_DEEPBIND;
 #endif
     std::string fd_path = "/proc/self/fd/" + std::to_string(fd);
-    void* handle = dlopen(fd_path.c_str(), flags);
+    void* handle = nullptr;
+    {
+        // Its global constructors are robot code, under the robot's floating-point traps;
+        // the dynamic loader around them does no floating point.
+        RobotFpuMode fpu;
+        handle = dlopen(fd_path.c_str(), flags);
+    }
     kernel.SetCurrent(saved, saved_entry);
     // The descriptor stays open for the life of the process: dlopen knows a
     // library by its path, and a reused descriptor number would make the

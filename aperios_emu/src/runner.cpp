@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "aperios/config.h"
+#include "aperios/crash.h"
 #include "aperios/loader.h"
 #include "aperios/ms_path.h"
 
@@ -124,6 +125,8 @@ int Runner::Boot() {
     }
     SetProcessMsRoot(m_ms_root);
     MsPath ms(m_ms_root);
+    // Found now: a crash has no time to look for it.
+    if (auto emon_log = ms.ResolveForCreate("/MS/OPEN-R/EMON.LOG")) SetEmonLogFile(*emon_log);
 
     auto conf = [&](const char* name) {
         return ms.Resolve(std::string("/MS/OPEN-R/MW/CONF/") + name);

@@ -294,7 +294,119 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_pair(std::string("throw"),
                        std::string("uncaught exception std::runtime_error: thrown on purpose")),
         // exit(2) in an object would read as the runner's "bad input".
-        std::make_pair(std::string("exit2"), std::string("the object called exit(2)"))));
+        std::make_pair(std::string("exit2"), std::string("the object called exit(2)")),
+        // The robot's FPU takes these as a CPU exception (aperios/fpu.h).
+        std::make_pair(std::string("fpu-nan"),
+                       std::string("Floating point exception (invalid operation) at instruction")),
+        std::make_pair(std::string("fpu-convert"),
+                       std::string("Floating point exception (invalid operation) at instruction")),
+        std::make_pair(std::string("fpu-denormal"),
+                       std::string("Floating point exception (denormalized operand)"))));
+
+// Overflow and division by zero give infinity on the robot too: no trap.
+TEST(FpuTraps, OverflowAndDivisionByZeroDoNotTrap) {
+    auto scratch = ScratchDir("fpu-inf");
+    auto ms =
+        CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS", scratch);
+    WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", "fpu-inf\n");
+    RunResult r = RunRobot(ms, "--duration 0.5", scratch);
+    EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("Crasher: overflow gives inf"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Crasher: 1/0 gives inf"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Crasher: survived"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(ms / "OPEN-R/EMON.LOG"));
+    std::filesystem::remove_all(scratch);
+}
+
+// The hex number after key in text, empty when there is none.
+std::string HexAfter(const std::string& text, const std::string& key) {
+    size_t at = text.find(key);
+    if (at == std::string::npos) return "";
+    at += key.size();
+    if (text.compare(at, 2, "0x") != 0) return "";
+    size_t end = text.find_first_not_of("0123456789abcdefABCDEF", at + 2);
+    return text.substr(at + 2, end - at - 2);
+}
+
+class EmonLogTest : public ::testing::Test {
+protected:
+    void SetUp() override { scratch = ScratchDir("emon"); }
+    void TearDown() override { std::filesystem::remove_all(scratch); }
+
+    // Runs the Crasher in mode; returns EMON.LOG's text ("" when there is none).
+    std::string Crash(const std::string& mode) {
+        ms = CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS",
+                      scratch);
+        WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", mode + "\n");
+        run = RunRobot(ms, "--duration 1", scratch);
+        EXPECT_EQ(run.exit_code, EXIT_OBJECT_CRASHED) << run.out << run.err;
+        if (!std::filesystem::exists(ms / "OPEN-R/EMON.LOG")) return "";
+        return Slurp(ms / "OPEN-R/EMON.LOG");
+    }
+
+    // As Sony's emonLogParser finds the object: the "[object info] context" and the line of
+    // "[object list]" that starts with a name and that context ID.
+    void ExpectObject(const std::string& log, const std::string& name) {
+        const std::string context = HexAfter(log, "\n context: ");
+        ASSERT_FALSE(context.empty()) << log;
+        const size_t list = log.find("[object list]");
+        ASSERT_NE(list, std::string::npos) << log;
+        size_t line = log.find("\n" + name + " ", list);
+        ASSERT_NE(line, std::string::npos) << log;
+        size_t end = log.find('\n', line + 1);
+        std::string row = log.substr(line + 1, end - line - 1);
+        EXPECT_NE(row.find(" 0x" + context + " 0x"), std::string::npos) << row;
+        EXPECT_NE(row.find("mCOOP"), std::string::npos) << row;
+    }
+
+    std::filesystem::path scratch, ms;
+    RunResult run;
+};
+
+TEST_F(EmonLogTest, ASegfaultLeavesTheExceptionMonitorsLog) {
+    const std::string log = Crash("segv");
+    ASSERT_FALSE(log.empty()) << run.err;
+    EXPECT_NE(run.err.find("exception monitor log written to /MS/OPEN-R/EMON.LOG"),
+              std::string::npos)
+        << run.err;
+    EXPECT_EQ(log.rfind("mCOOP exception\n[exception info]\n", 0), 0u) << log;
+    // The object wrote through a null pointer: a TLB store miss at 0, Cause = 3 << 2.
+    EXPECT_NE(log.find("exception code:   3 TLB exception (store)"), std::string::npos) << log;
+    EXPECT_NE(log.find("cause:$13: 0x0000000c"), std::string::npos) << log;
+    EXPECT_EQ(HexAfter(log, "badvaddr: $8: "), "00000000") << log;
+    EXPECT_FALSE(HexAfter(log, "epc:$14: ").empty()) << log;
+    for (const char* section : {"[system control co-processor registers]",
+                                "[floating-point control registers]", "[object list]",
+                                "[stack info]", "[stack dump]"}) {
+        EXPECT_NE(log.find(section), std::string::npos) << section << "\n" << log;
+    }
+    ExpectObject(log, "crasher");
+    // The context is the object's OID, as the report on stderr gives it.
+    EXPECT_EQ(HexAfter(log, "\n context: "), "80000040") << log;
+    EXPECT_NE(log.find(" $31:fp_csr: 0x01000000 (bit[17-0]: ----------------RN)"),
+              std::string::npos)
+        << log;
+}
+
+TEST_F(EmonLogTest, AFloatingPointTrapNamesItsKind) {
+    const std::string log = Crash("fpu-convert");
+    ASSERT_FALSE(log.empty()) << run.err;
+    EXPECT_NE(log.find("exception code:  15 Floating-point exception (invalid operation)"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("cause:$13: 0x0000003c"), std::string::npos) << log;
+    // The robot's FPU reports the unimplemented operation (cause E) with FS set.
+    EXPECT_NE(log.find(" $31:fp_csr: 0x01020000 (bit[17-0]: E---------------RN)"),
+              std::string::npos)
+        << log;
+    ExpectObject(log, "crasher");
+}
+
+// abort() is no CPU exception: the report on stderr, and no EMON.LOG.
+TEST_F(EmonLogTest, AnAbortWritesNone) {
+    EXPECT_EQ(Crash("abort"), "");
+    EXPECT_NE(run.err.find("crashed in entry Boom: Aborted"), std::string::npos) << run.err;
+}
 
 TEST(Watchdog, AnEntryThatNeverReturnsIsReportedAsTheObjectsCrash) {
     auto scratch = ScratchDir("watchdog");

@@ -51,16 +51,22 @@ struct EntryPoint {
     std::string name;
 };
 
+// The file of an object the emulator provides itself rather than loads from the stick.
+inline constexpr const char* SYSTEM_OBJECT_FILE = "<system>";
+
 // One object the kernel can deliver messages to.
 struct ObjectInfo {
     OID oid;
     std::string name;   // for people: the .ocf name, else the file's stem
-    std::string file;   // where it came from: its OBJECT.CFG path, or "<system>"
+    std::string file;   // where it came from: its OBJECT.CFG path, or SYSTEM_OBJECT_FILE
     std::string image;  // the path the loader opened it under (for backtraces)
     std::unordered_map<Selector, EntryPoint> entries;
     // Set once its DoStop has run: no queued message or time event reaches it any more (they
     // are dropped), and a Call to it fails with sINVALIDOID, but for its DoDestroy.
     bool stopped = false;
+    // The emulator's own objects (OVirtualRobotComm, IPStack, ...): their entries run the
+    // host's code, under the host's floating-point mode (aperios/fpu.h).
+    bool IsSystem() const { return file == SYSTEM_OBJECT_FILE; }
 };
 
 class Kernel {

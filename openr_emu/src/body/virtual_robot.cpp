@@ -77,7 +77,7 @@ VirtualRobot::~VirtualRobot() {
 
 OID VirtualRobot::Install() {
     g_robot = this;
-    m_oid = m_kernel.AddObject("OVirtualRobotComm", "<system>");
+    m_oid = m_kernel.AddObject("OVirtualRobotComm", aperios::SYSTEM_OBJECT_FILE);
     m_kernel.SetEntry(m_oid, oentryINIT, OnHook, "Init");
     m_kernel.SetEntry(m_oid, oentrySTART, OnStart, "Start");
     m_kernel.SetEntry(m_oid, oentrySTOP, OnStop, "Stop");

@@ -1150,7 +1150,7 @@ IpStack::~IpStack() {
 OID IpStack::Install() {
     Impl::s_active = m_impl.get();
     aperios::Kernel& k = m_impl->kernel;
-    m_impl->oid = k.AddObject("IPStack", "<system>");
+    m_impl->oid = k.AddObject("IPStack", aperios::SYSTEM_OBJECT_FILE);
     k.SetEntry(m_impl->oid, Entry_antEnv_Initialize, Impl::OnMessage, "Initialize");
     k.SetEntry(m_impl->oid, Entry_antEnv_HartBeat, Impl::OnMessage, "HartBeat");
     k.SetEntry(m_impl->oid, Entry_antEnv_External, Impl::OnMessage, "External");

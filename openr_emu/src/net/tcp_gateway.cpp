@@ -421,7 +421,7 @@ OID TcpGateway::Install(const std::vector<GatewayLine>& lines) {
     Impl& g = *m_impl;
     Impl::s_active = &g;
     aperios::Kernel& k = g.kernel;
-    g.oid = k.AddObject("TCPGateway", "<system>");
+    g.oid = k.AddObject("TCPGateway", aperios::SYSTEM_OBJECT_FILE);
     k.SetEntry(g.oid, oentryINIT, Impl::OnHook, "Init");
     k.SetEntry(g.oid, oentrySTART, Impl::OnStart, "Start");
     k.SetEntry(g.oid, oentrySTOP, Impl::OnStop, "Stop");

@@ -78,7 +78,7 @@ VirtualAudio::~VirtualAudio() {
 
 OID VirtualAudio::Install() {
     g_audio = this;
-    m_oid = m_kernel.AddObject("OVirtualRobotAudioComm", "<system>");
+    m_oid = m_kernel.AddObject("OVirtualRobotAudioComm", aperios::SYSTEM_OBJECT_FILE);
     m_kernel.SetEntry(m_oid, oentryINIT, OnHook, "Init");
     m_kernel.SetEntry(m_oid, oentrySTART, OnStart, "Start");
     m_kernel.SetEntry(m_oid, oentrySTOP, OnStop, "Stop");

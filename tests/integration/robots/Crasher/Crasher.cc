@@ -37,6 +37,13 @@ OStatus Crasher::DoStart(const OSystemEvent& event)
 }
 
 static int* volatile nowhere = 0;
+// Through volatiles, so that the compiler cannot fold the operations away.
+static volatile float zero = 0.0f;
+static volatile float huge = 1.0e10f;
+static volatile float tiny = 1.0e-39f;  // a denormalized float
+static volatile float big = 3.0e38f;
+static volatile float result;
+static volatile int converted;
 
 void Crasher::Boom(void* msg)
 {
@@ -44,6 +51,17 @@ void Crasher::Boom(void* msg)
     if (strcmp(mode_, "abort") == 0) abort();
     if (strcmp(mode_, "throw") == 0) throw std::runtime_error("thrown on purpose");
     if (strcmp(mode_, "exit2") == 0) exit(2);
+    // The floating-point faults the robot's FPU takes as an exception (fpu-*), and those it
+    // does not (overflow and division by zero give infinity).
+    if (strcmp(mode_, "fpu-nan") == 0) result = zero / zero;
+    if (strcmp(mode_, "fpu-convert") == 0) converted = (int)huge;
+    if (strcmp(mode_, "fpu-denormal") == 0) result = tiny * 3.0f;
+    if (strcmp(mode_, "fpu-inf") == 0) {
+        result = big * big;
+        OSYSPRINT(("Crasher: overflow gives %s\n", result > big ? "inf" : "?"));
+        result = 1.0f / zero;
+        OSYSPRINT(("Crasher: 1/0 gives %s\n", result > big ? "inf" : "?"));
+    }
     if (strcmp(mode_, "spin") == 0) {
         // A handler that never returns; volatile, so that the loop is not optimised away.
         volatile unsigned long turns = 0;

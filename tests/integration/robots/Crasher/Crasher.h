@@ -1,5 +1,6 @@
 // Crasher: a test object that fails, 100 ms after start, in the way its design
-// data CRASH_MODE names (segv, abort, throw), inside its Extra entry Boom.
+// data CRASH_MODE names (segv, abort, throw, exit2, spin, fpu-...), inside its Extra
+// entry Boom.
 #ifndef Crasher_h_DEFINED
 #define Crasher_h_DEFINED
 
