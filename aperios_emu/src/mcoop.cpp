@@ -2,6 +2,7 @@
 //
 // Calls that an object makes before any kernel is active (there should be
 // none) fail with sFAIL rather than crash.
+#include <AnalyzerAPI.h>
 #include <MCOOP.h>
 #include <ObjectEntryTable.h>
 #include <apsys.h>
@@ -201,6 +202,12 @@ sError GetFreeMemorySize(size_t* size) {
     if (size == nullptr) return sINVALIDARG;
     *size = 16u * 1024u * 1024u;
     return sSUCCESS;
+}
+
+// The analyser's view of the same figure (AnalyzerAPI.h), with the analyser's codes.
+azrError AnalyzerGetSizeOfFreeMemory(size_t* size) {
+    if (size == nullptr) return azrINVALIDARG;
+    return GetFreeMemorySize(size) == sSUCCESS ? azrSUCCESS : azrFAIL;
 }
 
 // Wait blocks the calling object; all objects share one thread here, so

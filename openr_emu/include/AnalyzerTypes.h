@@ -1,10 +1,12 @@
 // AnalyzerTypes.h: The analyser's types.
 //
-// Aperios' own internals, which robot code has no use for on the emulator; the
-// name exists, with Sony's includes, so that code including it still compiles.
+// The analyser is Aperios' window on its own state (execution spaces, threads, message
+// queues, memory); its calls answer with an sError under their own name.
 #ifndef _AnalyzerTypes_h_DEFINED
 #define _AnalyzerTypes_h_DEFINED
 
 #include <Types.h>
+
+typedef sError azrError;
 
 #endif  // _AnalyzerTypes_h_DEFINED
