@@ -1,8 +1,9 @@
 // Tests the kernel: message order, Call and Reply, virtual time, time events,
 // nothing delivered to a stopped object but its DoDestroy, and the trace hash
-// that tells two runs apart.
+// that tells two runs apart; the analyser's free-memory figure.
 #include "aperios/kernel.h"
 
+#include <AnalyzerAPI.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -272,6 +273,21 @@ TEST(KernelHorizon, EndlessMessagingStopsAtTheHorizon) {
     EXPECT_EQ(kernel.Now(), 1010);
     EXPECT_EQ(kernel.Drain(50), 50u);
     SetActiveKernel(nullptr);
+}
+
+// The analyser answers what GetFreeMemorySize answers, in its own codes; 32-bit callers too.
+TEST(Analyzer, FreeMemoryIsGetFreeMemorySizes) {
+    size_t free_memory = 0;
+    ASSERT_EQ(GetFreeMemorySize(&free_memory), sSUCCESS);
+    size_t analysed = 0;
+    EXPECT_EQ(AnalyzerGetSizeOfFreeMemory(&analysed), azrSUCCESS);
+    EXPECT_EQ(analysed, free_memory);
+    EXPECT_GT(analysed, 0u);
+    unsigned int narrow = 0;
+    EXPECT_EQ(AnalyzerGetSizeOfFreeMemory(&narrow), azrSUCCESS);
+    EXPECT_EQ(narrow, free_memory);
+    EXPECT_EQ(AnalyzerGetSizeOfFreeMemory(static_cast<size_t*>(nullptr)), azrINVALIDARG);
+    EXPECT_EQ(azrINVALIDARG, 2001);
 }
 
 }  // namespace
