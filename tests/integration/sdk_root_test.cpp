@@ -286,6 +286,44 @@ TEST(CompilerWrapper, IostreamBringsTheCLibraryAlongAsGcc33s) {
     EXPECT_EQ(cc.exit_code, 0) << cc.output;
 }
 
+// g++ 3.3's <cmath> removed newlib's C99 classification macros and gave nothing for them, so
+// code of the era defined its own (Tekkotsu's signbit); after <math.h> alone they were macros.
+// g++ 12 in C++98 mode has std:: templates of those names, with which such a definition is
+// ambiguous. With -std=c++11 the host's std::isnan is there.
+TEST(CompilerWrapper, TheC99ClassificationNamesAreWhatGcc33sWere) {
+    ScratchDir dir;
+    fs::path own = dir.Write("Own.cc",
+                             "#include <math.h>\n"
+                             "#include <cmath>\n"
+                             "using namespace std;\n"
+                             "template<typename T> static inline int signbit(T x) { return x<0; }\n"
+                             "int Own(float a, double b) { return signbit(a) + signbit(b); }\n");
+    RunResult host = RunShell(Quote(AIBO_HOST_CXX) + " -std=gnu++98 -fsyntax-only " +
+                              Quote(own.string()));
+    EXPECT_NE(host.exit_code, 0) << "the snippet no longer shows anything";
+    EXPECT_NE(host.output.find("ambiguous"), std::string::npos) << host.output;
+    RunResult wrapped = RunShell(Quote(Tool("g++")) + " -c " + Quote(own.string()) + " -o " +
+                                 Quote((dir.path() / "Own.o").string()));
+    EXPECT_EQ(wrapped.exit_code, 0) << wrapped.output;
+    // After <math.h> alone, newlib's macros.
+    fs::path macros = dir.Write("Macros.cc",
+                                "#include <math.h>\n"
+                                "int Macros(double x, float y) {\n"
+                                "    return isnan(x) + signbit(y) + isinf(x) + isfinite(y) +\n"
+                                "           isless(x, 1.0) + (fpclassify(x) == FP_ZERO);\n"
+                                "}\n");
+    RunResult with_macros = RunShell(Quote(Tool("g++")) + " -c " + Quote(macros.string()) +
+                                     " -o " + Quote((dir.path() / "Macros.o").string()));
+    EXPECT_EQ(with_macros.exit_code, 0) << with_macros.output;
+    // Modern code asks for the modern library and gets it.
+    fs::path modern = dir.Write("Modern.cc",
+                                "#include <cmath>\n"
+                                "bool Modern(double x) { return std::isnan(x) || std::signbit(x); }\n");
+    RunResult cxx11 = RunShell(Quote(Tool("g++")) + " -std=c++11 -c " + Quote(modern.string()) +
+                               " -o " + Quote((dir.path() / "Modern.o").string()));
+    EXPECT_EQ(cxx11.exit_code, 0) << cxx11.output;
+}
+
 // So did its containers: Sony's W3AIBO calls malloc and fopen with only <list> (and Sony's
 // headers) included.
 TEST(CompilerWrapper, ContainersBringTheCLibraryAlongAsGcc33s) {
