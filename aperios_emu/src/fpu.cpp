@@ -25,7 +25,7 @@ constexpr int MXCSR_MASK_SHIFT = 7;
 constexpr std::uint32_t MXCSR_DAZ = 1u << 6;
 constexpr std::uint32_t MXCSR_FTZ = 1u << 15;
 // What the robot traps (see fpu.h).
-constexpr std::uint32_t ROBOT_TRAPS = EXC_INVALID | EXC_DENORMAL;
+constexpr std::uint32_t ROBOT_TRAPS = EXC_DENORMAL;
 // The power-on defaults: everything masked, round to nearest; x87 in extended precision.
 constexpr std::uint16_t X87_DEFAULT = 0x037f;
 constexpr std::uint32_t MXCSR_DEFAULT = 0x1f80;

@@ -1,5 +1,6 @@
-// Tests the robot's floating-point mode: robot entries trap an invalid operation and a
-// denormalized operand and flush tiny results to zero, as Aperios's FPU does; overflow and
+// Tests the robot's floating-point mode: robot entries trap a denormalized operand and flush
+// tiny results to zero, as Aperios's FPU does; 0/0 and a conversion out of range do not
+// trap (aperios/fpu.h says why); overflow and
 // division by zero do not trap; system objects' entries, and everything outside entries,
 // run in the host's mode; each guard restores the mode it found.
 #include "aperios/fpu.h"
@@ -74,11 +75,11 @@ void Trap(void (*operation)()) {
     _exit(0);  // no trap
 }
 
-TEST(RobotFpuModeDeathTest, TrapsAnInvalidOperationAndADenormalizedOperand) {
-    EXPECT_EXIT(Trap([] { g_result = g_zero / g_zero; }), ::testing::ExitedWithCode(1),
-                "trap: invalid operation");
-    EXPECT_EXIT(Trap([] { g_int = static_cast<int>(g_huge); }), ::testing::ExitedWithCode(1),
-                "trap: invalid operation");
+// A denormalized operand traps; a NaN's making and a conversion out of range do not (see
+// fpu.h: x86's invalid-operation trap would also stop code the robot runs).
+TEST(RobotFpuModeDeathTest, TrapsADenormalizedOperandOnly) {
+    EXPECT_EXIT(Trap([] { g_result = g_zero / g_zero; }), ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(Trap([] { g_int = static_cast<int>(g_huge); }), ::testing::ExitedWithCode(0), "");
     EXPECT_EXIT(Trap([] { g_result = g_denormal * 3.0f; }), ::testing::ExitedWithCode(1),
                 "trap: denormalized operand");
     EXPECT_EXIT(Trap([] { g_result = g_big * g_big; }), ::testing::ExitedWithCode(0), "");

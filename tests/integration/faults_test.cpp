@@ -295,11 +295,7 @@ INSTANTIATE_TEST_SUITE_P(
                        std::string("uncaught exception std::runtime_error: thrown on purpose")),
         // exit(2) in an object would read as the runner's "bad input".
         std::make_pair(std::string("exit2"), std::string("the object called exit(2)")),
-        // The robot's FPU takes these as a CPU exception (aperios/fpu.h).
-        std::make_pair(std::string("fpu-nan"),
-                       std::string("Floating point exception (invalid operation) at instruction")),
-        std::make_pair(std::string("fpu-convert"),
-                       std::string("Floating point exception (invalid operation) at instruction")),
+        // The robot's FPU takes this as a CPU exception (aperios/fpu.h).
         std::make_pair(std::string("fpu-denormal"),
                        std::string("Floating point exception (denormalized operand)"))));
 
@@ -316,6 +312,21 @@ TEST(FpuTraps, OverflowAndDivisionByZeroDoNotTrap) {
     EXPECT_NE(r.out.find("Crasher: survived"), std::string::npos) << r.out;
     EXPECT_FALSE(std::filesystem::exists(ms / "OPEN-R/EMON.LOG"));
     std::filesystem::remove_all(scratch);
+}
+
+// A NaN made by 0/0 and a conversion out of range do not stop the robot here (aperios/fpu.h:
+// x86 cannot trap where the robot does without also trapping where it does not).
+TEST(FpuTraps, MakingANanAndAConversionOutOfRangeRunThrough) {
+    for (const char* mode : {"fpu-nan", "fpu-convert"}) {
+        auto scratch = ScratchDir(mode);
+        auto ms = CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS",
+                           scratch);
+        WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", std::string(mode) + "\n");
+        RunResult r = RunRobot(ms, "--duration 0.5", scratch);
+        EXPECT_EQ(r.exit_code, 0) << mode << r.out << r.err;
+        EXPECT_NE(r.out.find("Crasher: survived"), std::string::npos) << mode << r.out;
+        std::filesystem::remove_all(scratch);
+    }
 }
 
 // The hex number after key in text, empty when there is none.
@@ -389,9 +400,9 @@ TEST_F(EmonLogTest, ASegfaultLeavesTheExceptionMonitorsLog) {
 }
 
 TEST_F(EmonLogTest, AFloatingPointTrapNamesItsKind) {
-    const std::string log = Crash("fpu-convert");
+    const std::string log = Crash("fpu-denormal");
     ASSERT_FALSE(log.empty()) << run.err;
-    EXPECT_NE(log.find("exception code:  15 Floating-point exception (invalid operation)"),
+    EXPECT_NE(log.find("exception code:  15 Floating-point exception (denormalized operand)"),
               std::string::npos)
         << log;
     EXPECT_NE(log.find("cause:$13: 0x0000003c"), std::string::npos) << log;

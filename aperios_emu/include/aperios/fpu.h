@@ -9,13 +9,17 @@
 // and a float to integer conversion out of range; Sony's sample Crash provokes exactly
 // these ("overflow on convert", "use not-a-number source", "use denormalized number source").
 //
-// The x86 FPU traps nothing by default. RobotFpuMode gives robot code the nearest x86 mode:
-// the invalid-operation trap (NaN from 0/0 or inf-inf, a signalling NaN operand, an ordered
-// compare with a NaN, a conversion to int out of range) and the denormal-operand trap, with
-// results flushed to zero as FS does. What does not match: a quiet NaN operand in arithmetic
-// traps on the robot but not here; 0/0 traps here, and may not on the robot; overflow and
-// division by zero give infinity on both, untrapped. A float converted to a 32-bit unsigned
-// int goes through a 64-bit conversion on x86-64, so it traps only beyond 2^63.
+// The x86 FPU traps nothing by default. RobotFpuMode gives robot code the part of the
+// robot's behaviour that x86 can give exactly: the denormal-operand trap, with results
+// flushed to zero as FS does. x86 has no trap for a quiet NaN operand, nor one for a
+// conversion out of range apart from its invalid-operation trap, and that one also fires
+// where the robot goes on: at a NaN's making (0/0, inf-inf), which the robot's FPU, its V
+// enable off, answers with a NaN. Libraries do that on purpose (libxml2's xmlXPathInit makes
+// its NaN constant as 0.0/0.0 at start-up; Tekkotsu's ERS-210 build runs it in a global
+// constructor), so with that trap on, programs that ran on the robot would stop here. So
+// Sony's Crash cases "use not-a-number source" and "overflow on convert" run through here
+// (a NaN, and the x86 conversion's 0x80000000), and "use denormalized number source" traps as
+// on the robot. Overflow and division by zero give infinity on both, untrapped.
 //
 // The emulator's own code (rendering, physics, the world link) must never trap: the kernel
 // puts robot objects' entries under RobotFpuMode and system objects' entries under

@@ -51,8 +51,9 @@ void Crasher::Boom(void* msg)
     if (strcmp(mode_, "abort") == 0) abort();
     if (strcmp(mode_, "throw") == 0) throw std::runtime_error("thrown on purpose");
     if (strcmp(mode_, "exit2") == 0) exit(2);
-    // The floating-point faults the robot's FPU takes as an exception (fpu-*), and those it
-    // does not (overflow and division by zero give infinity).
+    // Floating-point faults: a denormalized operand traps (fpu-denormal); here a NaN's making
+    // and a conversion out of range run through (aperios/fpu.h); overflow and division by
+    // zero give infinity (fpu-inf).
     if (strcmp(mode_, "fpu-nan") == 0) result = zero / zero;
     if (strcmp(mode_, "fpu-convert") == 0) converted = (int)huge;
     if (strcmp(mode_, "fpu-denormal") == 0) result = tiny * 3.0f;
