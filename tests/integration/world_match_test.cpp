@@ -264,6 +264,44 @@ TEST_F(WorldMatch, ARobotStartedBeforeItsWorldWaitsForIt) {
     EXPECT_NE(err.find("joined the world"), std::string::npos) << err;
 }
 
+// The same match file twice gives the same match: the summary and the recording byte for
+// byte, whichever robot process joins first (the world gives each the id of its line).
+TEST_F(WorldMatch, OneMatchFilePlayedTwiceIsTheSameMatch) {
+    const std::string ms = std::string(AIBO_BINARY_DIR) + "/sample_robots/";
+    // Host ports of this test's own (the sample team opens UDP on the host too).
+    std::random_device rd;
+    const int base = 1000 + static_cast<int>(rd() % 20000);
+    auto offset = [base](int k) { return " net_port_offset=" + std::to_string(base + 100 * k); };
+    auto play = [&](const std::string& tag) {
+        const std::filesystem::path match = m_dir / (tag + ".match");
+        std::ofstream(match) << "world seed=42 realtime=no duration=10 port=0 record="
+                             << (m_dir / (tag + ".jsonl")).string() << "\n"
+                             << "robot name=red1 team=red ms=" << ms << "Chaser/MS start=-1000,0,0"
+                             << offset(0) << "\n"
+                             << "robot name=red2 team=red ms=" << ms << "Goalie/MS start=-1900,0,0"
+                             << offset(1) << "\n"
+                             << "robot name=blue1 team=blue ms=" << ms
+                             << "Chaser/MS start=1000,0,180" << offset(2) << "\n"
+                             << "robot name=blue2 team=blue ms=" << ms
+                             << "Goalie/MS start=1900,0,180" << offset(3) << "\n";
+        const aibo_test::RunResult r = aibo_test::RunCommand(
+            BIN + "/aibo-match '" + match.string() + "' --out '" + (m_dir / tag).string() + "'",
+            m_dir, 300);
+        EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+        return std::make_pair(aibo_test::Slurp(m_dir / tag / "summary.txt"),
+                              aibo_test::Slurp(m_dir / (tag + ".jsonl")));
+    };
+    const auto first = play("one");
+    const auto second = play("two");
+    ASSERT_NE(first.first.find("robot red1 "), std::string::npos) << first.first;
+    EXPECT_EQ(first.first, second.first);
+    EXPECT_GT(first.second.size(), 1000u);
+    EXPECT_TRUE(first.second == second.second) << "the recordings differ";
+    // Robot 1 is the file's first line.
+    EXPECT_LT(first.first.find("robot red1 "), first.first.find("robot red2 ")) << first.first;
+    EXPECT_LT(first.first.find("robot red2 "), first.first.find("robot blue1 ")) << first.first;
+}
+
 TEST_F(WorldMatch, TheCameraDrawsTheWorldsBall) {
     // The world's ball lies on the centre spot, 800 mm ahead of the robot and 300 mm to its
     // left; nothing else tells the robot where it is. BallTrack finds it and turns its head

@@ -180,7 +180,8 @@ TEST(MatchArgumentsTest, TheContractsCommandLines) {
     EXPECT_EQ(world::WorldArguments(spec, "s.txt"),
               (std::vector<std::string>{"--port", "0", "--seed", "7", "--realtime", "--duration",
                                         "12.5", "--summary", "s.txt", "--record", "out/match.jsonl",
-                                        "--wait-for", "1", "--place", "red1=-1000,0,180"}));
+                                        "--wait-for", "1", "--slots", "red1", "--place",
+                                        "red1=-1000,0,180"}));
     EXPECT_EQ(world::RobotArguments(r, "127.0.0.1:4000", 20),
               (std::vector<std::string>{"MS", "--world", "127.0.0.1:4000", "--name", "red1",
                                         "--team", "red", "--duration", "20"}));
@@ -259,7 +260,8 @@ TEST_F(LauncherTest, StartsEveryoneGoesOnPastACrashAndPrintsTheSummary) {
     EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_EQ(Slurp(scratch / "args-world"),
               "--port 0 --seed 42 --duration 20 --summary out/summary.txt --record "
-              "rec/match.jsonl --wait-for 3 --place red1=-1000,0,0 --place crash=-1900,0,0 "
+              "rec/match.jsonl --wait-for 3 --slots red1,crash,blue1 --place red1=-1000,0,0 "
+              "--place crash=-1900,0,0 "
               "--place blue1=1000,0,180\n");
     EXPECT_EQ(Slurp(scratch / "args-red1"),
               "ms/red1 --world 127.0.0.1:45678 --name red1 --team red --duration 22 --net-ip "

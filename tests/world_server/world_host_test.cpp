@@ -618,3 +618,22 @@ TEST(WorldHostRadio, BeyondItsBandwidthARobotsDatagramsQueueAndAFullQueueLosesTh
     const std::string state = world.OnWorld([](auto& h) { return h.SummaryJson(); });
     EXPECT_NE(state.find("\"sent\": 30, \"received\": 0, \"lost\": 20"), std::string::npos) << state;
 }
+
+// A match's robots have the ids of their slots whenever they join, and the world keeps them
+// in id order: the order the processes joined in changes nothing.
+TEST(WorldHost, SlotsGiveTheIdsWhateverTheOrderOfJoining) {
+    world::SimulationOptions options;
+    options.slots = {"red1", "red2", "blue1"};
+    HostFixture world(options);
+    FakeRobot blue1 = Join(world, "blue1", world::Team::Blue);
+    FakeRobot stranger = Join(world, "stranger");
+    FakeRobot red1 = Join(world, "red1");
+    EXPECT_EQ(blue1.welcome.robot_id, 3u);
+    EXPECT_EQ(red1.welcome.robot_id, 1u);
+    EXPECT_EQ(stranger.welcome.robot_id, 4u);  // after the slots
+    const world::WorldState state = world.OnWorld([](auto& h) { return h.Snapshot(); });
+    ASSERT_EQ(state.robots.size(), 3u);
+    EXPECT_EQ(state.robots[0].name, "red1");
+    EXPECT_EQ(state.robots[1].name, "blue1");
+    EXPECT_EQ(state.robots[2].name, "stranger");
+}

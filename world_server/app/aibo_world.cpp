@@ -1,6 +1,7 @@
 // aibo-world: the world server. Parses its options and wires the server to the world host
 // (SimulationHost: the world library's field, ball, kicks and goals); at the end it prints a
 // line per robot and the score, and writes them as JSON with --summary.
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <memory>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,9 @@ void Usage(std::ostream& out) {
            "                     same as data/world/field_2004.world)\n"
            "  --place NAME=X,Y,DEG  start the robot called NAME there (mm, mm, degrees) instead\n"
            "                     of its team's kick-off slot; repeatable\n"
+           "  --slots A,B,...    the robots of a match in order: A is robot 1, B robot 2 ...\n"
+           "                     whenever they join, and the world steps robots in id order\n"
+           "                     (a match repeats whatever order the processes join in)\n"
            "  --max-robots N     refuse robots beyond N on the field (default 32)\n"
            "  --wait-for N       step nothing until N robots have joined\n"
            "  --ticks N          stop after N ticks of the world\n"
@@ -163,6 +168,19 @@ int main(int argc, char** argv) {
                 return 2;
             }
             host_options.placements[text.substr(0, eq)] = world::Pose{x, y, deg * M_PI / 180.0};
+        } else if (arg == "--slots") {
+            if (!value(text)) return 2;
+            host_options.slots.clear();
+            std::stringstream names(text);
+            for (std::string name; std::getline(names, name, ',');) {
+                if (name.empty() || std::find(host_options.slots.begin(), host_options.slots.end(),
+                                              name) != host_options.slots.end()) {
+                    std::cerr << "aibo-world: --slots needs distinct names, comma-separated: "
+                              << text << "\n";
+                    return 2;
+                }
+                host_options.slots.push_back(name);
+            }
         } else if (arg == "--max-robots") {
             if (!value(text) || !ParseNumber(text, 1000, number) || number == 0) {
                 std::cerr << "aibo-world: --max-robots needs a number from 1 to 1000\n";

@@ -371,6 +371,10 @@ std::vector<std::string> WorldArguments(const MatchSpec& spec, const std::string
     if (!world.record.empty()) args.insert(args.end(), {"--record", world.record});
     if (!world.field.empty()) args.insert(args.end(), {"--field", world.field});
     args.insert(args.end(), {"--wait-for", std::to_string(spec.robots.size())});
+    // Robot k of the file is robot k of the world, whichever process joins first.
+    std::string slots;
+    for (const MatchRobot& r : spec.robots) slots += (slots.empty() ? "" : ",") + r.name;
+    if (!slots.empty()) args.insert(args.end(), {"--slots", slots});
     for (const MatchRobot& r : spec.robots) {
         args.insert(args.end(),
                     {"--place", r.name + "=" + FormatNumber(r.x_mm) + "," + FormatNumber(r.y_mm) +

@@ -110,14 +110,22 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
             "the field is full (" + std::to_string(m_options.max_robots) + " robots)";
         return result;
     }
-    const int id = m_next_id++;
+    int id = 0;
+    const auto slot = std::find(m_options.slots.begin(), m_options.slots.end(), hello.robot_name);
+    const int slot_id = static_cast<int>(slot - m_options.slots.begin()) + 1;
+    if (slot != m_options.slots.end() && m_records.count(slot_id) == 0) {
+        id = slot_id;
+    } else {
+        m_next_id = std::max(m_next_id, static_cast<int>(m_options.slots.size()) + 1);
+        id = m_next_id++;
+    }
     Pose pose;
     if (auto it = m_options.placements.find(hello.robot_name); it != m_options.placements.end()) {
         pose = it->second;
     } else if (std::optional<Pose> free = FreeKickOffPose(hello.team)) {
         pose = *free;
     } else {
-        --m_next_id;
+        if (id == m_next_id - 1) --m_next_id;
         result.reject_reason = std::string("no free kick-off slot for team ") +
                                TeamName(hello.team);
         return result;
@@ -129,7 +137,10 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     robot.x = pose.x;
     robot.y = pose.y;
     robot.heading = pose.heading;
-    m_state.robots.push_back(robot);
+    // In the order of the ids: the step, its draws and the records go that way.
+    m_state.robots.insert(std::upper_bound(m_state.robots.begin(), m_state.robots.end(), robot,
+                                           [](const Robot& a, const Robot& b) { return a.id < b.id; }),
+                          robot);
     RobotRecord record;
     record.id = id;
     record.name = hello.robot_name;

@@ -81,6 +81,11 @@ struct SimulationOptions {
     size_t wait_for_robots = 0;
     // Start poses by robot name; robots not named here take their kick-off slot.
     std::map<std::string, Pose> placements;
+    // The robots of a match, in its file's order: the robot named k-th here is robot k + 1
+    // whenever it joins, and the world steps its robots in the order of their ids, so that
+    // the order in which the processes happened to join changes nothing (aibo-match passes
+    // its robots). Robots not named here take the ids after these, in the order they join.
+    std::vector<std::string> slots;
     // Called after every step, with the state just stepped (the app stops after N ticks).
     std::function<void(const WorldState&)> on_step;
 };
