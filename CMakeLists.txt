@@ -44,6 +44,7 @@ add_subdirectory(aperios_emu)
 add_subdirectory(openr_emu)
 add_subdirectory(camera_model)
 add_subdirectory(world_server)
+add_subdirectory(robot)
 include(OpenR)
 add_subdirectory(sample_robots)
 

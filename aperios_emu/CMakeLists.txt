@@ -29,11 +29,3 @@ aibo_target_warnings(aperios)
 
 add_subdirectory(stubgen)
 
-add_executable(aibo-robot app/aibo_robot.cpp app/world_link.cpp)
-target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm aibo::body aibo::net
-                                         aibo::openr_camera world_host)
-target_compile_definitions(aibo-robot PRIVATE AIBO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
-aibo_target_warnings(aibo-robot)
-# Linked at a fixed low address, so that its heap lies below 4 GiB (src/low_memory.cpp).
-set_target_properties(aibo-robot PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-target_link_options(aibo-robot PRIVATE -no-pie)
