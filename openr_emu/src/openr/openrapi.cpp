@@ -4,11 +4,13 @@
 //
 // Opening and closing primitives works against the ERS-210 primitive table
 // (src/body/ers210_primitives.h), and command vectors are laid out in the
-// kernel's shared memory regions. Calls the virtual body, camera, sound or
-// power model will provide later go through openr::Unsupported(), which logs
-// one warning per call the first time it is made and returns the status
-// OPENRAPI.h documents for that call. FindDesignData and DeleteDesignData
-// live in designdata.cpp.
+// kernel's shared memory regions; the body, camera, sound and power calls
+// reach the virtual ERS-210 (src/body, src/camera, src/sound). The
+// calls not emulated (ODataArchive, the sync keys, ControlPrimitive's
+// unknown requests) go through openr::Unsupported(), which logs one warning
+// per call the first time it is made and returns the status OPENRAPI.h
+// documents for that call. FindDesignData and DeleteDesignData live in
+// designdata.cpp.
 #include <OPENR/OPENRAPI.h>
 
 #include <OPENR/OCalendarTime.h>
