@@ -90,9 +90,15 @@ set_target_properties(server_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 aibo_target_warnings(server_bench)
 # --- end world server -----------------------------------------------------------------------
 
-# The network: a robot that floods its subnet with broadcasts (bench/net_speed.sh).
+# The network: a robot that floods its subnet with broadcasts, and one that streams TCP to
+# another over the radio (bench/net_speed.sh).
 openr_add_object(TARGET RadioFlood STUB_CFG robots/RadioFlood/stub.cfg
                  OCF robots/RadioFlood/radioFlood.ocf SOURCES robots/RadioFlood/RadioFlood.cc
                  INCLUDE_DIRS robots/RadioFlood LIBS antMCOOP BIN_NAME RADIOFLD.BIN)
 openr_add_memory_stick(TARGET RadioFlood_ms DIR RadioFlood/MS
                        CONF_DIR robots/RadioFlood/MS/OPEN-R/MW/CONF OBJECTS RadioFlood)
+openr_add_object(TARGET TcpStream STUB_CFG robots/TcpStream/stub.cfg
+                 OCF robots/TcpStream/tcpStream.ocf SOURCES robots/TcpStream/TcpStream.cc
+                 INCLUDE_DIRS robots/TcpStream LIBS antMCOOP BIN_NAME TCPSTRM.BIN)
+openr_add_memory_stick(TARGET TcpStream_ms DIR TcpStream/MS
+                       CONF_DIR robots/TcpStream/MS/OPEN-R/MW/CONF OBJECTS TcpStream)

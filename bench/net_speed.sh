@@ -5,7 +5,10 @@
 # a lock-step match: two RadioFlood robots of one team (bench/robots/RadioFlood) broadcast
 # 100-byte datagrams as fast as their stacks take them for 10 s of virtual time; the world's
 # count of datagrams delivered, per second of wall time and of virtual time, with the
-# bandwidth cap lifted and at the default 750 kbit/s.
+# bandwidth cap lifted and at the default 750 kbit/s. (3) TCP between two robots of a
+# lock-step match (bench/robots/TcpStream): one streams 4 KiB blocks to the other over the
+# world's radio for 10 s of virtual time; bytes received per second of virtual and of wall
+# time, at the default link (750 kbit/s, 1 % loss) and with the cap lifted.
 # Usage: bench/net_speed.sh [BUILD_DIR]
 set -euo pipefail
 build=${1:-build}
@@ -61,9 +64,29 @@ M
         'BEGIN { printf "%d datagrams delivered in %.2f s wall, 10 s virtual: %.0f per wall s, %.0f per virtual s\n", d, b - a, d / (b - a), d / 10 }'
 }
 
+stream() {  # bandwidth_kbps -> "bytes, per virtual s, per wall s"
+    printf 'radio_bandwidth_kbps = %s\n' "$1" >"$scratch/stream.world"
+    cat >"$scratch/stream.match" <<M
+world seed=1 realtime=no duration=10 port=0 field=$scratch/stream.world
+robot name=s1 team=red ms=$build/bench/TcpStream/MS start=-1000,0,0 net_port_offset=$(( 20000 + RANDOM % 10000 ))
+robot name=s2 team=red ms=$build/bench/TcpStream/MS start=1000,0,180 net_port_offset=$(( 31000 + RANDOM % 10000 ))
+M
+    local start end
+    start=$(date +%s.%N)
+    "$build/bin/aibo-match" "$scratch/stream.match" --out "$scratch/stream" >"$scratch/stream.txt"
+    end=$(date +%s.%N)
+    # The receiver's last line: "TcpStream: received N bytes at T s".
+    sed -n 's/^TcpStream: received \([0-9]*\) bytes at \([0-9.]*\) s$/\1 \2/p' "$scratch/stream/s2.log" |
+        tail -1 | awk -v a="$start" -v b="$end" \
+        '{ printf "%d bytes in %.2f s virtual, %.2f s wall: %.0f kB per virtual s (%.0f kbit/s), %.0f kB per wall s\n", $1, $2, b - a, $1 / $2 / 1000, $1 * 8 / $2 / 1000, $1 / (b - a) / 1000 }'
+}
+
 echo "TCP echo, 64 bytes, host client <-> NetEcho on aibo-robot:"
 echo "  free-running: $(echo_rate) round trips/s"
 echo "  --realtime:   $(echo_rate --realtime) round trips/s"
 echo "UDP broadcast between two robots in a lock-step match (100-byte datagrams):"
 echo "  no bandwidth cap: $(flood 1000000)"
 echo "  750 kbit/s cap:   $(flood 750)"
+echo "TCP between two robots in a lock-step match, over the radio (4 KiB blocks):"
+echo "  750 kbit/s cap:   $(stream 750)"
+echo "  no bandwidth cap: $(stream 1000000)"

@@ -611,12 +611,13 @@ TEST(WorldHostRadio, BeyondItsBandwidthARobotsDatagramsQueueAndAFullQueueLosesTh
         per_tick.push_back(got.size());
         for (const world::RadioPacket& p : got) heard.push_back(p.payload.substr(0, 1));
     }
-    // The first ten, in order, one a tick; the other twenty found the queue full.
-    ASSERT_EQ(heard.size(), 10u);
-    for (int i = 0; i < 10; ++i) EXPECT_EQ(heard[i], std::string(1, static_cast<char>('A' + i)));
+    // The first on the air at once, the next ten from the queue, in order, one a tick; the
+    // other nineteen found the queue full.
+    ASSERT_EQ(heard.size(), 11u);
+    for (int i = 0; i < 11; ++i) EXPECT_EQ(heard[i], std::string(1, static_cast<char>('A' + i)));
     EXPECT_EQ(*std::max_element(per_tick.begin(), per_tick.end()), 1u);
     const std::string state = world.OnWorld([](auto& h) { return h.SummaryJson(); });
-    EXPECT_NE(state.find("\"sent\": 30, \"received\": 0, \"lost\": 20"), std::string::npos) << state;
+    EXPECT_NE(state.find("\"sent\": 30, \"received\": 0, \"lost\": 19"), std::string::npos) << state;
 }
 
 // A match's robots have the ids of their slots whenever they join, and the world keeps them

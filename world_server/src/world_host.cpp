@@ -322,8 +322,45 @@ void SimulationHost::StepRadio(uint64_t tick) {
         senders.emplace_back(robot ? robot->name : std::string(), id);
     }
     std::sort(senders.begin(), senders.end());
+    // UDP, IP and 802.11 headers on top of the payload.
+    auto bits_of = [](const RadioPacket& packet) {
+        return (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
+    };
+    // A packet on the air: each robot in reach gets it, or loses it, after its delay.
+    auto transmit = [&](int id, const RadioPacket& packet) {
+        for (const Robot& other : m_state.robots) {
+            if (other.id == id || other.frozen) continue;
+            // Every robot hears the radio; its IP layer takes what is addressed to it, to its
+            // /24 subnet's broadcast (the league gave each team a subnet of its own) or to
+            // everyone.
+            auto known = m_radio.find(other.id);
+            const uint32_t to = known != m_radio.end() ? known->second.address : 0;
+            const bool everyone = packet.dst_address == RADIO_BROADCAST;
+            const bool subnet = (packet.dst_address & 0xffu) == 0xffu && to != 0 &&
+                                (to & 0xffffff00u) == (packet.dst_address & 0xffffff00u);
+            const bool addressed = to != 0 && to == packet.dst_address;
+            if (!everyone && !subnet && !addressed) continue;
+            if (m_radio_rng.Uniform01() < f.radio_loss) {
+                ++m_radio[other.id].lost;
+                continue;
+            }
+            const double delay_ms =
+                std::max(0.0, f.radio_latency_ms +
+                                  m_radio_rng.Uniform(-f.radio_jitter_ms, f.radio_jitter_ms));
+            const uint64_t arrives = tick + static_cast<uint64_t>(delay_ms / (f.tick_s * 1000.0));
+            InFlight flight{arrives, other.id, packet};
+            flight.packet.tick = static_cast<uint32_t>(arrives);
+            m_in_flight.push_back(std::move(flight));
+        }
+    };
     for (const auto& [name, id] : senders) {
         Radio& radio = m_radio[id];
+        // What waited for bandwidth goes first, oldest first, as far as this tick's budget goes.
+        while (!radio.queue.empty() && bits_of(radio.queue.front()) <= radio.budget_bits) {
+            radio.budget_bits -= bits_of(radio.queue.front());
+            transmit(id, radio.queue.front());
+            radio.queue.pop_front();
+        }
         for (RadioPacket& packet : radio.this_tick) {
             radio.address = packet.src_address;
             if (packet.dst_address == 0) {
@@ -340,47 +377,18 @@ void SimulationHost::StepRadio(uint64_t tick) {
                 continue;
             }
             ++radio.sent;
-            if (radio.queue.size() >= static_cast<size_t>(f.radio_queue)) {
-                ++radio.lost;  // the card's queue is full
-                continue;
+            // On the air at once if nothing waits and the budget allows; else into the
+            // card's queue; lost when that is full.
+            if (radio.queue.empty() && bits_of(packet) <= radio.budget_bits) {
+                radio.budget_bits -= bits_of(packet);
+                transmit(id, packet);
+            } else if (radio.queue.size() < static_cast<size_t>(f.radio_queue)) {
+                radio.queue.push_back(std::move(packet));
+            } else {
+                ++radio.lost;
             }
-            radio.queue.push_back(std::move(packet));
         }
         radio.this_tick.clear();
-        // What the bandwidth carries this tick leaves the queue, oldest first.
-        while (!radio.queue.empty()) {
-            const RadioPacket& packet = radio.queue.front();
-            // UDP, IP and 802.11 headers on top of the payload.
-            const double bits = (static_cast<double>(packet.payload.size()) + 28.0 + 34.0) * 8.0;
-            if (bits > radio.budget_bits) break;
-            radio.budget_bits -= bits;
-            for (const Robot& other : m_state.robots) {
-                if (other.id == id || other.frozen) continue;
-                // Every robot hears the radio; its IP layer takes what is addressed to it, to
-                // its /24 subnet's broadcast (the league gave each team a subnet of its own) or
-                // to everyone.
-                auto known = m_radio.find(other.id);
-                const uint32_t to = known != m_radio.end() ? known->second.address : 0;
-                const bool everyone = packet.dst_address == RADIO_BROADCAST;
-                const bool subnet = (packet.dst_address & 0xffu) == 0xffu && to != 0 &&
-                                    (to & 0xffffff00u) == (packet.dst_address & 0xffffff00u);
-                const bool addressed = to != 0 && to == packet.dst_address;
-                if (!everyone && !subnet && !addressed) continue;
-                if (m_radio_rng.Uniform01() < f.radio_loss) {
-                    ++m_radio[other.id].lost;
-                    continue;
-                }
-                const double delay_ms =
-                    std::max(0.0, f.radio_latency_ms +
-                                      m_radio_rng.Uniform(-f.radio_jitter_ms, f.radio_jitter_ms));
-                const uint64_t arrives =
-                    tick + static_cast<uint64_t>(delay_ms / (f.tick_s * 1000.0));
-                InFlight flight{arrives, other.id, packet};
-                flight.packet.tick = static_cast<uint32_t>(arrives);
-                m_in_flight.push_back(std::move(flight));
-            }
-            radio.queue.pop_front();
-        }
     }
     // Handed over in the order they were sent; the rest stay in flight.
     std::vector<InFlight> later;
