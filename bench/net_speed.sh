@@ -46,16 +46,23 @@ PY
     wait "$robot" 2>/dev/null || true
 }
 
-flood() {  # bandwidth_kbps -> "delivered wall_s virtual_s"
-    printf 'radio_bandwidth_kbps = %s\n' "$1" >"$scratch/flood.world"
-    cat >"$scratch/flood.match" <<M
-world seed=1 realtime=no duration=10 port=0 field=$scratch/flood.world
-robot name=f1 team=red ms=$build/bench/RadioFlood/MS start=-1000,0,0 net_port_offset=$(( 20000 + RANDOM % 10000 ))
-robot name=f2 team=red ms=$build/bench/RadioFlood/MS start=1000,0,180 net_port_offset=$(( 31000 + RANDOM % 10000 ))
+# A 10 s lock-step match of two robots of one team running ROBOT, NAME1 and NAME2, at the
+# bandwidth given (kbit/s): TAG ROBOT NAME BANDWIDTH; its table in $scratch/TAG.txt, its
+# logs in $scratch/TAG/.
+pair_match() {
+    printf 'radio_bandwidth_kbps = %s\n' "$4" >"$scratch/$1.world"
+    cat >"$scratch/$1.match" <<M
+world seed=1 realtime=no duration=10 port=0 field=$scratch/$1.world
+robot name=${3}1 team=red ms=$build/bench/$2/MS start=-1000,0,0 net_port_offset=$(( 20000 + RANDOM % 10000 ))
+robot name=${3}2 team=red ms=$build/bench/$2/MS start=1000,0,180 net_port_offset=$(( 31000 + RANDOM % 10000 ))
 M
+    "$build/bin/aibo-match" "$scratch/$1.match" --out "$scratch/$1" >"$scratch/$1.txt"
+}
+
+flood() {  # bandwidth_kbps -> "delivered wall_s virtual_s"
     local start end
     start=$(date +%s.%N)
-    "$build/bin/aibo-match" "$scratch/flood.match" --out "$scratch/flood" >"$scratch/flood.txt"
+    pair_match flood RadioFlood f "$1"
     end=$(date +%s.%N)
     local delivered
     delivered=$(sed -n 's/.*radio sent [0-9]* received \([0-9]*\) lost.*/\1/p' "$scratch/flood.txt" |
@@ -65,15 +72,9 @@ M
 }
 
 stream() {  # bandwidth_kbps -> "bytes, per virtual s, per wall s"
-    printf 'radio_bandwidth_kbps = %s\n' "$1" >"$scratch/stream.world"
-    cat >"$scratch/stream.match" <<M
-world seed=1 realtime=no duration=10 port=0 field=$scratch/stream.world
-robot name=s1 team=red ms=$build/bench/TcpStream/MS start=-1000,0,0 net_port_offset=$(( 20000 + RANDOM % 10000 ))
-robot name=s2 team=red ms=$build/bench/TcpStream/MS start=1000,0,180 net_port_offset=$(( 31000 + RANDOM % 10000 ))
-M
     local start end
     start=$(date +%s.%N)
-    "$build/bin/aibo-match" "$scratch/stream.match" --out "$scratch/stream" >"$scratch/stream.txt"
+    pair_match stream TcpStream s "$1"
     end=$(date +%s.%N)
     # The receiver's last line: "TcpStream: received N bytes at T s".
     sed -n 's/^TcpStream: received \([0-9]*\) bytes at \([0-9.]*\) s$/\1 \2/p' "$scratch/stream/s2.log" |

@@ -170,6 +170,18 @@ struct RadioTcp::Impl {
         return static_cast<std::uint16_t>(RECEIVE_BUFFER - c.recvq.size());
     }
 
+    // One segment from local_port to peer:peer_port, onto the radio.
+    void Emit(std::uint16_t local_port, Ip4 peer, std::uint16_t peer_port, const Segment& s) {
+        RadioDatagram d;
+        d.src_address = address;
+        d.src_port = local_port;
+        d.dst_address = peer;
+        d.dst_port = peer_port;
+        d.payload = Encode(s);
+        d.protocol = RADIO_TCP;
+        out(d);
+    }
+
     void Send(const Connection& c, std::uint8_t flags, std::uint32_t seq, std::string data = {}) {
         Segment s;
         s.flags = flags;
@@ -177,14 +189,7 @@ struct RadioTcp::Impl {
         s.seq = seq;
         s.ack = (flags & ACK) ? c.rcv_nxt : 0;
         s.data = std::move(data);
-        RadioDatagram d;
-        d.src_address = address;
-        d.src_port = c.local_port;
-        d.dst_address = c.peer;
-        d.dst_port = c.peer_port;
-        d.payload = Encode(s);
-        d.protocol = RADIO_TCP;
-        out(d);
+        Emit(c.local_port, c.peer, c.peer_port, s);
     }
 
     // An RST for a segment that belongs to no connection (RFC 793's reset generation).
@@ -198,14 +203,7 @@ struct RadioTcp::Impl {
             r.ack = s.seq + static_cast<std::uint32_t>(s.data.size()) + ((s.flags & SYN) ? 1 : 0) +
                     ((s.flags & FIN) ? 1 : 0);
         }
-        RadioDatagram d;
-        d.src_address = address;
-        d.src_port = to.dst_port;
-        d.dst_address = to.src_address;
-        d.dst_port = to.src_port;
-        d.payload = Encode(r);
-        d.protocol = RADIO_TCP;
-        out(d);
+        Emit(to.dst_port, to.src_address, to.src_port, r);
     }
 
     // The timer for what is in flight: first the tail-loss probe, two round trips, which
