@@ -24,7 +24,8 @@ openr_add_memory_stick(TARGET TouchProbe_ms DIR TouchProbe/MS
                        CONF_DIR robots/TouchProbe/MS/OPEN-R/MW/CONF OBJECTS TouchProbe)
 
 openr_add_object(TARGET Tumble STUB_CFG robots/Tumble/stub.cfg OCF robots/Tumble/tumble.ocf
-                 SOURCES robots/Tumble/Tumble.cc INCLUDE_DIRS robots/Tumble BIN_NAME TUMBLE.BIN)
+                 SOURCES robots/Tumble/Tumble.cc
+                 INCLUDE_DIRS robots/Tumble ${CMAKE_SOURCE_DIR}/sample_robots/include BIN_NAME TUMBLE.BIN)
 openr_add_memory_stick(TARGET Tumble_ms DIR Tumble/MS CONF_DIR robots/Tumble/MS/OPEN-R/MW/CONF
                        OBJECTS Tumble)
 

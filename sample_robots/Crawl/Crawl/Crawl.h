@@ -15,14 +15,13 @@
 #include <OPENR/OObserver.h>
 #include <OPENR/ODataFormats.h>
 #include "def.h"
+#include "LegCommands.h"
 #include "CrawlGait.h"
 
-const int CRAWL_JOINTS = GAIT_JOINTS;
-const int CRAWL_VECTORS = 2;
 
 class Crawl : public OObject {
 public:
-    Crawl();
+    Crawl() {}
     virtual ~Crawl() {}
 
     OSubject* subject[numOfSubject];
@@ -38,9 +37,7 @@ public:
 private:
     void SendNext();
 
-    OPrimitiveID joint_[CRAWL_JOINTS];
-    RCRegion* region_[CRAWL_VECTORS];
-    int frame_;
+    LegCommands legs_;
 };
 
 #endif

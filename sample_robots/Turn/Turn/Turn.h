@@ -13,14 +13,13 @@
 #include <OPENR/OObserver.h>
 #include <OPENR/ODataFormats.h>
 #include "def.h"
+#include "LegCommands.h"
 #include "TurnGait.h"
 
-const int TURN_JOINTS = GAIT_JOINTS;
-const int TURN_VECTORS = 2;
 
 class Turn : public OObject {
 public:
-    Turn();
+    Turn() {}
     virtual ~Turn() {}
 
     OSubject* subject[numOfSubject];
@@ -36,9 +35,7 @@ public:
 private:
     void SendNext();
 
-    OPrimitiveID joint_[TURN_JOINTS];
-    RCRegion* region_[TURN_VECTORS];
-    int frame_;
+    LegCommands legs_;
 };
 
 #endif

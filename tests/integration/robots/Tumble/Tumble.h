@@ -7,13 +7,13 @@
 #include <OPENR/OObserver.h>
 #include <OPENR/ODataFormats.h>
 #include "def.h"
+#include "LegCommands.h"
 #include "TumbleScript.h"
 
-const int TUMBLE_VECTORS = 2;
 
 class Tumble : public OObject {
 public:
-    Tumble();
+    Tumble() {}
     virtual ~Tumble() {}
 
     OSubject* subject[numOfSubject];
@@ -29,9 +29,7 @@ public:
 private:
     void SendNext();
 
-    OPrimitiveID joint_[TUMBLE_JOINTS];
-    RCRegion* region_[TUMBLE_VECTORS];
-    int frame_;
+    LegCommands legs_;
 };
 
 #endif
