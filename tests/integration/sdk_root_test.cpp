@@ -324,6 +324,27 @@ TEST(CompilerWrapper, TheC99ClassificationNamesAreWhatGcc33sWere) {
     EXPECT_EQ(cxx11.exit_code, 0) << cxx11.output;
 }
 
+// libjpeg 6b had no memory destination; Sony's W3AIBO brings its own jpeg_mem_dest, with
+// another signature than the one the host's libjpeg-turbo declares. Through the SDK the
+// host's libjpeg looks as 6b did. Skipped where the host has no libjpeg headers.
+TEST(CompilerWrapper, LibjpegLooksAsSixBDidSoAProgramsOwnMemoryDestinationCompiles) {
+    if (!fs::exists("/usr/include/jpeglib.h")) GTEST_SKIP() << "no libjpeg headers on this host";
+    ScratchDir dir;
+    // C, as W3AIBO's jpeg_mem_dest.c is (in C++ the other signature would be an overload).
+    fs::path source = dir.Write("dest.c",
+                                "#include <stdio.h>\n"
+                                "#include <jpeglib.h>\n"
+                                "/* As W3AIBO's jpeg_mem_dest.c: into a buffer of a fixed size. */\n"
+                                "void jpeg_mem_dest(j_compress_ptr cinfo, JOCTET* buf, int size, int* used)\n"
+                                "{ (void)cinfo; (void)buf; *used = size; }\n");
+    RunResult host = RunShell("cc -fsyntax-only " + Quote(source.string()));
+    EXPECT_NE(host.exit_code, 0) << "the snippet no longer shows anything";
+    EXPECT_NE(host.output.find("conflicting types"), std::string::npos) << host.output;
+    RunResult wrapped = RunShell(Quote(Tool("gcc")) + " -c " + Quote(source.string()) + " -o " +
+                                 Quote((dir.path() / "dest.o").string()));
+    EXPECT_EQ(wrapped.exit_code, 0) << wrapped.output;
+}
+
 // So did its containers: Sony's W3AIBO calls malloc and fopen with only <list> (and Sony's
 // headers) included.
 TEST(CompilerWrapper, ContainersBringTheCLibraryAlongAsGcc33s) {
