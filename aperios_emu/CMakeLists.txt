@@ -26,6 +26,9 @@ add_library(aibo::aperios ALIAS aperios)
 target_include_directories(aperios PUBLIC include ${CMAKE_SOURCE_DIR}/openr_emu/include)
 target_link_libraries(aperios PUBLIC ${CMAKE_DL_LIBS} PRIVATE ZLIB::ZLIB)
 aibo_target_warnings(aperios)
+# Robot code's frame-pointer chain runs on through the kernel's dispatch, so that a stack
+# walker of a framework's own (Tekkotsu's) reaches its end instead of garbage (OpenR.cmake).
+target_compile_options(aperios PRIVATE -fno-omit-frame-pointer)
 
 add_subdirectory(stubgen)
 

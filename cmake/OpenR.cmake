@@ -86,9 +86,11 @@ set(OPENR_LIB_DIR "${OPENR_SDK_ROOT}/OPEN_R/lib")
 #                          g++ 12 folds strcmp(objectName, "MainObj") at compile time when
 #                          objectName is stubgen's const char* const; the era's compiler did
 #                          not, and Tekkotsu renames the object in the linked BIN afterwards.
+#   -fno-omit-frame-pointer  frameworks walk their own stacks (Tekkotsu's StackTrace follows
+#                          the frame pointers on x86); the runtime keeps them too (its CMake).
 set(OPENR_COMMON_FLAGS -fPIC -fsigned-char -fno-strict-aliasing -fwrapv -U_FORTIFY_SOURCE
                        -D__OPENR_EMU__ -fno-builtin-strcmp -fno-builtin-strncmp
-                       -fno-builtin-memcmp)
+                       -fno-builtin-memcmp -fno-omit-frame-pointer)
 # C++, as g++ 3.3 took it: C++98 with GNU extensions; -fpermissive turns what g++ 3.3
 # accepted (unqualified calls into dependent bases, void* to int casts, a member named like
 # its type) into warnings; narrowing in aggregate initialisers is C++11's rule, not 3.3's.

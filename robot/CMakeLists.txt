@@ -6,6 +6,7 @@ target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectc
                                          aibo::openr_camera world_host)
 target_compile_definitions(aibo-robot PRIVATE AIBO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 aibo_target_warnings(aibo-robot)
+target_compile_options(aibo-robot PRIVATE -fno-omit-frame-pointer)  # see aperios_emu/CMakeLists.txt
 # Linked at a fixed low address, so that its heap lies below 4 GiB (aperios_emu/src/low_memory.cpp).
 set_target_properties(aibo-robot PROPERTIES POSITION_INDEPENDENT_CODE OFF)
 target_link_options(aibo-robot PRIVATE -no-pie)

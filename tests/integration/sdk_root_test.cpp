@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ RunResult RunShell(const std::string& command) {
     int status = pclose(pipe);
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+}
+
+std::string Slurp(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 bool IsExecutableFile(const fs::path& path) {
@@ -343,6 +349,26 @@ TEST(CompilerWrapper, LibjpegLooksAsSixBDidSoAProgramsOwnMemoryDestinationCompil
     RunResult wrapped = RunShell(Quote(Tool("gcc")) + " -c " + Quote(source.string()) + " -o " +
                                  Quote((dir.path() / "dest.o").string()));
     EXPECT_EQ(wrapped.exit_code, 0) << wrapped.output;
+}
+
+// Robot code keeps its frame pointers at any -O, so that a framework's own stack walker
+// (Tekkotsu's StackTrace follows them on x86) can follow its frames.
+TEST(CompilerWrapper, RobotCodeKeepsItsFramePointers) {
+    ScratchDir dir;
+    fs::path source = dir.Write("Frames.cc",
+                                "int Leaf(int x);\n"
+                                "int Frames(int x) { return Leaf(x) + Leaf(x + 1); }\n");
+    const fs::path assembly = dir.path() / "Frames.s";
+    RunResult cc = RunShell(Quote(Tool("g++")) + " -O2 -S " + Quote(source.string()) + " -o " +
+                            Quote(assembly.string()));
+    ASSERT_EQ(cc.exit_code, 0) << cc.output;
+    const std::string text = Slurp(assembly);
+    EXPECT_NE(text.find("movq\t%rsp, %rbp"), std::string::npos) << text;
+    // The host compiler alone drops them at -O2: the check can fail.
+    RunResult host = RunShell(Quote(AIBO_HOST_CXX) + " -O2 -S " + Quote(source.string()) + " -o " +
+                              Quote((dir.path() / "host.s").string()));
+    ASSERT_EQ(host.exit_code, 0) << host.output;
+    EXPECT_EQ(Slurp(dir.path() / "host.s").find("movq\t%rsp, %rbp"), std::string::npos);
 }
 
 // So did its containers: Sony's W3AIBO calls malloc and fopen with only <list> (and Sony's
