@@ -34,12 +34,10 @@ world::RobotInput CircleWalk(int index) {
     return in;
 }
 
-void StepTicks(benchmark::State& bench) {
-    const int robots = static_cast<int>(bench.range(0));
-    const world::FieldSpec spec = world::DefaultField2004();
-    const world::FieldGeometry geometry = world::BuildGeometry(spec);
+// The robots in a grid of 8 columns over the field, 500 mm apart, rows 600 mm apart, and a
+// rolling ball.
+world::WorldState Grid(int robots) {
     world::WorldState state;
-    // A grid of 8 columns over the field, 500 mm apart, rows 600 mm apart.
     for (int i = 0; i < robots; ++i) {
         world::Robot r;
         r.id = i + 1;
@@ -51,6 +49,14 @@ void StepTicks(benchmark::State& bench) {
         state.robots.push_back(r);
     }
     state.ball = {100.0, 50.0, 1500.0, 900.0};
+    return state;
+}
+
+void StepTicks(benchmark::State& bench) {
+    const int robots = static_cast<int>(bench.range(0));
+    const world::FieldSpec spec = world::DefaultField2004();
+    const world::FieldGeometry geometry = world::BuildGeometry(spec);
+    world::WorldState state = Grid(robots);
     std::vector<world::RobotInput> inputs;
     for (int i = 0; i < robots; ++i) inputs.push_back(CircleWalk(i));
     world::Rng rng(1);
@@ -71,18 +77,7 @@ void CheckedTicks(benchmark::State& bench) {
     const int robots = static_cast<int>(bench.range(0));
     const world::FieldSpec spec = world::DefaultField2004();
     const world::FieldGeometry geometry = world::BuildGeometry(spec);
-    world::WorldState state;
-    for (int i = 0; i < robots; ++i) {
-        world::Robot r;
-        r.id = i + 1;
-        r.name = "robot" + std::to_string(i + 1);
-        r.team = i % 2 == 0 ? world::Team::Red : world::Team::Blue;
-        r.x = -1750.0 + 500.0 * (i % 8);
-        r.y = -900.0 + 600.0 * (i / 8);
-        r.heading = 0.7 * i;
-        state.robots.push_back(r);
-    }
-    state.ball = {100.0, 50.0, 1500.0, 900.0};
+    world::WorldState state = Grid(robots);
     std::vector<world::RobotInput> inputs;
     std::vector<world::RobotTick> wire(robots);
     for (int i = 0; i < robots; ++i) {

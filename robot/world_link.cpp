@@ -80,9 +80,7 @@ std::optional<world::Welcome> WorldLink::Connect(const WorldLinkOptions& options
     std::optional<world::Welcome> welcome;
     for (bool said = false;;) {
         welcome = m_client.Connect(options.host, options.port, hello, std::chrono::milliseconds(10000));
-        if (welcome || m_client.Error().find("refused") == std::string::npos ||
-            m_client.Error().find("refused:") != std::string::npos ||
-            std::chrono::steady_clock::now() > give_up) {
+        if (welcome || !m_client.NobodyListened() || std::chrono::steady_clock::now() > give_up) {
             break;
         }
         if (!said) {

@@ -9,10 +9,9 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
-#include <set>
 #include <string>
 
+#include "aperios/first_time.h"
 #include "aperios/kernel.h"
 
 namespace {
@@ -23,8 +22,8 @@ using aperios::Micros;
 // The one path for calls the emulator does not provide: one log line per
 // call, the first time, then the documented error.
 sError Unsupported(const char* call) {
-    static std::set<std::string> reported;
-    if (reported.insert(call).second) {
+    static aperios::FirstTime first;
+    if (first(call)) {
         std::fprintf(stderr, "aperios: %s is not emulated; it returns sNOTSUPPORTED\n", call);
     }
     return sNOTSUPPORTED;

@@ -40,6 +40,8 @@
 #endif
 #include <gtest/gtest.h>
 
+#include "descriptor_table.h"
+
 #include "world/monitor.h"
 
 namespace {
@@ -399,13 +401,8 @@ TEST(MonitorHttp, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
     // that its connection waits in the backlog and every accept fails.
     const int client = socket(AF_INET, SOCK_STREAM, 0);
     ASSERT_GE(client, 0);
-    rlimit old_limit{};
-    ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &old_limit), 0);
-    rlimit low = old_limit;
-    low.rlim_cur = std::min<rlim_t>(old_limit.rlim_cur, 512);
-    ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
-    std::vector<int> fillers;
-    for (int fd = open("/dev/null", O_RDONLY); fd >= 0; fd = dup(fd)) fillers.push_back(fd);
+    aibo_test::FullDescriptorTable table;
+    ASSERT_TRUE(table.Full());
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_port = htons(harness.Port());
@@ -421,8 +418,7 @@ TEST(MonitorHttp, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
     // A spinning loop logged hundreds of thousands of lines in this time.
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
     const long seen = reports();
-    for (int fd : fillers) close(fd);
-    setrlimit(RLIMIT_NOFILE, &old_limit);
+    table.Release();
     EXPECT_EQ(seen, 1);
     // With descriptors back, the waiting page gets its answer.
     const std::string request = "GET /info HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";

@@ -6,6 +6,8 @@
 // an acceptor out of file descriptors backs off and logs once instead of spinning.
 #include <gtest/gtest.h>
 
+#include "descriptor_table.h"
+
 #include <algorithm>
 #include <fstream>
 #include <memory>
@@ -434,14 +436,8 @@ TEST(WorldServer, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
     // the listen backlog, which the acceptor cannot take while the table is full.
     const int client = socket(AF_INET, SOCK_STREAM, 0);
     ASSERT_GE(client, 0);
-    rlimit old_limit{};
-    ASSERT_EQ(getrlimit(RLIMIT_NOFILE, &old_limit), 0);
-    rlimit low = old_limit;
-    low.rlim_cur = std::min<rlim_t>(old_limit.rlim_cur, 512);
-    ASSERT_EQ(setrlimit(RLIMIT_NOFILE, &low), 0);
-    std::vector<int> fillers;
-    for (int fd = open("/dev/null", O_RDONLY); fd >= 0; fd = dup(fd)) fillers.push_back(fd);
-    ASSERT_EQ(errno, EMFILE);
+    aibo_test::FullDescriptorTable table;
+    ASSERT_TRUE(table.Full());
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_port = htons(world.Port());
@@ -451,8 +447,7 @@ TEST(WorldServer, OutOfDescriptorsTheAcceptorBacksOffAndLogsOnce) {
     ASSERT_FALSE(world.FindLog({"accept failed: Too many open files", "retrying"}).empty());
     std::this_thread::sleep_for(600ms);
     const std::string log = world.AllLog();
-    for (int fd : fillers) close(fd);
-    setrlimit(RLIMIT_NOFILE, &old_limit);
+    table.Release();
     size_t reports = 0;
     for (size_t at = log.find("accept failed"); at != std::string::npos;
          at = log.find("accept failed", at + 1)) {

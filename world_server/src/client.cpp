@@ -56,6 +56,7 @@ std::optional<Welcome> Client::Connect(const std::string& host, uint16_t port, c
     impl.socket = tcp::socket(impl.io);
     impl.decoder = Decoder();
     m_error.clear();
+    m_nobody_listened = false;
     auto deadline = std::chrono::steady_clock::now() + timeout;
 
     boost::system::error_code ec;
@@ -78,6 +79,7 @@ std::optional<Welcome> Client::Connect(const std::string& host, uint16_t port, c
         return std::nullopt;
     }
     if (connect_ec) {
+        m_nobody_listened = connect_ec == asio::error::connection_refused;
         m_error =
             "connecting to " + host + ":" + std::to_string(port) + ": " + connect_ec.message();
         impl.Abort();

@@ -110,26 +110,23 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
             "the field is full (" + std::to_string(m_options.max_robots) + " robots)";
         return result;
     }
-    int id = 0;
     const auto slot = std::find(m_options.slots.begin(), m_options.slots.end(), hello.robot_name);
     const int slot_id = static_cast<int>(slot - m_options.slots.begin()) + 1;
-    if (slot != m_options.slots.end() && m_records.count(slot_id) == 0) {
-        id = slot_id;
-    } else {
-        m_next_id = std::max(m_next_id, static_cast<int>(m_options.slots.size()) + 1);
-        id = m_next_id++;
-    }
+    const bool slotted = slot != m_options.slots.end() && m_records.count(slot_id) == 0;
+    // Robots of no slot (or back after leaving) count on from past the slots.
+    m_next_id = std::max(m_next_id, static_cast<int>(m_options.slots.size()) + 1);
+    const int id = slotted ? slot_id : m_next_id;
     Pose pose;
     if (auto it = m_options.placements.find(hello.robot_name); it != m_options.placements.end()) {
         pose = it->second;
     } else if (std::optional<Pose> free = FreeKickOffPose(hello.team)) {
         pose = *free;
     } else {
-        if (id == m_next_id - 1) --m_next_id;
         result.reject_reason = std::string("no free kick-off slot for team ") +
                                TeamName(hello.team);
         return result;
     }
+    if (!slotted) ++m_next_id;
     Robot robot;
     robot.id = id;
     robot.name = hello.robot_name;

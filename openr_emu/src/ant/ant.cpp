@@ -19,9 +19,9 @@
 
 #include <cstdio>
 #include <cstring>
-#include <mutex>
-#include <set>
 #include <string>
+
+#include "aperios/first_time.h"
 
 namespace ant_emu {
 namespace {
@@ -29,14 +29,8 @@ namespace {
 // The one path for requests that find no stack: a warning the first time
 // each call is made, then ANT_FAIL.
 antError NoStack(const char* call) {
-    static std::mutex mutex;
-    static std::set<std::string> reported;
-    bool first = false;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        first = reported.insert(call).second;
-    }
-    if (first) {
+    static aperios::FirstTime first;
+    if (first(call)) {
         osyslog(osyslogWARNING, "%s: no network stack (IPStack) is running", call);
     }
     return ANT_FAIL;

@@ -4,10 +4,9 @@
 #include <OPENR/OSyslog.h>
 
 #include <cstring>
-#include <mutex>
-#include <set>
 #include <string>
 
+#include "aperios/first_time.h"
 #include "net/process_net.h"
 
 namespace era201d1_emu {
@@ -24,14 +23,8 @@ const uint32 FRAGMENTATION_OFF = 2346;
 const openr::net::NetConfig* Settings(const char* call) {
     const openr::net::NetConfig* config = openr::net::ProcessNetConfig();
     if (config != nullptr) return config;
-    static std::mutex mutex;
-    static std::set<std::string> reported;
-    bool first = false;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        first = reported.insert(call).second;
-    }
-    if (first) {
+    static aperios::FirstTime first;
+    if (first(call)) {
         osyslog(osyslogWARNING, "%s: no WLAN settings (no network in this process)", call);
     }
     return nullptr;

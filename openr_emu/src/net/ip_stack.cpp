@@ -228,7 +228,7 @@ struct IpStack::Impl {
 
     // Runs radio TCP's timers, then answers what its connections let go on.
     void RadioTick() {
-        if (!radio_tcp) return;
+        if (!radio_tcp || radio_tcp->Connections() == 0) return;
         radio_tcp->Tick(kernel.Now());
         RadioProgressAll();
     }

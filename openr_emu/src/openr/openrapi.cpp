@@ -29,9 +29,9 @@
 #include <ctime>
 #include <map>
 #include <mutex>
-#include <set>
 #include <string>
 
+#include "aperios/first_time.h"
 #include "aperios/kernel.h"
 
 #include "../body/ers210_primitives.h"
@@ -47,14 +47,8 @@ namespace {
 // Logs "<call> is not emulated yet" the first time call is made, and returns
 // status. Every call the emulator does not provide yet goes through here.
 OStatus Unsupported(const char* call, OStatus status) {
-    static std::mutex mutex;
-    static std::set<std::string> warned;
-    bool first = false;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        first = warned.insert(call).second;
-    }
-    if (first) osyslog(osyslogWARNING, "%s is not emulated yet", call);
+    static aperios::FirstTime first;
+    if (first(call)) osyslog(osyslogWARNING, "%s is not emulated yet", call);
     return status;
 }
 

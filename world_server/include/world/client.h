@@ -50,11 +50,14 @@ public:
 
     bool IsConnected() const;
     const std::string& Error() const { return m_error; }
+    // The last Connect failed because nobody listened there (the world has not started yet).
+    bool NobodyListened() const { return m_nobody_listened; }
 
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
     std::string m_error;
+    bool m_nobody_listened = false;
     std::optional<CameraRequest> m_camera_request;
     std::vector<RadioPacket> m_radio;
 };
