@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <random>
@@ -409,10 +410,10 @@ TEST_F(TeamRadioTest, WithEveryPacketLostTheGoalieIsOnItsOwn) {
 class RobotTcpTest : public NetTest {
 protected:
     // Plays the pair for 6 s of world time; the listener's log.
-    std::string Play(const std::string& tag, const std::string& field_text) {
+    std::string Play(const std::string& tag, const std::string& field_text, int base = 0) {
         std::filesystem::path out = scratch / tag;
         aibo_test::WriteFile(scratch / (tag + ".world"), field_text);
-        const int base = RandomOffset(1000, 5000);  // 59002 + offset stays a port
+        if (base == 0) base = RandomOffset(1000, 5000);  // 59002 + offset stays a port
         aibo_test::WriteFile(
             scratch / (tag + ".match"),
             "world seed=3 realtime=no duration=6 port=0 field=" +
@@ -479,6 +480,30 @@ TEST_F(RobotTcpTest, ALossyLinkStillCarriesEveryNumberOnceTheSameWayEachRun) {
     EXPECT_GT(std::stoi(m[1]), 0) << match_out;
     ExpectEachNumberOnceInOrder(Play("again", "radio_loss = 0.3\n"));
     EXPECT_EQ(RadioOf("talker") + " / " + RadioOf("listener"), first);
+}
+
+// The talker's host port is the PC's way in, and something else on the PC holds it (in a test
+// run, another test; in a lab, another program): the robots still talk over the radio, and the
+// run is the one it would be with the port free.
+TEST_F(RobotTcpTest, AHostPortTakenOnThePcLeavesTheRadioAsItWas) {
+    const int base = RandomOffset(1000, 5000);
+    ExpectEachNumberOnceInOrder(Play("free", "radio_loss = 0.3\n", base));
+    const std::string free = RadioOf("talker") + " / " + RadioOf("listener");
+    int holder = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<uint16_t>(59002 + base));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(bind(holder, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0) << std::strerror(errno);
+    ASSERT_EQ(listen(holder, 1), 0);
+    const std::string heard = Play("taken", "radio_loss = 0.3\n", base);
+    close(holder);
+    ExpectEachNumberOnceInOrder(heard);
+    EXPECT_NE(talker_log.find("listen on tcp 59002 (host 127.0.0.1:" + std::to_string(59002 + base) +
+                              "): Address already in use; the PC reaches it on another port"),
+              std::string::npos)
+        << talker_log;
+    EXPECT_EQ(RadioOf("talker") + " / " + RadioOf("listener"), free);
 }
 
 // A team's stick as the era's Makefiles made it: the SDK root's system tree (WCONSOLE, with

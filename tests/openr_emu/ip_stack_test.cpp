@@ -549,6 +549,49 @@ TEST_F(IpStackTest, TheRadioCarriesTheSubnetAndDeliversToTheBoundPort) {
     EXPECT_EQ(stack->RadioReceived(), 2u);
 }
 
+// In a world the robot's ports are the robot's: one that another program on the PC holds still
+// binds (the PC reaching it on a port of the host's choosing, said in the map) and still gets
+// the radio's datagrams; without a world the same bind is refused (AHostPortInUseIsRefused).
+TEST_F(IpStackTest, InAWorldAHostPortInUseStillServesTheRadio) {
+    stack->SetRadio([](const openr::net::RadioDatagram&) {});
+    HostSocket udp_squatter(SOCK_DGRAM);
+    ASSERT_TRUE(udp_squatter.Bind(7045 + Offset()));
+    HostSocket tcp_squatter(SOCK_STREAM);
+    ASSERT_TRUE(tcp_squatter.Bind(7046 + Offset()));
+    ASSERT_EQ(listen(tcp_squatter.fd, 1), 0);
+    byte* data = nullptr;
+    Buffer(64, &data);
+    antModuleRef ep = Endpoint(EndpointType_UDP);
+    UDPEndpointBindMsg bind_msg(ep, IP_ADDR_ANY, 7045);
+    bind_msg.Call(ref, sizeof(bind_msg));
+    ASSERT_EQ(bind_msg.error, UDP_SUCCESS);
+    ASSERT_GE(notices.size(), 2u);
+    EXPECT_EQ(notices[notices.size() - 2].rfind("net: ", 0), 0u);
+    EXPECT_NE(notices[notices.size() - 2].find(
+                  "bind udp 7045 (host 127.0.0.1:" + std::to_string(7045 + Offset()) +
+                  "): Address already in use; the PC reaches it on another port"),
+              std::string::npos)
+        << notices[notices.size() - 2];
+    EXPECT_EQ(notices.back().rfind("net: udp 7045 -> 127.0.0.1:", 0), 0u) << notices.back();
+    EXPECT_NE(notices.back(), "net: udp 7045 -> 127.0.0.1:" + std::to_string(7045 + Offset()));
+
+    UDPEndpointReceiveMsg receive(ep, data, 64);
+    receive.Send(ref, program, REPLY, sizeof(receive));
+    kernel.Drain(10);
+    stack->RadioIn({0x0a000165, 7045, 0xffffffff, 7045, "keeper here"});
+    UDPEndpointReceiveMsg got = AwaitReply<UDPEndpointReceiveMsg>();
+    EXPECT_EQ(got.error, UDP_SUCCESS);
+    EXPECT_EQ(std::string(reinterpret_cast<char*>(data), static_cast<size_t>(got.size)),
+              "keeper here");
+
+    antModuleRef listener = Endpoint(EndpointType_TCP);
+    TCPEndpointListenMsg listen_msg(listener, IP_ADDR_ANY, 7046);
+    listen_msg.Send(ref, program, REPLY, sizeof(listen_msg));
+    kernel.Drain(10);
+    EXPECT_EQ(notices.back().rfind("net: tcp 7046 -> 127.0.0.1:", 0), 0u) << notices.back();
+    EXPECT_NE(notices.back(), "net: tcp 7046 -> 127.0.0.1:" + std::to_string(7046 + Offset()));
+}
+
 // TCP to a teammate's address goes over the radio as RadioTcp's segments, never to the host;
 // the teammate's RST comes back to the program as Sony's "port unreachable". A Call that
 // would wait for the radio is refused with one line (the robot's frames would stop with it).

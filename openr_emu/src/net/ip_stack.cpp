@@ -685,19 +685,31 @@ struct IpStack::Impl {
             return nullptr;
         }
         const int host_port = *mapped;
+        auto open = [&](int at, error_code& ec) {
+            auto address = asio::ip::make_address(config.bind_address, ec);
+            auto acceptor = std::make_unique<tcp::acceptor>(io);
+            if (!ec) acceptor->open(tcp::v4(), ec);
+            if (!ec) acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
+            if (!ec) acceptor->bind(tcp::endpoint(address, static_cast<unsigned short>(at)), ec);
+            if (!ec) acceptor->listen(asio::socket_base::max_listen_connections, ec);
+            return acceptor;
+        };
         error_code ec;
-        auto address = asio::ip::make_address(config.bind_address, ec);
-        auto acceptor = std::make_unique<tcp::acceptor>(io);
-        if (!ec) acceptor->open(tcp::v4(), ec);
-        if (!ec) acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
-        if (!ec) acceptor->bind(tcp::endpoint(address, static_cast<unsigned short>(host_port)), ec);
-        if (!ec) acceptor->listen(asio::socket_base::max_listen_connections, ec);
+        auto acceptor = open(host_port, ec);
         if (ec) {
-            Refuse(*p, "listen on tcp " + std::to_string(port) + " (host " +
-                           config.bind_address + ":" + std::to_string(host_port) +
-                           "): " + ec.message());
-            Finish(p, ec == asio::error::address_in_use ? TCP_ADDRESSINUSE : TCP_ADDRESSERROR);
-            return nullptr;
+            const std::string where = "listen on tcp " + std::to_string(port) + " (host " +
+                                      config.bind_address + ":" + std::to_string(host_port) +
+                                      "): " + ec.message();
+            error_code again;
+            if (radio_tcp && host_port != 0) acceptor = open(0, again);
+            if (!radio_tcp || host_port == 0 || again) {
+                Refuse(*p, where);
+                Finish(p, ec == asio::error::address_in_use ? TCP_ADDRESSINUSE : TCP_ADDRESSERROR);
+                return nullptr;
+            }
+            // The port is free on the robot; only the PC's way in was taken (by another
+            // program on the PC). The robots' radio must not depend on what else runs here.
+            Refuse(*p, where + "; the PC reaches it on another port (see the port map)");
         }
         Acceptor& a = acceptors[port];
         a.acceptor = std::move(acceptor);
@@ -707,7 +719,7 @@ struct IpStack::Impl {
 
     void StartAccept(int port) {
         Acceptor& a = acceptors[port];
-        if (a.accepting || a.waiting.empty()) return;
+        if (!a.acceptor || a.accepting || a.waiting.empty()) return;
         a.accepting = true;
         a.next = std::make_unique<tcp::socket>(io);
         a.acceptor->async_accept(*a.next, [this, port](const error_code& ec) { OnAccept(port, ec); });
@@ -1002,16 +1014,29 @@ struct IpStack::Impl {
         std::optional<int> mapped = HostPortOf(port, p);
         if (!mapped) return UDP_ADDRESSERROR;
         const int host_port = *mapped;
+        auto open = [&](int at, error_code& ec) {
+            auto address = asio::ip::make_address(config.bind_address, ec);
+            auto socket = std::make_unique<udp::socket>(io);
+            if (!ec) socket->open(udp::v4(), ec);
+            if (!ec) socket->set_option(asio::socket_base::broadcast(true), ec);
+            if (!ec) socket->bind(udp::endpoint(address, static_cast<unsigned short>(at)), ec);
+            return socket;
+        };
         error_code ec;
-        auto address = asio::ip::make_address(config.bind_address, ec);
-        auto socket = std::make_unique<udp::socket>(io);
-        if (!ec) socket->open(udp::v4(), ec);
-        if (!ec) socket->set_option(asio::socket_base::broadcast(true), ec);
-        if (!ec) socket->bind(udp::endpoint(address, static_cast<unsigned short>(host_port)), ec);
+        auto socket = open(host_port, ec);
         if (ec) {
-            Refuse(*p, "bind udp " + std::to_string(port) + " (host " + config.bind_address + ":" +
-                           std::to_string(host_port) + "): " + ec.message());
-            return ec == asio::error::address_in_use ? UDP_ADDRESSINUSE : UDP_ADDRESSERROR;
+            const std::string where = "bind udp " + std::to_string(port) + " (host " +
+                                      config.bind_address + ":" + std::to_string(host_port) +
+                                      "): " + ec.message();
+            error_code again;
+            if (radio_tcp && host_port != 0) socket = open(0, again);
+            if (!radio_tcp || host_port == 0 || again) {
+                Refuse(*p, where);
+                return ec == asio::error::address_in_use ? UDP_ADDRESSINUSE : UDP_ADDRESSERROR;
+            }
+            // As for TCP: the radio does not depend on the PC's ports.
+            Refuse(*p, where + "; the PC reaches it on another port (see the port map)");
+            ec.clear();
         }
         int actual = socket->local_endpoint(ec).port();
         ep->udp_socket = std::move(socket);
