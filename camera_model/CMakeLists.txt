@@ -15,6 +15,8 @@ find_package(ZLIB REQUIRED)
 target_sources(camera_model PRIVATE src/pose.cpp src/png.cpp src/renderer.cpp src/robot.cpp
                                     src/scene.cpp)
 target_link_libraries(camera_model PRIVATE PkgConfig::OSMESA glm::glm ZLIB::ZLIB)
+# The field's shapes come from the one field description, the world's (world/field.h).
+target_link_libraries(camera_model PUBLIC aibo::world)
 
 add_executable(aibo-camera app/aibo_camera.cpp)
 target_link_libraries(aibo-camera PRIVATE camera_model)

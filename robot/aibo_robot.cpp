@@ -25,6 +25,7 @@
 #include "net/tcp_gateway.h"
 #include "net/process_net.h"
 #include "sound/audio_robot.h"
+#include "world/field.h"
 #include "world_link.h"
 
 namespace {
@@ -367,6 +368,16 @@ int main(int argc, char** argv) {
         }
         if (start_given) {
             std::fprintf(stderr, "aibo-robot: --start is ignored: the world places the robot\n");
+        }
+        // The camera draws the world's field: the walls, goals and lines its ball bounces off.
+        if (!welcome->field.empty()) {
+            const world::FieldLoad field = world::ParseFieldSpec(welcome->field, "the world's field");
+            if (!field.ok()) {
+                std::fprintf(stderr, "aibo-robot: --world: %s\n",
+                             field.errors.front().ToString().c_str());
+                return aperios::EXIT_BAD_INPUT;
+            }
+            camera.field = field.spec;
         }
         start_given = true;
         start[0] = welcome->start.x;

@@ -2,7 +2,9 @@
 // naming file and line.
 #include "camera/scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -98,11 +100,135 @@ std::string ReadTextFile(const std::string& path) {
     return text.str();
 }
 
+void SetField(FieldScene& scene, const world::FieldSpec& f, const std::string& where) {
+    int material[5];
+    for (int i = 0; i < 5; ++i) {
+        material[i] = scene.FindMaterial(FIELD_MATERIALS[i]);
+        if (material[i] < 0) {
+            throw ParseError(where + ": material '" + FIELD_MATERIALS[i] +
+                             "' missing (the field's shapes are drawn in it)");
+        }
+    }
+    const int carpet = material[0], white = material[1], pink = material[4];
+    scene.boxes.resize(scene.own.boxes);
+    scene.cylinders.resize(scene.own.cylinders);
+    scene.rings.resize(scene.own.rings);
+    auto box = [&](int m, double x0, double y0, double z0, double x1, double y1, double z1) {
+        Box b;
+        b.material = m;
+        const double a[3] = {x0, y0, z0}, c[3] = {x1, y1, z1};
+        for (int i = 0; i < 3; ++i) {
+            b.lo[i] = std::min(a[i], c[i]);
+            b.hi[i] = std::max(a[i], c[i]);
+        }
+        scene.boxes.push_back(b);
+    };
+    const double hl = f.HalfLength(), hw = f.HalfWidth();
+    const double gy = f.goal_width / 2.0, gx = hl + f.goal_depth;
+    const double t = f.wall_thickness;
+    const double wx = hl + f.wall_margin, wy = hw + f.wall_margin;
+    const double cx = std::max(wx, gx) + t + f.carpet_margin;
+    const double cy = wy + t + std::max(f.carpet_margin, f.beacon_distance + f.beacon_radius);
+    box(carpet, -cx, -cy, -20.0, cx, cy, 0.0);
+
+    // The world's walls are segments; each becomes a box whose inner face is the segment.
+    // A goal's walls (between its goal line and its back, within its mouth) take its colour.
+    const world::FieldGeometry g = world::BuildGeometry(f);
+    for (const world::Segment& w : g.walls) {
+        const bool goal = std::abs(w.y0) <= gy && std::abs(w.y1) <= gy &&
+                          std::min(std::abs(w.x0), std::abs(w.x1)) >= hl;
+        const double side = (w.x0 + w.x1 > 0.0) ? 1.0 : -1.0;
+        const int m = goal ? material[side > 0.0 ? 2 : 3] : white;
+        const double h = goal ? f.goal_height : f.wall_height;
+        if (w.y0 == w.y1) {  // along x: thick towards its own side of y = 0
+            const double out = w.y0 > 0.0 ? t : -t;
+            double x0 = std::min(w.x0, w.x1), x1 = std::max(w.x0, w.x1);
+            if (goal) {
+                if (side > 0.0) x1 += t; else x0 -= t;  // to the back wall's outer face
+            } else {
+                x0 -= t;  // the side walls close the corners
+                x1 += t;
+            }
+            box(m, x0, w.y0, 0.0, x1, w.y0 + out, h);
+        } else {  // along y: thick away from x = 0
+            const double out = w.x0 > 0.0 ? t : -t;
+            double y0 = std::min(w.y0, w.y1), y1 = std::max(w.y0, w.y1);
+            if (goal) {
+                y0 -= t;  // the back wall closes the goal's corners
+                y1 += t;
+            } else {
+                // An end wall beside a goal that pokes through it stops at the goal's outer
+                // face, so two faces never share a place.
+                if (y0 >= gy - 1e-9) y0 = std::max(y0, gy + t);
+                if (y1 <= -gy + 1e-9) y1 = std::min(y1, -gy - t);
+            }
+            box(m, w.x0, y0, 0.0, w.x0 + out, y1, h);
+        }
+    }
+    for (const world::Circle& post : g.posts) {
+        Cylinder c;
+        c.material = material[post.x > 0.0 ? 2 : 3];
+        c.x = post.x;
+        c.y = post.y;
+        c.z0 = 0.0;
+        c.z1 = f.goal_height;
+        c.radius = std::max(post.radius, 1.0);
+        if (post.radius > 0.0) scene.cylinders.push_back(c);
+    }
+
+    // Lines, 1 mm high, inside the playing area: halfway, goal and side lines, the goalie's
+    // boxes and the centre circle.
+    const double lw = f.line_width;
+    box(white, -lw / 2.0, -hw, 0.0, lw / 2.0, hw, 1.0);
+    box(white, -hl, hw - lw, 0.0, hl, hw, 1.0);
+    box(white, -hl, -hw, 0.0, hl, -hw + lw, 1.0);
+    const double ax = hl - f.goal_area_depth, ay = f.goal_area_width / 2.0;
+    for (const double s : {-1.0, 1.0}) {
+        box(white, s * (hl - lw), -hw, 0.0, s * hl, hw, 1.0);
+        if (f.goal_area_depth > 0.0 && f.goal_area_width > 0.0) {
+            box(white, s * (ax - lw), -ay, 0.0, s * ax, ay, 1.0);
+            box(white, s * ax, ay - lw, 0.0, s * (hl - lw), ay, 1.0);
+            box(white, s * ax, -ay, 0.0, s * (hl - lw), -ay + lw, 1.0);
+        }
+    }
+    if (f.centre_circle_radius > lw) {
+        scene.rings.push_back(
+            Ring{white, 0.0, 0.0, 1.0, f.centre_circle_radius - lw, f.centre_circle_radius});
+    }
+
+    // Beacons beside the side walls: a white post, then two bands; pink on top at +y.
+    const double by = wy + t + f.beacon_distance;
+    const double z1 = f.beacon_post_height, z2 = z1 + f.beacon_band_height,
+                 z3 = z2 + f.beacon_band_height;
+    for (const double sx : {-1.0, 1.0}) {
+        const int end = material[sx > 0.0 ? 2 : 3];
+        for (const double sy : {-1.0, 1.0}) {
+            const double x = sx * f.beacon_x, y = sy * by, r = f.beacon_radius;
+            if (z1 > 0.0) scene.cylinders.push_back(Cylinder{white, x, y, 0.0, z1, r});
+            scene.cylinders.push_back(Cylinder{sy > 0.0 ? end : pink, x, y, z1, z2, r});
+            scene.cylinders.push_back(Cylinder{sy > 0.0 ? pink : end, x, y, z2, z3, r});
+        }
+    }
+    scene.ball_radius = f.ball_radius;
+    scene.field = f;
+}
+
 FieldScene ParseScene(const std::string& text, const std::string& file) {
     FieldScene scene;
+    std::optional<Line> field_line;
+    std::filesystem::path field_path;
     for (const Line& line : SplitLines(text, file)) {
         const std::string& kind = line.words[0];
-        if (kind == "material") {
+        if (kind == "field") {
+            line.Expect(2, "field FILE");
+            if (field_line) line.Fail("a second field record (the first is on line " +
+                                      std::to_string(field_line->number) + ")");
+            field_line = line;
+            field_path = line.words[1];
+            if (field_path.is_relative()) {
+                field_path = std::filesystem::path(file).parent_path() / field_path;
+            }
+        } else if (kind == "material") {
             line.Expect(5, "material NAME R G B");
             if (scene.FindMaterial(line.words[1]) >= 0) {
                 line.Fail("material '" + line.words[1] + "' declared twice");
@@ -167,6 +293,16 @@ FieldScene ParseScene(const std::string& text, const std::string& file) {
         if (scene.FindMaterial(needed) < 0) {
             throw ParseError(file + ": material '" + needed + "' missing (the renderer needs it)");
         }
+    }
+    scene.own = {scene.boxes.size(), scene.cylinders.size(), scene.rings.size()};
+    if (field_line) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(field_path, ec)) {
+            field_line->Fail("field " + field_path.string() + ": no such file");
+        }
+        const world::FieldLoad load = world::LoadFieldSpec(field_path);
+        if (!load.ok()) field_line->Fail("field " + load.errors.front().ToString());
+        SetField(scene, load.spec, file + ":" + std::to_string(field_line->number));
     }
     return scene;
 }

@@ -2,7 +2,9 @@
 // input fails with an error naming the file and line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "camera/scene.h"
@@ -33,7 +35,10 @@ void ParseScenarioText(const std::string& text) { camera::ParseScenario(text, "t
 TEST(Scene, ShippedFieldLoads) {
     const camera::FieldScene scene = camera::LoadScene(DATA + "scenes/field_2004.scene");
     EXPECT_DOUBLE_EQ(scene.ball_radius, 42.0);
-    EXPECT_EQ(scene.cylinders.size(), 12u);  // four beacons of three parts
+    ASSERT_TRUE(scene.field.has_value());
+    EXPECT_EQ(scene.own.boxes + scene.own.cylinders + scene.own.rings, 0u);
+    EXPECT_EQ(scene.cylinders.size(), 16u);  // four beacons of three parts, four goal posts
+    EXPECT_EQ(scene.rings.size(), 1u);       // the centre circle
     ASSERT_GE(scene.FindMaterial("yellow"), 0);
     ASSERT_GE(scene.FindMaterial("skyblue"), 0);
     // The goals are 600 mm wide inside: the yellow back wall spans them.
@@ -45,6 +50,93 @@ TEST(Scene, ShippedFieldLoads) {
         }
     }
     EXPECT_TRUE(found);
+}
+
+bool InsideABox(const camera::FieldScene& scene, double x, double y, double z) {
+    for (const camera::Box& b : scene.boxes) {
+        if (x > b.lo[0] && x < b.hi[0] && y > b.lo[1] && y < b.hi[1] && z > b.lo[2] && z < b.hi[2]) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// What the camera sees is what the ball hits: along every wall of the world's physics
+// (BuildGeometry's segments, away from their ends), a point a millimetre on the field's side
+// is in no drawn box and one a millimetre beyond is in a drawn wall; every post is drawn
+// where it stands. Checked for the shipped field and for one with other sizes.
+void ExpectDrawnWhereTheWorldHasIt(const camera::FieldScene& scene, const world::FieldSpec& f) {
+    const world::FieldGeometry g = world::BuildGeometry(f);
+    const double z = std::min(f.wall_height, f.goal_height) / 2.0;
+    const double skip = f.wall_thickness + 1.0;
+    int checked = 0;
+    for (const world::Segment& w : g.walls) {
+        const double length = std::hypot(w.x1 - w.x0, w.y1 - w.y0);
+        const double ux = (w.x1 - w.x0) / length, uy = (w.y1 - w.y0) / length;
+        // Towards the axis the wall runs along: the playing area's side, or the goal's inside.
+        const double nx = w.y0 == w.y1 ? 0.0 : (w.x0 > 0.0 ? -1.0 : 1.0);
+        const double ny = w.y0 == w.y1 ? (w.y0 > 0.0 ? -1.0 : 1.0) : 0.0;
+        for (double s = skip; s <= length - skip; s += 10.0) {
+            const double x = w.x0 + ux * s, y = w.y0 + uy * s;
+            EXPECT_FALSE(InsideABox(scene, x + nx, y + ny, z)) << x << ", " << y;
+            EXPECT_TRUE(InsideABox(scene, x - nx, y - ny, z)) << x << ", " << y;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 500);
+    for (const world::Circle& post : g.posts) {
+        int drawn = 0;
+        for (const camera::Cylinder& c : scene.cylinders) {
+            if (c.x == post.x && c.y == post.y && c.radius == post.radius && c.z0 == 0.0 &&
+                c.z1 == f.goal_height) {
+                ++drawn;
+            }
+        }
+        EXPECT_EQ(drawn, 1) << post.x << ", " << post.y;
+    }
+    EXPECT_EQ(scene.ball_radius, f.ball_radius);
+}
+
+TEST(Scene, TheCameraSeesTheWallsAndPostsTheWorldHas) {
+    const camera::FieldScene shipped = camera::LoadScene(DATA + "scenes/field_2004.scene");
+    ExpectDrawnWhereTheWorldHasIt(shipped, world::DefaultField2004());
+
+    world::FieldSpec other;
+    other.goal_width = 1000.0;
+    other.goal_depth = 150.0;  // shallower than the strip: the end walls are whole
+    other.wall_margin = 300.0;
+    other.ball_radius = 50.0;
+    camera::FieldScene scene = shipped;
+    camera::SetField(scene, other, "other");
+    ExpectDrawnWhereTheWorldHasIt(scene, other);
+    // Built in place of the first field's shapes, not on top of them.
+    EXPECT_EQ(scene.boxes.size(), shipped.boxes.size() - 2);  // no gap: one box per end wall
+    EXPECT_EQ(scene.cylinders.size(), shipped.cylinders.size());
+}
+
+TEST(Scene, AFieldRecordNamesWhatIsWrong) {
+    const std::string m(MATERIALS);
+    const std::string field_materials =
+        "material carpet 1 2 3\nmaterial white 1 2 3\nmaterial yellow 1 2 3\n"
+        "material skyblue 1 2 3\nmaterial pink 1 2 3\n";
+    EXPECT_EQ(ErrorOf(ParseSceneText, m + field_materials + "field nowhere.world\n"),
+              "t.scene:10: field nowhere.world: no such file");
+    EXPECT_EQ(ErrorOf(ParseSceneText, m + "field " + DATA + "world/field_2004.world\n"),
+              "t.scene:5: material 'carpet' missing (the field's shapes are drawn in it)");
+    EXPECT_EQ(ErrorOf(ParseSceneText, m + field_materials + "field a\nfield b\n"),
+              "t.scene:11: a second field record (the first is on line 10)");
+    // The field file's own error, with its file and line.
+    const std::string bad = std::string(AIBO_BINARY_DIR) + "/scene_test_bad.world";
+    {
+        std::FILE* out = std::fopen(bad.c_str(), "w");
+        ASSERT_NE(out, nullptr);
+        std::fputs("# too wide\ngoal_width = 5000\n", out);
+        std::fclose(out);
+    }
+    EXPECT_EQ(ErrorOf(ParseSceneText, m + field_materials + "field " + bad + "\n"),
+              "t.scene:10: field " + bad +
+                  ":2: error: goal_width: must be positive and less than field_width");
+    std::remove(bad.c_str());
 }
 
 TEST(Scene, ErrorsNameFileAndLine) {

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,7 +51,11 @@ std::vector<std::string> Seeds(Parser parser) {
             return {Read("sample_robots/PingPong/Pinger/stub.cfg"),
                     Read("tests/integration/robots/Crasher/stub.cfg")};
         case Parser::SCENE:
-            return {Read("data/scenes/field_2004.scene")};
+            // The field record, relative to the shipped scene, made absolute: the fuzz
+            // input's file name is not the scene's.
+            return {std::regex_replace(Read("data/scenes/field_2004.scene"),
+                                       std::regex("field \\.\\./world/"),
+                                       "field " + std::string(AIBO_SOURCE_DIR) + "/data/world/")};
         case Parser::SCENARIO:
             return {Read("data/scenarios/match_2v2.scenario"),
                     Read("data/scenarios/ball_track.scenario")};

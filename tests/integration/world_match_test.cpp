@@ -5,6 +5,7 @@
 // monitor's GET /camera/<id>.png gets the camera panel a BallTrack robot sends on request.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -179,6 +180,45 @@ TEST_F(WorldMatch, TwoCrawlRobotsWalkForwardInLockStep) {
     while (std::getline(body, line)) last = line;
     const double alone_x = std::stod(last.substr(last.find(',') + 1));
     EXPECT_NEAR(red_x, alone_x, 1.0) << last;
+}
+
+// A robot's camera draws the world's field, not the one its own scene file names: in a world
+// whose goals are half as wide again the robot's first image (facing the far goal from its kick-off
+// place) differs from the one in the default world, and two runs in the default world give
+// the same image, byte for byte.
+TEST_F(WorldMatch, TheCameraDrawsTheWorldsField) {
+    auto first_frame = [&](const std::string& tag, const std::string& field) {
+        std::string port;
+        std::string args = "--ticks 40 --wait-for 1";
+        if (!field.empty()) {
+            aibo_test::WriteFile(m_dir / (tag + ".world"), field);
+            args += " --field '" + (m_dir / (tag + ".world")).string() + "'";
+        }
+        std::filesystem::remove(m_dir / "world.err");  // not the last world's port
+        auto world = StartWorld(args, &port);
+        EXPECT_FALSE(port.empty()) << aibo_test::Slurp(m_dir / "world.err");
+        auto robot = StartRobot(tag, port,
+                                "--dump-frames '" + (m_dir / tag).string() + "' --dump-every 1",
+                                "BallTrack");
+        EXPECT_EQ(world->Wait(), 0) << aibo_test::Slurp(m_dir / "world.err");
+        EXPECT_EQ(robot->Wait(), 0) << aibo_test::Slurp(m_dir / (tag + ".err"));
+        std::vector<std::filesystem::path> frames;
+        if (std::filesystem::is_directory(m_dir / tag)) {
+            for (const auto& e : std::filesystem::directory_iterator(m_dir / tag)) {
+                frames.push_back(e.path());
+            }
+        }
+        std::sort(frames.begin(), frames.end());
+        EXPECT_FALSE(frames.empty()) << tag;
+        return frames.empty() ? std::string() : aibo_test::Slurp(frames.front());
+    };
+    const std::string plain = first_frame("plain", "");
+    const std::string again = first_frame("again", "");
+    const std::string wide = first_frame("wide", "goal_width = 900\n");
+    ASSERT_FALSE(plain.empty());
+    EXPECT_TRUE(plain == again);
+    EXPECT_FALSE(wide.empty());
+    EXPECT_FALSE(plain == wide);
 }
 
 TEST_F(WorldMatch, AKilledRobotLeavesAndTheOtherKeepsTicking) {

@@ -113,6 +113,21 @@ TEST(FieldSpecTest, RejectsSpecsThatMakeNoSense) {
               }));
 }
 
+// What only the cameras see is checked as the physics is: a goalie's box narrower than its
+// goal, or a beacon inside its wall, is an error naming the line.
+TEST(FieldSpecTest, TheCamerasPartsMustFitTheField) {
+    const FieldLoad load = ParseFieldSpec(
+        "goal_area_width = 500\n"
+        "beacon_distance = 20\n",
+        "seen.world");
+    EXPECT_EQ(Errors(load),
+              (std::vector<std::string>{
+                  "seen.world:1: error: goal_area_width: must lie between goal_width and field_width",
+                  "seen.world:2: error: beacon_distance: must be at least beacon_radius (a beacon "
+                  "stands outside the wall)",
+              }));
+}
+
 TEST(FieldSpecTest, MissingFileIsOneError) {
     const FieldLoad load = LoadFieldSpec("/nonexistent/field.world");
     EXPECT_EQ(

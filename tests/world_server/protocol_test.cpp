@@ -53,6 +53,7 @@ std::vector<Message> SampleMessages() {
     welcome.first_tick = 12;
     welcome.start = {-1000.0, 300.0, 0.0};
     welcome.seed = 0x0123456789abcdefull;
+    welcome.field = "goal_width = 800\n";
     return {hello,
             welcome,
             world::Reject{"the field is full"},
@@ -120,9 +121,10 @@ TEST(WorldProtocol, FrameLayoutIsLittleEndianWithTypeByte) {
     welcome.start = {1.0, 0.0, 0.0};
     welcome.seed = 1;
     std::vector<uint8_t> frame = world::EncodeFrame(welcome);
-    // id, tick length, first tick (3 x u32), pose (3 x f64), seed (u64).
-    ASSERT_EQ(frame.size(), world::FRAME_HEADER_SIZE + 12 + 24 + 8);
-    EXPECT_EQ(frame[0], 44);
+    // id, tick length, first tick (3 x u32), pose (3 x f64), seed (u64), field (an empty
+    // string: its u16 length).
+    ASSERT_EQ(frame.size(), world::FRAME_HEADER_SIZE + 12 + 24 + 8 + 2);
+    EXPECT_EQ(frame[0], 46);
     EXPECT_EQ(frame[1], 0);
     EXPECT_EQ(frame[4], static_cast<uint8_t>(world::MessageType::WELCOME));
     EXPECT_EQ(frame[5], 0x01);
@@ -132,8 +134,11 @@ TEST(WorldProtocol, FrameLayoutIsLittleEndianWithTypeByte) {
     // 1.0 is 0x3FF0000000000000: its high bytes come last.
     EXPECT_EQ(frame[17 + 6], 0xF0);
     EXPECT_EQ(frame[17 + 7], 0x3F);
+    // The seed's low byte first, then the field's length, 0.
+    EXPECT_EQ(frame[frame.size() - 10], 1);
+    EXPECT_EQ(frame[frame.size() - 3], 0);
+    EXPECT_EQ(frame[frame.size() - 2], 0);
     EXPECT_EQ(frame.back(), 0);
-    EXPECT_EQ(frame[frame.size() - 8], 1);
 }
 
 TEST(WorldProtocol, DecoderTakesBytesOneAtATime) {
@@ -210,7 +215,7 @@ TEST(WorldProtocol, BadStringLengthFails) {
     world::DecodeError error = DecodeFails(RawFrame(3, {10, 0, 'a', 'b', 'c'}));
     EXPECT_EQ(error.kind, DecodeErrorKind::BAD_STRING);
     // A robot name over the limit, even with the bytes present.
-    std::vector<uint8_t> payload = {1, 0, 65, 0};
+    std::vector<uint8_t> payload = {world::PROTOCOL_VERSION & 0xff, world::PROTOCOL_VERSION >> 8, 65, 0};
     payload.insert(payload.end(), 65, 'x');
     payload.push_back(0);
     payload.push_back(0);

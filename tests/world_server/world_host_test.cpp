@@ -165,6 +165,20 @@ TEST(WorldHost, KickOffSlotsByTeamAndJoinOrder) {
     EXPECT_EQ(red1.welcome.start.y, world::KickOffPose(world::Team::Red, 1).y);
 }
 
+// Every robot's camera draws the world's field: the Welcome carries it, whole.
+TEST(WorldHost, TheWelcomeCarriesTheWorldsField) {
+    world::SimulationOptions options;
+    options.field.goal_width = 800.0;
+    options.field.beacon_x = 1200.0;
+    HostFixture world(options);
+    FakeRobot robot = Join(world, "r0");
+    const world::FieldLoad field = world::ParseFieldSpec(robot.welcome.field, "welcome");
+    ASSERT_TRUE(field.ok()) << robot.welcome.field;
+    EXPECT_EQ(field.spec.goal_width, 800.0);
+    EXPECT_EQ(field.spec.beacon_x, 1200.0);
+    EXPECT_EQ(world::DumpFieldSpec(field.spec), world::DumpFieldSpec(options.field));
+}
+
 TEST(WorldHost, TheSlotOfARobotThatLeftIsUsedAgain) {
     HostFixture world;
     FakeRobot stays = Join(world, "stays");

@@ -50,6 +50,31 @@ const std::vector<FieldParameter>& FieldParameters() {
         {"goal_width", "mm", "goal mouth between the posts' centres", &FieldSpec::goal_width, 1.0, 100000.0},
         {"goal_depth", "mm", "depth of the goal box behind the goal line", &FieldSpec::goal_depth, 0.0, 10000.0},
         {"goal_post_radius", "mm", "radius of a goal post", &FieldSpec::goal_post_radius, 0.0, 1000.0},
+        {"wall_height", "mm", "height of the walls (the cameras see it; the ball cannot pass)",
+         &FieldSpec::wall_height, 1.0, 10000.0},
+        {"wall_thickness", "mm", "thickness of the walls, outwards from their inner faces",
+         &FieldSpec::wall_thickness, 1.0, 1000.0},
+        {"goal_height", "mm", "height of the goals' walls and posts", &FieldSpec::goal_height,
+         1.0, 10000.0},
+        {"line_width", "mm", "width of the white lines (drawn inside the playing area)",
+         &FieldSpec::line_width, 1.0, 1000.0},
+        {"centre_circle_radius", "mm", "outer radius of the centre circle's line",
+         &FieldSpec::centre_circle_radius, 0.0, 100000.0},
+        {"goal_area_width", "mm", "width of the goalie's box in front of each goal",
+         &FieldSpec::goal_area_width, 0.0, 100000.0},
+        {"goal_area_depth", "mm", "depth of the goalie's box from the goal line",
+         &FieldSpec::goal_area_depth, 0.0, 100000.0},
+        {"beacon_x", "mm", "distance of the four beacons from the halfway line",
+         &FieldSpec::beacon_x, 0.0, 100000.0},
+        {"beacon_distance", "mm", "distance of a beacon's axis outside its side wall",
+         &FieldSpec::beacon_distance, 0.0, 10000.0},
+        {"beacon_radius", "mm", "radius of a beacon", &FieldSpec::beacon_radius, 1.0, 1000.0},
+        {"beacon_post_height", "mm", "height of a beacon's white post under its colours",
+         &FieldSpec::beacon_post_height, 0.0, 10000.0},
+        {"beacon_band_height", "mm", "height of each of a beacon's two colour bands",
+         &FieldSpec::beacon_band_height, 1.0, 10000.0},
+        {"carpet_margin", "mm", "how far the carpet reaches beyond the walls",
+         &FieldSpec::carpet_margin, 0.0, 100000.0},
         {"ball_radius", "mm", "radius of the ball", &FieldSpec::ball_radius, 1.0, 1000.0},
         {"ball_deceleration", "mm/s^2", "rolling friction as a constant deceleration",
          &FieldSpec::ball_deceleration, 0.0, 1e6},
@@ -133,6 +158,18 @@ void Validate(const FieldSpec& s, const std::map<std::string, int>& lines, const
               s.throw_in_inset < s.HalfLength(),
           "throw_in_inset", "must be at least ball_radius and less than half the field's width");
     check(s.tick_s > 0.0, "tick_s", "must be positive");
+    // (Said only of a goal that fits: one too wide is its own error above.)
+    check(s.goal_width >= s.field_width ||
+              (s.goal_area_width < s.field_width && s.goal_area_width > s.goal_width),
+          "goal_area_width", "must lie between goal_width and field_width");
+    check(s.goal_area_depth < s.HalfLength(), "goal_area_depth",
+          "must be less than half the field's length");
+    check(s.centre_circle_radius < s.HalfWidth() && s.centre_circle_radius < s.HalfLength(),
+          "centre_circle_radius", "must fit inside the playing area");
+    check(s.beacon_x < s.HalfLength() + s.wall_margin, "beacon_x",
+          "must be less than half the field's length plus wall_margin");
+    check(s.beacon_distance >= s.beacon_radius, "beacon_distance",
+          "must be at least beacon_radius (a beacon stands outside the wall)");
 }
 
 }  // namespace
@@ -217,8 +254,12 @@ FieldLoad LoadFieldSpec(const std::filesystem::path& path) {
 
 std::string DumpFieldSpec(const FieldSpec& spec) {
     std::string out =
-        "# The world's field and physics: `name = value`, one per line; a name left out\n"
-        "# keeps its default (the RoboCup 4-legged league's field of 2003/2004).\n";
+        "# The field: `name = value`, one per line; a name left out keeps its default (the\n"
+        "# RoboCup 4-legged league's field of 2003/2004). The one description of the field:\n"
+        "# the world's physics reads it, and the cameras' scene builds its carpet, walls,\n"
+        "# goals, lines and beacons from it (a .scene file's `field` record names it; in a\n"
+        "# world, every robot's camera draws the world's own). A .scene file holds only what\n"
+        "# is the renderer's: materials, light, background.\n";
     for (const FieldParameter& p : FieldParameters()) {
         char number[64];
         const auto result = std::to_chars(number, number + sizeof(number), spec.*(p.member));

@@ -30,7 +30,7 @@ bool operator==(const Hello& a, const Hello& b) {
 }
 bool operator==(const Welcome& a, const Welcome& b) {
     return a.robot_id == b.robot_id && a.tick_us == b.tick_us && a.first_tick == b.first_tick &&
-           a.start == b.start && a.seed == b.seed;
+           a.start == b.start && a.seed == b.seed && a.field == b.field;
 }
 bool operator==(const Reject& a, const Reject& b) { return a.reason == b.reason; }
 bool operator==(const RobotTick& a, const RobotTick& b) {
@@ -329,6 +329,7 @@ struct PayloadWriter {
         w.U32(m.first_tick);
         WritePose(w, m.start);
         w.U64(m.seed);
+        w.Str(m.field, MAX_FIELD_TEXT_LENGTH, "field");
     }
     void operator()(const Reject& m) const { w.Str(m.reason, MAX_REASON_LENGTH, "reason"); }
     void operator()(const RobotTick& m) const {
@@ -404,6 +405,7 @@ std::variant<Message, DecodeError> DecodeWelcome(Reader& r) {
     m.first_tick = r.U32("first tick");
     m.start = ReadPose(r);
     m.seed = r.U64("seed");
+    m.field = r.Str(MAX_FIELD_TEXT_LENGTH, "field");
     return r.Finish(std::move(m));
 }
 

@@ -157,6 +157,7 @@ WorldHost::JoinResult SimulationHost::OnJoin(const Hello& hello, const std::stri
     welcome.first_tick = static_cast<uint32_t>(m_realtime ? m_state.tick : m_lockstep.Tick());
     welcome.start = pose;
     welcome.seed = m_options.seed;
+    welcome.field = DumpFieldSpec(m_options.field);
     result.welcome = welcome;
     Log("world: robot " + std::to_string(id) + " " + hello.robot_name + " (" +
         TeamName(hello.team) + ") from " + peer + " joins at " + Fixed(pose.x, 0) + ", " +

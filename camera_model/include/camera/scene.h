@@ -10,10 +10,14 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "world/field.h"
 
 namespace camera {
 
@@ -65,9 +69,28 @@ struct FieldScene {
     double light[3] = {0, 0, 1};  // direction towards the light, field frame
     double ambient = 0.5;         // share of a material's colour lit from everywhere
 
+    // The field these shapes were built from (SetField), if any: the shapes past the
+    // file's own are its carpet, walls, goals, lines and beacons.
+    std::optional<world::FieldSpec> field;
+    struct {
+        std::size_t boxes = 0, cylinders = 0, rings = 0;
+    } own;  // how many shapes the scene file drew itself, before the field's
+
     // The index of a material, or -1.
     int FindMaterial(const std::string& name) const;
 };
+
+// The materials the field's shapes are drawn in.
+constexpr const char* FIELD_MATERIALS[] = {"carpet", "white", "yellow", "skyblue", "pink"};
+
+// Builds the field's shapes from the one description of the field the world's physics also
+// reads (world/field.h), in place of any an earlier call built: the carpet, the walls with
+// their inner faces where the world's walls are (BuildGeometry's segments, thickened
+// outwards), the goals (yellow at +x, sky blue at -x, coloured inside) with their posts, the
+// lines inside the playing area and the four beacons (pink with the colour of the goal at
+// their end; pink on top on the +y side). Throws ParseError naming `where` if the scene
+// lacks one of FIELD_MATERIALS.
+void SetField(FieldScene& scene, const world::FieldSpec& spec, const std::string& where);
 
 // Parses a .scene file's text; `file` names it in errors.
 FieldScene ParseScene(const std::string& text, const std::string& file);

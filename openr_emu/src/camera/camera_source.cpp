@@ -231,7 +231,9 @@ CameraImageSource::CameraImageSource(const CameraSourceOptions& options, PoseNow
       m_scene(::camera::LoadScene(options.scene_path)),
       m_model(new ::camera::CmosModel(ProfileFor(options.profile))),
       m_exposed(::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT),
-      m_sensor(::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT) {}
+      m_sensor(::camera::SENSOR_WIDTH, ::camera::SENSOR_HEIGHT) {
+    if (options.field) ::camera::SetField(m_scene, *options.field, options.scene_path);
+}
 
 CameraImageSource::~CameraImageSource() = default;
 

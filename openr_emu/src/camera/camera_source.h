@@ -24,12 +24,15 @@
 #include <vector>
 
 #include "body/image_sensor.h"
+#include "world/field.h"
 
 namespace openr {
 namespace image {
 
 struct CameraSourceOptions {
     std::string scene_path;        // the field (data/scenes/field_2004.scene)
+    // A field to draw in place of the one the scene names (a world's, from its Welcome).
+    std::optional<world::FieldSpec> field;
     std::string profile = "full";  // a preset name or a profile file
     // Where to write what the robot sees (render, CMOS image, layers,
     // colour classes side by side), every dump_every-th image; empty: never.

@@ -40,6 +40,28 @@ struct FieldSpec {
     double goal_depth = 300.0;
     double goal_post_radius = 20.0;
 
+    // What the cameras see of the field besides (the renderer builds its shapes from these,
+    // camera/field_shapes.h; the world's physics has walls without height or thickness).
+    // Walls 100 mm high, goals 300 mm high and coloured inside, lines 25 mm wide; the league's
+    // rules of 2003/2004 as the paper draws them; the goal area's size and the beacons' places
+    // are assumptions (docs in data/world/field_2004.world).
+    double wall_height = 100.0;
+    double wall_thickness = 20.0;
+    double goal_height = 300.0;
+    double line_width = 25.0;
+    double centre_circle_radius = 180.0;  // to the line's outer edge
+    double goal_area_width = 1000.0;
+    double goal_area_depth = 450.0;
+    // Four beacons, a white post under two colour bands, beside the side walls at x =
+    // +-beacon_x, their centres beacon_distance outside the walls' outer faces.
+    double beacon_x = 1350.0;
+    double beacon_distance = 150.0;
+    double beacon_radius = 50.0;
+    double beacon_post_height = 200.0;
+    double beacon_band_height = 100.0;
+    // How far the carpet reaches beyond the walls' outer faces (under the beacons).
+    double carpet_margin = 400.0;
+
     double ball_radius = 42.0;
     // Rolling friction as a constant deceleration (mm/s^2). With 500 a ball
     // kicked at 2 m/s rolls 4 m, about a field's length, as a strong kick of

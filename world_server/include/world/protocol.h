@@ -35,8 +35,9 @@
 
 namespace world {
 
-// The version this build speaks; a Hello with any other is refused.
-constexpr uint16_t PROTOCOL_VERSION = 1;
+// The version this build speaks; a Hello with any other is refused. 2: the Welcome carries
+// the world's field.
+constexpr uint16_t PROTOCOL_VERSION = 2;
 // Bytes before a frame's payload: its length (u32) and its type (u8).
 constexpr size_t FRAME_HEADER_SIZE = 5;
 // The largest payload either side accepts. A WorldTick for 32 robots with 20 joints each is
@@ -47,6 +48,8 @@ constexpr size_t MAX_CAMERA_PAYLOAD_SIZE = 1024 * 1024;
 // Limits on strings, so a name cannot fill a log line or a frame.
 constexpr size_t MAX_NAME_LENGTH = 64;
 constexpr size_t MAX_REASON_LENGTH = 512;
+// A field file's text, as the Welcome carries it (the 2004 field's is about 3 KiB).
+constexpr size_t MAX_FIELD_TEXT_LENGTH = 16 * 1024;
 // The model name a Hello must carry: the only body the world knows.
 constexpr const char* MODEL_ERS210 = "ERS-210";
 
@@ -117,6 +120,9 @@ struct Welcome {
     uint32_t first_tick = 0;
     Pose start;
     uint64_t seed = 0;
+    // The world's field as a field file (DumpFieldSpec): each robot's camera draws its walls,
+    // goals and lines from it. Empty: a host with no field of its own (the robot's scene's).
+    std::string field;
 };
 
 // World to robot: refused; the world closes the connection after it.
