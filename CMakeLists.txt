@@ -41,6 +41,7 @@ if(AIBO_BUILD_TESTS)
 endif()
 
 add_subdirectory(aperios_emu)
+add_subdirectory(cli)
 add_subdirectory(openr_emu)
 add_subdirectory(camera_model)
 add_subdirectory(world_server)

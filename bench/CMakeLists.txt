@@ -62,7 +62,7 @@ set_target_properties(camera_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 aibo_target_warnings(camera_bench)
 
 add_executable(cmos_tradeoff cmos_tradeoff.cpp)
-target_link_libraries(cmos_tradeoff PRIVATE aibo::camera)
+target_link_libraries(cmos_tradeoff PRIVATE aibo::camera aibo::cli)
 set_target_properties(cmos_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(cmos_tradeoff)
 # --- end CMOS camera model ---
@@ -78,7 +78,7 @@ endif()
 set_target_properties(frame_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(frame_bench)
 add_executable(camera_tradeoff camera_tradeoff.cpp)
-target_link_libraries(camera_tradeoff PRIVATE aibo::camera)
+target_link_libraries(camera_tradeoff PRIVATE aibo::camera aibo::cli)
 target_compile_definitions(camera_tradeoff PRIVATE AIBO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(camera_tradeoff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(camera_tradeoff)

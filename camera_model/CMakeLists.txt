@@ -17,7 +17,7 @@ target_sources(camera_model PRIVATE src/pose.cpp src/png.cpp src/renderer.cpp sr
 target_link_libraries(camera_model PRIVATE PkgConfig::OSMESA glm::glm ZLIB::ZLIB)
 
 add_executable(aibo-camera app/aibo_camera.cpp)
-target_link_libraries(aibo-camera PRIVATE camera_model)
+target_link_libraries(aibo-camera PRIVATE camera_model aibo::cli)
 aibo_target_warnings(aibo-camera)
 # --- end scene and renderer
 # The multiresolution filter (layers H, M, L) and the colour detection engine

@@ -3,7 +3,7 @@
 # camera (camera_model) and, in a world, the world's client (world_server).
 add_executable(aibo-robot aibo_robot.cpp world_link.cpp)
 target_link_libraries(aibo-robot PRIVATE aibo::aperios aibo::openr aibo::objectcomm aibo::body aibo::net
-                                         aibo::openr_camera world_host)
+                                         aibo::openr_camera world_host aibo::cli)
 target_compile_definitions(aibo-robot PRIVATE AIBO_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 aibo_target_warnings(aibo-robot)
 target_compile_options(aibo-robot PRIVATE -fno-omit-frame-pointer)  # see aperios_emu/CMakeLists.txt

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "aperios/crash.h"
+#include "cli/command_line.h"
 #include "aperios/ms_path.h"
 #include "aperios/runner.h"
 #include "body/body_state.h"
@@ -29,71 +30,10 @@
 
 namespace {
 
-void Usage(FILE* out) {
-    std::fprintf(
-        out,
-        "usage: aibo-robot MS_DIR [options]\n"
-        "Boots the OPEN-R objects of a memory-stick tree (MS_DIR/OPEN-R/MW/CONF/OBJECT.CFG)\n"
-        "on the emulated ERS-210 and runs them in virtual time.\n\n"
-        "options:\n"
-        "  --duration SECONDS   stop after this much virtual time (default: until SIGINT)\n"
-        "  --watchdog SECONDS   end the run when one entry runs this long (wall time;\n"
-        "                       default 30, 0: off)\n"
-        "  --realtime           pace virtual time to the wall clock\n"
-        "  --design NAME        robot design for [NAME] config sections (default ERS-210)\n"
-        "  --message-cost US    virtual microseconds one message costs (default %lld)\n"
-        "  --trace FILE         write one line per dispatched message to FILE (also\n"
-        "                       --trace messages=FILE)\n"
-        "  --trace outputs=FILE what the effector sets, as CSV\n"
-        "  --trace joints=FILE  each joint's command and measured angle, as CSV\n"
-        "  --trace body=FILE    the body's pose, stance and camera height, as CSV\n"
-        "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
-        "  --pause-at SECONDS   press the pause switch at this virtual time\n"
-        "  --lifted             hold the body in the air: no paw touches the ground\n"
-        "  --press NAME@T+D     press a touch sensor (head, head-front, chin, back) at T s\n"
-        "                       for D s; repeatable\n"
-        "  --start X,Y,DEG      start on the field at X, Y mm facing DEG (default 0,0,0:\n"
-        "                       the centre, facing +x)\n"
-        "  --speaker-wav FILE   write what the speaker plays to FILE (WAV, its own format)\n"
-        "  --mic-wav FILE       the mic hears FILE (WAV, 16000 Hz 16-bit, mono or stereo),\n"
-        "                       then silence (default: silence)\n"
-        "camera (OVirtualRobotComm.FbkImageSensor, on the embedded field):\n"
-        "  --scene FILE         the field (default %s/scenes/field_2004.scene)\n"
-        "  --scenario FILE      the ball and robots; the first robot is this one (default:\n"
-        "                       no ball, this robot at the centre facing the +x goal)\n"
-        "  --ball-at T,X,Y      at T seconds the ball is at X,Y mm (repeatable)\n"
-        "  --camera-profile P   ideal, paper, full (default) or a profile file\n"
-        "  --dump-frames DIR    every 25th image as DIR/frame_N.png: render, CMOS image,\n"
-        "                       colour classes; layers H, M, L\n"
-        "  --dump-every N       dump every Nth image instead\n"
-        "world server (aibo-world):\n"
-        "  --world HOST:PORT    join the world there: it places the robot (its start pose\n"
-        "                       replaces --start), moves it each 8 ms frame in lock-step, and\n"
-        "                       the camera draws its ball and robots (replacing --scenario's)\n"
-        "  --name NAME          the robot's name in the world (default: MS_DIR's last part)\n"
-        "  --team red|blue      its team (default red)\n"
-        "  --world-timeout S    a world silent this long is gone: stop (default 600)\n"
-        "network (the IPStack object, over the host's sockets):\n"
-        "  --net-port-offset K  the robot's port P is served on host port P + K (default 0)\n"
-        "  --net-ip ADDR        the robot's own address (default: ETHER_IP of its\n"
-        "                       WLANCONF.TXT, else 10.0.1.100); aibo-match gives each its own\n"
-        "  --net-bind ADDR      host address the robot's ports are served on (default\n"
-        "                       127.0.0.1)\n"
-        "  --net-route A=HOST   the robot's packets to address A go to HOST (default: every\n"
-        "                       address but the robot's own and 127.x goes to 127.0.0.1)\n"
-        "                       (the robot's own addresses: MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT,\n"
-        "                       its host table: MS/OPEN-R/SYSTEM/CONF/HOSTS)\n"
-        "  --help               this text\n\n"
-        "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
-        "crashed\n",
-        static_cast<long long>(aperios::KernelOptions().message_cost), AIBO_DATA_DIR,
-        aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
-}
-
-bool ParseDouble(const char* text, double* value) {
+bool ParseDouble(const std::string& text, double* value) {
     char* end = nullptr;
-    *value = std::strtod(text, &end);
-    return end != text && *end == 0 && *value >= 0;
+    *value = std::strtod(text.c_str(), &end);
+    return end != text.c_str() && *end == 0 && *value >= 0;
 }
 
 }  // namespace
@@ -119,221 +59,303 @@ int main(int argc, char** argv) {
     world_options.name.clear();
     openr::net::NetConfig net;
     std::optional<openr::net::Ip4> net_ip;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        auto value = [&](const char* name) -> const char* {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "aibo-robot: %s needs a value\n", name);
-                std::exit(1);
-            }
-            return argv[++i];
-        };
-        double number = 0;
-        if (arg == "--help" || arg == "-h") {
-            Usage(stdout);
-            return 0;
-        } else if (arg == "--duration") {
-            const char* text = value("--duration");
+    char exit_text[160];
+    std::snprintf(exit_text, sizeof exit_text,
+                  "\nexit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an "
+                  "object crashed\n",
+                  aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
+    cli::CommandLine command_line(
+        "aibo-robot",
+        "usage: aibo-robot MS_DIR [options]\n"
+        "Boots the OPEN-R objects of a memory-stick tree (MS_DIR/OPEN-R/MW/CONF/OBJECT.CFG)\n"
+        "on the emulated ERS-210 and runs them in virtual time.\n\n",
+        1);
+    command_line.Epilogue(exit_text);
+    command_line.Value(
+        "--duration", "SECONDS", "stop after this much virtual time (default: until SIGINT)",
+        [&](const std::string& text) -> std::string {
+            double number = 0;
             // Up to about 31 years: the microseconds of virtual time must fit their int64.
             if (!ParseDouble(text, &number) || !(number >= 0.0 && number <= 1e9)) {
-                std::fprintf(stderr, "aibo-robot: --duration: not a number of seconds from 0 to "
-                                     "1e9: %s\n", text);
-                return 1;
+                return "--duration: not a number of seconds from 0 to 1e9: " + text;
             }
             options.duration_s = number;
-        } else if (arg == "--watchdog") {
-            const char* text = value("--watchdog");
-            if (!ParseDouble(text, &number) || !(number >= 0.0 && number <= 1e6)) {
-                std::fprintf(stderr, "aibo-robot: --watchdog: not a number of seconds from 0 "
-                                     "(off) to 1e6: %s\n", text);
-                return 1;
-            }
-            options.watchdog.entry_limit_s = number;
-        } else if (arg == "--pause-at") {
-            const char* text = value("--pause-at");
-            if (!ParseDouble(text, &number)) {
-                std::fprintf(stderr, "aibo-robot: --pause-at: not a number of seconds: %s\n", text);
-                return 1;
-            }
-            pause_at = number;
-        } else if (arg == "--press") {
-            const char* text = value("--press");
-            std::string error;
-            std::optional<openr::body::Press> press = openr::body::ParsePress(text, &error);
-            if (!press) {
-                std::fprintf(stderr, "aibo-robot: --press: %s\n", error.c_str());
-                return 1;
-            }
-            openr::body::ProcessTouch().Schedule(*press);
-        } else if (arg == "--start") {
+            return "";
+        });
+    command_line.Value("--watchdog", "SECONDS",
+                       "end the run when one entry runs this long (wall time;\n"
+                       "default 30, 0: off)",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number) || !(number >= 0.0 && number <= 1e6)) {
+                               return "--watchdog: not a number of seconds from 0 (off) to 1e6: " +
+                                      text;
+                           }
+                           options.watchdog.entry_limit_s = number;
+                           return "";
+                       });
+    command_line.Flag("--realtime", "pace virtual time to the wall clock",
+                      [&] { options.realtime = true; });
+    command_line.Value("--design", "NAME",
+                       "robot design for [NAME] config sections (default ERS-210)",
+                       [&](const std::string& text) -> std::string {
+                           options.design = text;
+                           return "";
+                       });
+    command_line.Value("--message-cost", "US",
+                       "virtual microseconds one message costs (default " +
+                           std::to_string(aperios::KernelOptions().message_cost) + ")",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number)) {
+                               return "--message-cost: not a number: " + text;
+                           }
+                           options.message_cost = static_cast<aperios::Micros>(number);
+                           return "";
+                       });
+    auto trace_to = [](std::string& file) {
+        return [&file](const std::string& text) -> std::string {
+            file = text;
+            return "";
+        };
+    };
+    command_line.Kind("--trace", "", "FILE",
+                      "write one line per dispatched message to FILE (also\n"
+                      "--trace messages=FILE)",
+                      trace_to(options.trace_file));
+    command_line.Kind("--trace", "messages", "FILE", "the same as --trace FILE",
+                      trace_to(options.trace_file));
+    command_line.Kind("--trace", "outputs", "FILE", "what the effector sets, as CSV",
+                      trace_to(outputs_file));
+    command_line.Kind("--trace", "joints", "FILE",
+                      "each joint's command and measured angle, as CSV", trace_to(joints_file));
+    command_line.Kind("--trace", "body", "FILE",
+                      "the body's pose, stance and camera height, as CSV", trace_to(body_file));
+    command_line.Flag("--trace-hash", "print a hash of the whole run at the end (stderr)",
+                      [&] { print_hash = true; });
+    command_line.Value("--pause-at", "SECONDS", "press the pause switch at this virtual time",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number)) {
+                               return "--pause-at: not a number of seconds: " + text;
+                           }
+                           pause_at = number;
+                           return "";
+                       });
+    command_line.Flag("--lifted", "hold the body in the air: no paw touches the ground",
+                      [&] { lifted = true; });
+    command_line.Value("--press", "NAME@T+D",
+                       "press a touch sensor (head, head-front, chin, back) at T s\n"
+                       "for D s; repeatable",
+                       [&](const std::string& text) -> std::string {
+                           std::string error;
+                           std::optional<openr::body::Press> press =
+                               openr::body::ParsePress(text, &error);
+                           if (!press) return "--press: " + error;
+                           openr::body::ProcessTouch().Schedule(*press);
+                           return "";
+                       });
+    command_line.Value(
+        "--start", "X,Y,DEG",
+        "start on the field at X, Y mm facing DEG (default 0,0,0:\n"
+        "the centre, facing +x)",
+        [&](const std::string& text) -> std::string {
             start_given = true;
-            const char* text = value("--start");
             char* end = nullptr;
-            const char* at = text;
+            const char* at = text.c_str();
             for (int k = 0; k < 3; ++k) {
                 start[k] = std::strtod(at, &end);
                 bool separator_ok = k < 2 ? *end == ',' : *end == 0;
                 if (end == at || !separator_ok || !std::isfinite(start[k])) {
-                    std::fprintf(stderr,
-                                 "aibo-robot: --start: expected X,Y,DEG (mm, mm, degrees): %s\n",
-                                 text);
-                    return 1;
+                    return "--start: expected X,Y,DEG (mm, mm, degrees): " + text;
                 }
                 at = end + 1;
             }
             const openr::body::EmbeddedField field;
             if (std::fabs(start[0]) >= field.half_length_mm ||
                 std::fabs(start[1]) >= field.half_width_mm) {
-                std::fprintf(stderr,
-                             "aibo-robot: --start: %s is outside the field's walls (|x| < %g, "
-                             "|y| < %g mm)\n",
-                             text, field.half_length_mm, field.half_width_mm);
-                return 1;
+                char message[256];
+                std::snprintf(message, sizeof message,
+                              "--start: %s is outside the field's walls (|x| < %g, |y| < %g mm)",
+                              text.c_str(), field.half_length_mm, field.half_width_mm);
+                return message;
             }
-        } else if (arg == "--lifted") {
-            lifted = true;
-        } else if (arg == "--realtime") {
-            options.realtime = true;
-        } else if (arg == "--design") {
-            options.design = value("--design");
-        } else if (arg == "--message-cost") {
-            const char* text = value("--message-cost");
-            if (!ParseDouble(text, &number)) {
-                std::fprintf(stderr, "aibo-robot: --message-cost: not a number: %s\n", text);
-                return 1;
-            }
-            options.message_cost = static_cast<aperios::Micros>(number);
-        } else if (arg == "--trace") {
-            std::string what = value("--trace");
-            if (what.rfind("outputs=", 0) == 0) {
-                outputs_file = what.substr(8);
-            } else if (what.rfind("joints=", 0) == 0) {
-                joints_file = what.substr(7);
-            } else if (what.rfind("body=", 0) == 0) {
-                body_file = what.substr(5);
-            } else if (what.rfind("messages=", 0) == 0) {
-                options.trace_file = what.substr(9);
-            } else {
-                options.trace_file = what;
-            }
-        } else if (arg == "--speaker-wav") {
-            speaker_wav = value("--speaker-wav");
-        } else if (arg == "--mic-wav") {
-            mic_wav = value("--mic-wav");
-        } else if (arg == "--scene") {
-            camera.scene_path = value("--scene");
-        } else if (arg == "--scenario") {
-            scenario_file = value("--scenario");
-        } else if (arg == "--ball-at") {
-            const char* text = value("--ball-at");
-            openr::image::BallMove move;
-            if (!openr::image::ParseBallMove(text, &move)) {
-                std::fprintf(stderr,
-                             "aibo-robot: --ball-at: not T,X,Y (s from 0 to %g, mm within %g of the "
-                             "centre): %s\n",
-                             openr::image::MAX_BALL_MOVE_S, openr::image::MAX_BALL_MOVE_MM, text);
-                return 1;
-            }
-            ball_moves.push_back(move);
-        } else if (arg == "--camera-profile") {
-            camera.profile = value("--camera-profile");
-        } else if (arg == "--dump-frames") {
-            camera.dump_dir = value("--dump-frames");
-        } else if (arg == "--dump-every") {
-            const char* text = value("--dump-every");
-            if (!ParseDouble(text, &number) || number < 1) {
-                std::fprintf(stderr, "aibo-robot: --dump-every: not a positive count: %s\n", text);
-                return 1;
-            }
-            camera.dump_every = static_cast<int>(number);
-        } else if (arg == "--world") {
-            const char* text = value("--world");
-            if (!aibo_robot::ParseWorldAddress(text, &world_options)) {
-                std::fprintf(stderr, "aibo-robot: --world: expected HOST:PORT: %s\n", text);
-                return 1;
-            }
-            world_given = true;
-        } else if (arg == "--name") {
-            world_options.name = value("--name");
-            if (world_options.name.empty() || world_options.name.size() > world::MAX_NAME_LENGTH) {
-                std::fprintf(stderr, "aibo-robot: --name: 1 to %zu characters\n",
-                             world::MAX_NAME_LENGTH);
-                return 1;
-            }
-        } else if (arg == "--team") {
-            std::string team = value("--team");
-            if (team == "red") {
-                world_options.team = world::Team::Red;
-            } else if (team == "blue") {
-                world_options.team = world::Team::Blue;
-            } else {
-                std::fprintf(stderr, "aibo-robot: --team: red or blue, not %s\n", team.c_str());
-                return 1;
-            }
-        } else if (arg == "--world-timeout") {
-            const char* text = value("--world-timeout");
-            if (!ParseDouble(text, &number) || number <= 0) {
-                std::fprintf(stderr, "aibo-robot: --world-timeout: not a number of seconds: %s\n",
-                             text);
-                return 1;
-            }
-            world_options.timeout = std::chrono::milliseconds(static_cast<long long>(number * 1e3));
-        } else if (arg == "--net-port-offset") {
-            const char* text = value("--net-port-offset");
-            char* end = nullptr;
-            long offset = std::strtol(text, &end, 10);
-            if (end == text || *end != 0 || offset < -65535 || offset > 65535) {
-                std::fprintf(stderr,
-                             "aibo-robot: --net-port-offset: an integer from -65535 to 65535, "
-                             "not %s\n",
-                             text);
-                return 1;
-            }
-            net.port_offset = static_cast<int>(offset);
-        } else if (arg == "--net-ip") {
-            std::string text = value("--net-ip");
-            openr::net::Ip4 address = 0;
-            if (!openr::net::ParseIp4(text, &address)) {
-                std::fprintf(stderr, "aibo-robot: --net-ip: not an IPv4 address: %s\n",
-                             text.c_str());
-                return 1;
-            }
-            net_ip = address;
-        } else if (arg == "--net-bind") {
-            net.bind_address = value("--net-bind");
-            openr::net::Ip4 ignored = 0;
-            if (!openr::net::ParseIp4(net.bind_address, &ignored)) {
-                std::fprintf(stderr, "aibo-robot: --net-bind: not an IPv4 address: %s\n",
-                             net.bind_address.c_str());
-                return 1;
-            }
-        } else if (arg == "--net-route") {
-            std::string text = value("--net-route");
-            size_t eq = text.find('=');
-            openr::net::Ip4 from = 0;
-            openr::net::Ip4 to = 0;
-            if (eq == std::string::npos || !openr::net::ParseIp4(text.substr(0, eq), &from) ||
-                !openr::net::ParseIp4(text.substr(eq + 1), &to)) {
-                std::fprintf(stderr, "aibo-robot: --net-route: expected A.B.C.D=E.F.G.H: %s\n",
-                             text.c_str());
-                return 1;
-            }
-            net.routes[from] = text.substr(eq + 1);
-        } else if (arg == "--trace-hash") {
-            print_hash = true;
-        } else if (!arg.empty() && arg[0] == '-') {
-            std::fprintf(stderr, "aibo-robot: unknown option %s\n", arg.c_str());
-            Usage(stderr);
-            return 1;
-        } else if (options.ms_dir.empty()) {
-            options.ms_dir = arg;
-        } else {
-            std::fprintf(stderr, "aibo-robot: more than one MS_DIR given\n");
-            return 1;
-        }
-    }
+            return "";
+        });
+    command_line.Value("--speaker-wav", "FILE",
+                       "write what the speaker plays to FILE (WAV, its own format)",
+                       [&](const std::string& text) -> std::string {
+                           speaker_wav = text;
+                           return "";
+                       });
+    command_line.Value("--mic-wav", "FILE",
+                       "the mic hears FILE (WAV, 16000 Hz 16-bit, mono or stereo),\n"
+                       "then silence (default: silence)",
+                       [&](const std::string& text) -> std::string {
+                           mic_wav = text;
+                           return "";
+                       });
+
+    command_line.Section("camera (OVirtualRobotComm.FbkImageSensor, on the embedded field):");
+    command_line.Value("--scene", "FILE",
+                       "the field (default " + std::string(AIBO_DATA_DIR) +
+                           "/scenes/field_2004.scene)",
+                       [&](const std::string& text) -> std::string {
+                           camera.scene_path = text;
+                           return "";
+                       });
+    command_line.Value("--scenario", "FILE",
+                       "the ball and robots; the first robot is this one (default:\n"
+                       "no ball, this robot at the centre facing the +x goal)",
+                       [&](const std::string& text) -> std::string {
+                           scenario_file = text;
+                           return "";
+                       });
+    command_line.Value("--ball-at", "T,X,Y", "at T seconds the ball is at X,Y mm (repeatable)",
+                       [&](const std::string& text) -> std::string {
+                           openr::image::BallMove move;
+                           if (!openr::image::ParseBallMove(text, &move)) {
+                               char message[256];
+                               std::snprintf(message, sizeof message,
+                                             "--ball-at: not T,X,Y (s from 0 to %g, mm within %g "
+                                             "of the centre): %s",
+                                             openr::image::MAX_BALL_MOVE_S,
+                                             openr::image::MAX_BALL_MOVE_MM, text.c_str());
+                               return message;
+                           }
+                           ball_moves.push_back(move);
+                           return "";
+                       });
+    command_line.Value("--camera-profile", "P", "ideal, paper, full (default) or a profile file",
+                       [&](const std::string& text) -> std::string {
+                           camera.profile = text;
+                           return "";
+                       });
+    command_line.Value("--dump-frames", "DIR",
+                       "every 25th image as DIR/frame_N.png: render, CMOS image,\n"
+                       "colour classes; layers H, M, L",
+                       [&](const std::string& text) -> std::string {
+                           camera.dump_dir = text;
+                           return "";
+                       });
+    command_line.Value("--dump-every", "N", "dump every Nth image instead",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number) || number < 1) {
+                               return "--dump-every: not a positive count: " + text;
+                           }
+                           camera.dump_every = static_cast<int>(number);
+                           return "";
+                       });
+
+    command_line.Section("world server (aibo-world):");
+    command_line.Value("--world", "HOST:PORT",
+                       "join the world there: it places the robot (its start pose\n"
+                       "replaces --start), moves it each 8 ms frame in lock-step, and\n"
+                       "the camera draws its ball and robots (replacing --scenario's)",
+                       [&](const std::string& text) -> std::string {
+                           if (!aibo_robot::ParseWorldAddress(text, &world_options)) {
+                               return "--world: expected HOST:PORT: " + text;
+                           }
+                           world_given = true;
+                           return "";
+                       });
+    command_line.Value("--name", "NAME",
+                       "the robot's name in the world (default: MS_DIR's last part)",
+                       [&](const std::string& text) -> std::string {
+                           world_options.name = text;
+                           if (world_options.name.empty() ||
+                               world_options.name.size() > world::MAX_NAME_LENGTH) {
+                               return "--name: 1 to " + std::to_string(world::MAX_NAME_LENGTH) +
+                                      " characters";
+                           }
+                           return "";
+                       });
+    command_line.Value("--team", "red|blue", "its team (default red)",
+                       [&](const std::string& team) -> std::string {
+                           if (team == "red") {
+                               world_options.team = world::Team::Red;
+                           } else if (team == "blue") {
+                               world_options.team = world::Team::Blue;
+                           } else {
+                               return "--team: red or blue, not " + team;
+                           }
+                           return "";
+                       });
+    command_line.Value("--world-timeout", "S",
+                       "a world silent this long is gone: stop (default 600)",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number) || number <= 0) {
+                               return "--world-timeout: not a number of seconds: " + text;
+                           }
+                           world_options.timeout =
+                               std::chrono::milliseconds(static_cast<long long>(number * 1e3));
+                           return "";
+                       });
+
+    command_line.Section("network (the IPStack object, over the host's sockets):");
+    command_line.Value("--net-port-offset", "K",
+                       "the robot's port P is served on host port P + K (default 0)",
+                       [&](const std::string& text) -> std::string {
+                           char* end = nullptr;
+                           long offset = std::strtol(text.c_str(), &end, 10);
+                           if (end == text.c_str() || *end != 0 || offset < -65535 ||
+                               offset > 65535) {
+                               return "--net-port-offset: an integer from -65535 to 65535, not " +
+                                      text;
+                           }
+                           net.port_offset = static_cast<int>(offset);
+                           return "";
+                       });
+    command_line.Value("--net-ip", "ADDR",
+                       "the robot's own address (default: ETHER_IP of its\n"
+                       "WLANCONF.TXT, else 10.0.1.100); aibo-match gives each its own",
+                       [&](const std::string& text) -> std::string {
+                           openr::net::Ip4 address = 0;
+                           if (!openr::net::ParseIp4(text, &address)) {
+                               return "--net-ip: not an IPv4 address: " + text;
+                           }
+                           net_ip = address;
+                           return "";
+                       });
+    command_line.Value("--net-bind", "ADDR",
+                       "host address the robot's ports are served on (default\n"
+                       "127.0.0.1)",
+                       [&](const std::string& text) -> std::string {
+                           net.bind_address = text;
+                           openr::net::Ip4 ignored = 0;
+                           if (!openr::net::ParseIp4(net.bind_address, &ignored)) {
+                               return "--net-bind: not an IPv4 address: " + net.bind_address;
+                           }
+                           return "";
+                       });
+    command_line.Value("--net-route", "A=HOST",
+                       "the robot's packets to address A go to HOST (default: every\n"
+                       "address but the robot's own and 127.x goes to 127.0.0.1);\n"
+                       "repeatable (the robot's own addresses:\n"
+                       "MS/OPEN-R/SYSTEM/CONF/WLANCONF.TXT, its host table:\n"
+                       "MS/OPEN-R/SYSTEM/CONF/HOSTS)",
+                       [&](const std::string& text) -> std::string {
+                           size_t eq = text.find('=');
+                           openr::net::Ip4 from = 0;
+                           openr::net::Ip4 to = 0;
+                           if (eq == std::string::npos ||
+                               !openr::net::ParseIp4(text.substr(0, eq), &from) ||
+                               !openr::net::ParseIp4(text.substr(eq + 1), &to)) {
+                               return "--net-route: expected A.B.C.D=E.F.G.H: " + text;
+                           }
+                           net.routes[from] = text.substr(eq + 1);
+                           return "";
+                       });
+    command_line.Positional([&](const std::string& arg) -> std::string {
+        if (!options.ms_dir.empty()) return "more than one MS_DIR given";
+        options.ms_dir = arg;
+        return "";
+    });
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
     if (options.ms_dir.empty()) {
-        Usage(stderr);
+        std::fputs(command_line.Help().c_str(), stderr);
         return 1;
     }
     setvbuf(stdout, nullptr, _IOLBF, 0);

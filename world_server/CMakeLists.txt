@@ -41,7 +41,7 @@ target_link_libraries(world_host PUBLIC world_net world_server)
 aibo_target_warnings(world_host)
 
 add_executable(aibo-world app/aibo_world.cpp)
-target_link_libraries(aibo-world PRIVATE world_host world_match world_monitor)
+target_link_libraries(aibo-world PRIVATE world_host world_match world_monitor aibo::cli)
 target_compile_definitions(aibo-world PRIVATE AIBO_MONITOR_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")
 aibo_target_warnings(aibo-world)
 # --- end protocol and network ---------------------------------------------------------------
@@ -57,7 +57,7 @@ target_link_libraries(world_match PRIVATE aperios_config world_server)
 aibo_target_warnings(world_match)
 
 add_executable(aibo-match app/aibo_match.cpp)
-target_link_libraries(aibo-match PRIVATE world_match)
+target_link_libraries(aibo-match PRIVATE world_match aibo::cli)
 aibo_target_warnings(aibo-match)
 # --- end of the match launcher --------------------------------------------------------------
 # --- Web monitor (world_monitor, aibo-monitor-demo) -----------------------------------------
@@ -72,7 +72,7 @@ target_compile_definitions(world_monitor PUBLIC BOOST_ASIO_NO_DEPRECATED)
 aibo_target_warnings(world_monitor)
 
 add_executable(aibo-monitor-demo app/aibo_monitor_demo.cpp)
-target_link_libraries(aibo-monitor-demo PRIVATE world_monitor)
+target_link_libraries(aibo-monitor-demo PRIVATE world_monitor aibo::cli)
 target_compile_definitions(aibo-monitor-demo PRIVATE
   AIBO_MONITOR_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")
 aibo_target_warnings(aibo-monitor-demo)

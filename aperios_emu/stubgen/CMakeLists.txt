@@ -8,7 +8,7 @@ target_compile_features(stubgen_core PUBLIC cxx_std_17)
 aibo_target_warnings(stubgen_core)
 
 add_executable(stubgen2 main.cpp)
-target_link_libraries(stubgen2 PRIVATE stubgen_core)
+target_link_libraries(stubgen2 PRIVATE stubgen_core aibo_cli)
 set_target_properties(stubgen2 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${AIBO_SDK_ROOT}/OPEN_R/bin)
 aibo_target_warnings(stubgen2)
 install(TARGETS stubgen2 DESTINATION OPEN_R/bin)

@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "cli/command_line.h"
 #include "stubgen.h"
 
 namespace {
@@ -24,12 +26,6 @@ namespace sg = aperios::stubgen;
 
 constexpr int EXIT_CONFIG_ERROR = 1;
 constexpr int EXIT_USAGE = 2;
-
-void PrintUsage(std::ostream& out) {
-    out << "usage: stubgen2 [-o OUTDIR] stub.cfg\n"
-           "  Writes def.h, entry.h, <Object>Stub.h and <Object>Stub.cc into OUTDIR\n"
-           "  (default: the current directory).\n";
-}
 
 bool ReadFile(const std::string& path, std::string* text) {
     std::ifstream in(path, std::ios::binary);
@@ -85,35 +81,26 @@ bool WriteAll(const fs::path& out_dir, const sg::GeneratedFiles& files) {
 int main(int argc, char** argv) {
     std::string out_dir = ".";
     std::string input;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        if (arg == "-h" || arg == "--help") {
-            PrintUsage(std::cout);
-            return 0;
-        }
-        if (arg == "-o") {
-            if (i + 1 >= argc) {
-                std::cerr << "stubgen2: -o needs a directory\n";
-                PrintUsage(std::cerr);
-                return EXIT_USAGE;
-            }
-            out_dir = argv[++i];
-        } else if (arg.size() > 2 && arg.compare(0, 2, "-o") == 0) {
-            out_dir = arg.substr(2);
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            std::cerr << "stubgen2: unknown option " << arg << "\n";
-            PrintUsage(std::cerr);
-            return EXIT_USAGE;
-        } else if (input.empty()) {
-            input = arg;
-        } else {
-            std::cerr << "stubgen2: only one stub.cfg may be given\n";
-            PrintUsage(std::cerr);
-            return EXIT_USAGE;
-        }
-    }
+    cli::CommandLine command_line(
+        "stubgen2",
+        "usage: stubgen2 [-o OUTDIR] stub.cfg\n"
+        "  Writes def.h, entry.h, <Object>Stub.h and <Object>Stub.cc into OUTDIR\n"
+        "  (default: the current directory).\n",
+        EXIT_USAGE);
+    command_line.Value("-o", "OUTDIR", "where the files go (also -oOUTDIR)",
+                       [&](const std::string& text) -> std::string {
+                           out_dir = text;
+                           return "";
+                       });
+    command_line.MissingValue("-o", "a directory");
+    command_line.Positional([&](const std::string& arg) -> std::string {
+        if (!input.empty()) return "only one stub.cfg may be given";
+        input = arg;
+        return "";
+    });
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
     if (input.empty()) {
-        PrintUsage(std::cerr);
+        std::cerr << command_line.Help();
         return EXIT_USAGE;
     }
 

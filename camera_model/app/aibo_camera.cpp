@@ -5,11 +5,13 @@
 // layer C under a colour table).
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "camera/cdt.h"
+#include "cli/command_line.h"
 #include "camera/cdt_file.h"
 #include "camera/cmos.h"
 #include "camera/multires.h"
@@ -23,21 +25,6 @@
 namespace {
 
 constexpr double DEG = 3.14159265358979323846 / 180.0;
-
-const char* const USAGE =
-    "usage: aibo-camera --scene FILE.scene [--scenario FILE.scenario] VIEW -o OUT.png\n"
-    "VIEW is one of\n"
-    "  --camera X,Y,Z,YAW,PITCH,ROLL  a free camera (mm, degrees; yaw from field +x,\n"
-    "                                 positive pitch looks up); --pose is the same\n"
-    "  --robot N                      the head camera of the scenario's robot N (from 0),\n"
-    "                                 its own head not drawn\n"
-    "options:\n"
-    "  --profile ideal|paper|full|FILE  the CMOS model the image goes through (default full)\n"
-    "  --plain                        write the render alone, without the CMOS model\n"
-    "  --panel                        write Fig. 5's panel: render | CMOS image | colour\n"
-    "                                 classes of layer C (3 x 352 by 288)\n"
-    "  --cdt FILE                     the panel's colour table (default\n"
-    "                                 data/camera/field_colours.cdt)\n";
 
 bool ParseNumbers(const std::string& text, std::size_t count, std::vector<double>& out) {
     std::istringstream in(text);
@@ -60,47 +47,57 @@ int main(int argc, char** argv) {
     std::string cdt_path = std::string(AIBO_CAMERA_DATA_DIR) + "/field_colours.cdt";
     bool plain = false, panel = false;
     int robot_view = -1;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "aibo-camera: %s needs a value\n%s", arg.c_str(), USAGE);
-                std::exit(2);
-            }
-            return argv[++i];
+    cli::CommandLine command_line(
+        "aibo-camera",
+        "usage: aibo-camera --scene FILE.scene [--scenario FILE.scenario] VIEW -o OUT.png\n"
+        "VIEW is --camera or --robot.\n",
+        2);
+    auto into = [](std::string& out) {
+        return [&out](const std::string& text) -> std::string {
+            out = text;
+            return "";
         };
-        if (arg == "--scene") {
-            scene_path = value();
-        } else if (arg == "--scenario") {
-            scenario_path = value();
-        } else if (arg == "--camera" || arg == "--pose") {
-            camera_text = value();
-        } else if (arg == "--robot") {
-            robot_view = std::atoi(value().c_str());
-        } else if (arg == "--profile") {
-            profile_name = value();
-        } else if (arg == "--plain") {
-            plain = true;
-        } else if (arg == "--panel") {
-            panel = true;
-        } else if (arg == "--cdt") {
-            cdt_path = value();
-        } else if (arg == "-o") {
-            out_path = value();
-        } else if (arg == "-h" || arg == "--help") {
-            std::fputs(USAGE, stdout);
-            return 0;
-        } else {
-            std::fprintf(stderr, "aibo-camera: unknown argument '%s'\n%s", arg.c_str(), USAGE);
-            return 2;
-        }
-    }
+    };
+    command_line.Section("input and output:");
+    command_line.Value("--scene", "FILE.scene", "the field", into(scene_path));
+    command_line.Value("--scenario", "FILE.scenario", "the ball and the robots (default: none)",
+                       into(scenario_path));
+    command_line.Value("-o", "OUT.png", "the PNG to write", into(out_path));
+    command_line.Section("VIEW is one of");
+    command_line.Value("--camera", "X,Y,Z,YAW,PITCH,ROLL",
+                       "a free camera (mm, degrees; yaw from field +x,\n"
+                       "positive pitch looks up)",
+                       into(camera_text));
+    command_line.Value("--pose", "X,Y,Z,YAW,PITCH,ROLL", "the same as --camera",
+                       into(camera_text));
+    command_line.Value("--robot", "N",
+                       "the head camera of the scenario's robot N (from 0),\n"
+                       "its own head not drawn",
+                       [&](const std::string& text) -> std::string {
+                           robot_view = std::atoi(text.c_str());
+                           return "";
+                       });
+    command_line.Section("options:");
+    command_line.Value("--profile", "ideal|paper|full|FILE",
+                       "the CMOS model the image goes through (default full)",
+                       into(profile_name));
+    command_line.Flag("--plain", "write the render alone, without the CMOS model",
+                      [&] { plain = true; });
+    command_line.Flag("--panel",
+                      "write Fig. 5's panel: render | CMOS image | colour\n"
+                      "classes of layer C (3 x 352 by 288)",
+                      [&] { panel = true; });
+    command_line.Value("--cdt", "FILE",
+                       "the panel's colour table (default\n"
+                       "data/camera/field_colours.cdt)",
+                       into(cdt_path));
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
     if (plain && panel) {
         std::fprintf(stderr, "aibo-camera: --plain and --panel exclude each other\n");
         return 2;
     }
     if (scene_path.empty() || out_path.empty() || (camera_text.empty() == (robot_view < 0))) {
-        std::fputs(USAGE, stderr);
+        std::fputs(command_line.Help().c_str(), stderr);
         return 2;
     }
     try {

@@ -5,22 +5,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
+#include "cli/command_line.h"
 #include "world/match.h"
 
 namespace {
-
-void Usage(std::ostream& out) {
-    out << "usage: aibo-match MATCH_FILE [options]\n"
-           "  --world-bin PATH   the world executable (default: aibo-world next to aibo-match)\n"
-           "  --robot-bin PATH   the robot executable (default: aibo-robot next to aibo-match)\n"
-           "  --out DIR          summary and logs of every process (default: match-out)\n"
-           "  --timeout S        stop the match after S s of wall time (default: 60 + 20 x its\n"
-           "                     duration)\n"
-           "  --check            only read the match file and check the robots' trees\n"
-           "  --help             this text\n";
-}
 
 // The directory this executable is in, from /proc/self/exe.
 std::filesystem::path OwnDir(const char* argv0) {
@@ -40,47 +31,50 @@ int main(int argc, char** argv) {
     const std::filesystem::path bin_dir = OwnDir(argv[0]);
     options.world_bin = (bin_dir / "aibo-world").string();
     options.robot_bin = (bin_dir / "aibo-robot").string();
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        auto value = [&](const char* what) -> std::string {
-            if (i + 1 >= argc) {
-                std::cerr << "aibo-match: " << arg << " needs " << what << "\n";
-                std::exit(2);
-            }
-            return argv[++i];
+    cli::CommandLine command_line("aibo-match", "usage: aibo-match MATCH_FILE [options]\n", 2);
+    auto into = [](std::string& out) {
+        return [&out](const std::string& text) -> std::string {
+            out = text;
+            return "";
         };
-        if (arg == "--help" || arg == "-h") {
-            Usage(std::cout);
-            return 0;
-        } else if (arg == "--world-bin") {
-            options.world_bin = value("a path");
-        } else if (arg == "--robot-bin") {
-            options.robot_bin = value("a path");
-        } else if (arg == "--out") {
-            options.out_dir = value("a directory");
-        } else if (arg == "--timeout") {
-            std::string v = value("seconds");
-            char* end = nullptr;
-            options.wall_timeout_s = std::strtod(v.c_str(), &end);
-            if (*end != '\0' || options.wall_timeout_s <= 0) {
-                std::cerr << "aibo-match: --timeout needs seconds above 0, got '" << v << "'\n";
-                return 2;
-            }
-        } else if (arg == "--check") {
-            check_only = true;
-        } else if (!arg.empty() && arg[0] == '-') {
-            std::cerr << "aibo-match: unknown option " << arg << "\n";
-            Usage(std::cerr);
-            return 2;
-        } else if (file.empty()) {
-            file = arg;
-        } else {
-            std::cerr << "aibo-match: one match file only (" << file << ", " << arg << ")\n";
-            return 2;
-        }
-    }
+    };
+    command_line.Value("--world-bin", "PATH",
+                       "the world executable (default: aibo-world next to aibo-match)",
+                       into(options.world_bin));
+    command_line.MissingValue("--world-bin", "a path");
+    command_line.Value("--robot-bin", "PATH",
+                       "the robot executable (default: aibo-robot next to aibo-match)",
+                       into(options.robot_bin));
+    command_line.MissingValue("--robot-bin", "a path");
+    command_line.Value("--out", "DIR",
+                       "summary and logs of every process (default: match-out)",
+                       [&](const std::string& text) -> std::string {
+                           options.out_dir = text;
+                           return "";
+                       });
+    command_line.MissingValue("--out", "a directory");
+    command_line.Value("--timeout", "S",
+                       "stop the match after S s of wall time (default: 60 + 20 x its\n"
+                       "duration)",
+                       [&](const std::string& text) -> std::string {
+                           char* end = nullptr;
+                           options.wall_timeout_s = std::strtod(text.c_str(), &end);
+                           if (*end != '\0' || options.wall_timeout_s <= 0) {
+                               return "--timeout needs seconds above 0, got '" + text + "'";
+                           }
+                           return "";
+                       });
+    command_line.MissingValue("--timeout", "seconds");
+    command_line.Flag("--check", "only read the match file and check the robots' trees",
+                      [&] { check_only = true; });
+    command_line.Positional([&](const std::string& arg) -> std::string {
+        if (!file.empty()) return "one match file only (" + file + ", " + arg + ")";
+        file = arg;
+        return "";
+    });
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
     if (file.empty()) {
-        Usage(std::cerr);
+        std::cerr << command_line.Help();
         return 2;
     }
     world::MatchParse parsed = world::LoadMatch(file);

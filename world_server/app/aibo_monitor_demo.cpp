@@ -19,6 +19,7 @@
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/steady_timer.hpp>
 
+#include "cli/command_line.h"
 #include "world/field.h"
 #include "world/monitor.h"
 #include "world/rng.h"
@@ -164,24 +165,6 @@ private:
     std::chrono::steady_clock::time_point m_last;
 };
 
-void Usage(std::ostream& out) {
-    out << "usage: aibo-monitor-demo [options]\n"
-           "  --port N         port of the monitor (default 5280; 0 picks a free one)\n"
-           "  --bind ADDRESS   address to listen on (default 127.0.0.1)\n"
-           "  --monitor-origin URL  let pages from URL (* for any) use the WebSocket;\n"
-           "                   repeatable (default: only the monitor's own page)\n"
-           "  --web-root DIR   the page's folder (default the source tree's world_server/web)\n"
-           "  --robots N       robots on the field, 1 to 8 (default 4)\n"
-           "  --seed N         seed of the ball's pushes (default 0)\n"
-           "  --paused         start paused\n"
-           "  --record FILE    record every snapshot to FILE (JSON Lines)\n"
-           "  --camera-dir DIR robot N's camera image is DIR/N.png (a frame that\n"
-           "                   aibo-robot --dump-frames wrote, say)\n"
-           "  --replay FILE    serve the recording FILE for the page to play back\n"
-           "  --help           this text\n"
-           "Prints \"aibo-monitor-demo: serving http://ADDRESS:PORT/\" once it listens.\n";
-}
-
 bool ParseNumber(const std::string& text, unsigned long long max, unsigned long long& value) {
     if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
     errno = 0;
@@ -214,64 +197,69 @@ int main(int argc, char** argv) {
     uint64_t seed = 0;
     bool paused = false;
     std::optional<std::string> replay;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        std::string text;
-        auto value = [&]() {
-            if (i + 1 >= argc) {
-                std::cerr << "aibo-monitor-demo: " << arg << " needs a value\n";
-                return false;
-            }
-            text = argv[++i];
-            return true;
-        };
-        unsigned long long number = 0;
-        if (arg == "--help" || arg == "-h") {
-            Usage(std::cout);
-            return 0;
-        } else if (arg == "--port") {
-            if (!value() || !ParseNumber(text, 65535, number)) {
-                std::cerr << "aibo-monitor-demo: --port needs a number from 0 to 65535\n";
-                return 2;
-            }
-            options.port = static_cast<uint16_t>(number);
-        } else if (arg == "--bind") {
-            if (!value()) return 2;
-            options.bind_address = text;
-        } else if (arg == "--monitor-origin") {
-            if (!value()) return 2;
-            options.allowed_origins.push_back(text);
-        } else if (arg == "--web-root") {
-            if (!value()) return 2;
-            options.web_root = text;
-        } else if (arg == "--robots") {
-            if (!value() || !ParseNumber(text, 8, number) || number == 0) {
-                std::cerr << "aibo-monitor-demo: --robots needs a number from 1 to 8\n";
-                return 2;
-            }
-            robots = static_cast<int>(number);
-        } else if (arg == "--seed") {
-            if (!value() || !ParseNumber(text, ~0ULL, number)) {
-                std::cerr << "aibo-monitor-demo: --seed needs a number\n";
-                return 2;
-            }
-            seed = number;
-        } else if (arg == "--paused") {
-            paused = true;
-        } else if (arg == "--record") {
-            if (!value()) return 2;
-            options.record_path = text;
-        } else if (arg == "--camera-dir") {
-            if (!value()) return 2;
-            options.camera_png = CameraFromDir(text);
-        } else if (arg == "--replay") {
-            if (!value()) return 2;
-            replay = text;
-        } else {
-            std::cerr << "aibo-monitor-demo: unknown option " << arg << " (see --help)\n";
-            return 2;
-        }
-    }
+    cli::CommandLine command_line("aibo-monitor-demo", "usage: aibo-monitor-demo [options]\n", 2);
+    command_line.Epilogue(
+        "Prints \"aibo-monitor-demo: serving http://ADDRESS:PORT/\" once it listens.\n");
+    unsigned long long number = 0;
+    command_line.Value("--port", "N", "port of the monitor (default 5280; 0 picks a free one)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 65535, number)) {
+                               return "--port needs a number from 0 to 65535";
+                           }
+                           options.port = static_cast<uint16_t>(number);
+                           return "";
+                       });
+    command_line.Value("--bind", "ADDRESS", "address to listen on (default 127.0.0.1)",
+                       [&](const std::string& text) -> std::string {
+                           options.bind_address = text;
+                           return "";
+                       });
+    command_line.Value("--monitor-origin", "URL",
+                       "let pages from URL (* for any) use the WebSocket;\n"
+                       "repeatable (default: only the monitor's own page)",
+                       [&](const std::string& text) -> std::string {
+                           options.allowed_origins.push_back(text);
+                           return "";
+                       });
+    command_line.Value("--web-root", "DIR",
+                       "the page's folder (default the source tree's world_server/web)",
+                       [&](const std::string& text) -> std::string {
+                           options.web_root = text;
+                           return "";
+                       });
+    command_line.Value("--robots", "N", "robots on the field, 1 to 8 (default 4)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 8, number) || number == 0) {
+                               return "--robots needs a number from 1 to 8";
+                           }
+                           robots = static_cast<int>(number);
+                           return "";
+                       });
+    command_line.Value("--seed", "N", "seed of the ball's pushes (default 0)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, ~0ULL, number)) return "--seed needs a number";
+                           seed = number;
+                           return "";
+                       });
+    command_line.Flag("--paused", "start paused", [&] { paused = true; });
+    command_line.Value("--record", "FILE", "record every snapshot to FILE (JSON Lines)",
+                       [&](const std::string& text) -> std::string {
+                           options.record_path = text;
+                           return "";
+                       });
+    command_line.Value("--camera-dir", "DIR",
+                       "robot N's camera image is DIR/N.png (a frame that\n"
+                       "aibo-robot --dump-frames wrote, say)",
+                       [&](const std::string& text) -> std::string {
+                           options.camera_png = CameraFromDir(text);
+                           return "";
+                       });
+    command_line.Value("--replay", "FILE", "serve the recording FILE for the page to play back",
+                       [&](const std::string& text) -> std::string {
+                           replay = text;
+                           return "";
+                       });
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
     if (!std::filesystem::is_regular_file(options.web_root / "index.html")) {
         std::cerr << "aibo-monitor-demo: " << (options.web_root / "index.html").string()
                   << ": no page there (give --web-root)\n";

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -17,6 +18,7 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 
+#include "cli/command_line.h"
 #include "world/input_check.h"
 #include "world/match.h"
 #include "world/monitor.h"
@@ -24,40 +26,6 @@
 #include "world/world_host.h"
 
 namespace {
-
-void Usage(std::ostream& out) {
-    out << "usage: aibo-world [options]\n"
-           "  --port N           TCP port to listen on (default 5210; 0 picks a free one)\n"
-           "  --bind ADDRESS     address to listen on (default 127.0.0.1, loopback only;\n"
-           "                     0.0.0.0 serves robots on other machines)\n"
-           "  --late-ms N        drop a robot whose input for a tick is N ms late (default 2000)\n"
-           "  --freeze-on-leave  leave a robot that goes away on the field, frozen, instead of\n"
-           "                     taking it off\n"
-           "  --seed N           seed of the world's random draws (kicks), also handed to every\n"
-           "                     robot in its Welcome (default 0)\n"
-           "  --realtime         step every 8 ms of the wall clock, reusing the last input of a\n"
-           "                     robot that sent nothing new (default: lock-step)\n"
-           "  --field FILE       the field and physics (default: the built-in 2004 field, the\n"
-           "                     same as data/world/field_2004.world)\n"
-           "  --place NAME=X,Y,DEG  start the robot called NAME there (mm, mm, degrees) instead\n"
-           "                     of its team's kick-off slot; repeatable\n"
-           "  --slots A,B,...    the robots of a match in order: A is robot 1, B robot 2 ...\n"
-           "                     whenever they join, and the world steps robots in id order\n"
-           "                     (a match repeats whatever order the processes join in)\n"
-           "  --max-robots N     refuse robots beyond N on the field (default 32)\n"
-           "  --wait-for N       step nothing until N robots have joined\n"
-           "  --ticks N          stop after N ticks of the world\n"
-           "  --duration SECONDS stop after SECONDS of world time (ticks of 8 ms)\n"
-           "  --summary FILE     write the summary (robots, goals, touches, distance): JSON\n"
-           "                     for a .json file, else the text aibo-match reads\n"
-           "  --monitor PORT     serve the web monitor on PORT (0 picks one; printed)\n"
-           "  --monitor-origin URL  let pages from URL (e.g. http://laptop:5280; * for any)\n"
-           "                     control the world through the monitor; repeatable (default:\n"
-           "                     only the monitor's own page)\n"
-           "  --record FILE      record the match for the monitor (JSON lines)\n"
-           "  --replay FILE      serve a recording in the monitor and nothing else\n"
-           "  --help             this text\n";
-}
 
 // The wire's tick is a u32 (protocol.h): no match may run longer.
 constexpr unsigned long long MAX_TICKS = 0xFFFFFFFFull;
@@ -108,131 +76,162 @@ int main(int argc, char** argv) {
     std::string record_file;
     std::string replay_file;
     std::vector<std::string> monitor_origins;
-    for (int i = 1; i < argc; ++i) {
-        std::string arg = argv[i];
-        auto value = [&](std::string& out) {
-            if (i + 1 >= argc) {
-                std::cerr << "aibo-world: " << arg << " needs a value\n";
-                return false;
-            }
-            out = argv[++i];
-            return true;
+    cli::CommandLine command_line("aibo-world", "usage: aibo-world [options]\n", 2);
+    auto into = [](std::string& out) {
+        return [&out](const std::string& text) -> std::string {
+            out = text;
+            return "";
         };
-        std::string text;
-        unsigned long long number = 0;
-        if (arg == "--help" || arg == "-h") {
-            Usage(std::cout);
-            return 0;
-        } else if (arg == "--port") {
-            if (!value(text) || !ParseNumber(text, 65535, number)) {
-                std::cerr << "aibo-world: --port needs a number from 0 to 65535\n";
-                return 2;
-            }
-            server_options.port = static_cast<uint16_t>(number);
-        } else if (arg == "--bind") {
-            if (!value(server_options.bind_address)) return 2;
-        } else if (arg == "--late-ms") {
-            if (!value(text) || !ParseNumber(text, 3600000, number) || number == 0) {
-                std::cerr << "aibo-world: --late-ms needs a number of milliseconds from 1\n";
-                return 2;
-            }
-            host_options.late_bound = std::chrono::milliseconds(number);
-        } else if (arg == "--freeze-on-leave") {
-            host_options.freeze_on_leave = true;
-        } else if (arg == "--seed") {
-            if (!value(text) || !ParseNumber(text, ~0ull, number)) {
-                std::cerr << "aibo-world: --seed needs a number\n";
-                return 2;
-            }
-            host_options.seed = number;
-        } else if (arg == "--realtime") {
-            host_options.realtime = true;
-        } else if (arg == "--field") {
-            if (!value(text)) return 2;
-            world::FieldLoad load = world::LoadFieldSpec(text);
-            if (!load.ok()) {
-                for (const auto& error : load.errors) std::cerr << error.ToString() << "\n";
-                return 2;
-            }
-            host_options.field = load.spec;
-        } else if (arg == "--place") {
-            if (!value(text)) return 2;
+    };
+    unsigned long long number = 0;
+    command_line.Value("--port", "N", "TCP port to listen on (default 5210; 0 picks a free one)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 65535, number)) {
+                               return "--port needs a number from 0 to 65535";
+                           }
+                           server_options.port = static_cast<uint16_t>(number);
+                           return "";
+                       });
+    command_line.Value("--bind", "ADDRESS",
+                       "address to listen on (default 127.0.0.1, loopback only;\n"
+                       "0.0.0.0 serves robots on other machines)",
+                       into(server_options.bind_address));
+    command_line.Value("--late-ms", "N",
+                       "drop a robot whose input for a tick is N ms late (default 2000)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 3600000, number) || number == 0) {
+                               return "--late-ms needs a number of milliseconds from 1";
+                           }
+                           host_options.late_bound = std::chrono::milliseconds(number);
+                           return "";
+                       });
+    command_line.Flag("--freeze-on-leave",
+                      "leave a robot that goes away on the field, frozen, instead of\n"
+                      "taking it off",
+                      [&] { host_options.freeze_on_leave = true; });
+    command_line.Value("--seed", "N",
+                       "seed of the world's random draws (kicks), also handed to every\n"
+                       "robot in its Welcome (default 0)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, ~0ull, number)) return "--seed needs a number";
+                           host_options.seed = number;
+                           return "";
+                       });
+    command_line.Flag("--realtime",
+                      "step every 8 ms of the wall clock, reusing the last input of a\n"
+                      "robot that sent nothing new (default: lock-step)",
+                      [&] { host_options.realtime = true; });
+    command_line.Value("--field", "FILE",
+                       "the field and physics (default: the built-in 2004 field, the\n"
+                       "same as data/world/field_2004.world)",
+                       [&](const std::string& text) -> std::string {
+                           world::FieldLoad load = world::LoadFieldSpec(text);
+                           std::string errors;
+                           for (const auto& error : load.errors) {
+                               errors += (errors.empty() ? "" : "\n") + error.ToString();
+                           }
+                           if (!load.ok()) return errors.empty() ? text + ": not a field" : errors;
+                           host_options.field = load.spec;
+                           return "";
+                       });
+    command_line.Value(
+        "--place", "NAME=X,Y,DEG",
+        "start the robot called NAME there (mm, mm, degrees) instead\n"
+        "of its team's kick-off slot; repeatable",
+        [&](const std::string& text) -> std::string {
             const size_t eq = text.find('=');
             double x = 0, y = 0, deg = 0;
             char tail = 0;
             if (eq == std::string::npos || eq == 0 ||
                 std::sscanf(text.c_str() + eq + 1, "%lf,%lf,%lf%c", &x, &y, &deg, &tail) != 3 ||
                 !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(deg)) {
-                std::cerr << "aibo-world: --place needs NAME=X,Y,DEG (mm, mm, degrees): " << text
-                          << "\n";
-                return 2;
+                return "--place needs NAME=X,Y,DEG (mm, mm, degrees): " + text;
             }
             host_options.placements[text.substr(0, eq)] = world::Pose{x, y, deg * M_PI / 180.0};
-        } else if (arg == "--slots") {
-            if (!value(text)) return 2;
-            host_options.slots.clear();
-            std::stringstream names(text);
-            for (std::string name; std::getline(names, name, ',');) {
-                if (name.empty() || std::find(host_options.slots.begin(), host_options.slots.end(),
-                                              name) != host_options.slots.end()) {
-                    std::cerr << "aibo-world: --slots needs distinct names, comma-separated: "
-                              << text << "\n";
-                    return 2;
-                }
-                host_options.slots.push_back(name);
-            }
-        } else if (arg == "--max-robots") {
-            if (!value(text) || !ParseNumber(text, 1000, number) || number == 0) {
-                std::cerr << "aibo-world: --max-robots needs a number from 1 to 1000\n";
-                return 2;
-            }
-            host_options.max_robots = number;
-        } else if (arg == "--wait-for") {
-            if (!value(text) || !ParseNumber(text, 1000, number)) {
-                std::cerr << "aibo-world: --wait-for needs a number of robots\n";
-                return 2;
-            }
-            host_options.wait_for_robots = number;
-        } else if (arg == "--ticks") {
-            if (!value(text) || !ParseNumber(text, MAX_TICKS, number) || number == 0) {
-                std::cerr << "aibo-world: --ticks needs a number from 1 to " << MAX_TICKS << "\n";
-                return 2;
-            }
-            stop_after = number;
-        } else if (arg == "--duration") {
-            char* end = nullptr;
-            if (!value(text)) return 2;
-            const double seconds = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != 0 || !(seconds > 0) || !(seconds <= MAX_SECONDS)) {
-                std::cerr << "aibo-world: --duration needs a number of seconds in (0, "
-                          << MAX_SECONDS << "]\n";
-                return 2;
-            }
-            duration_s = seconds;
-        } else if (arg == "--monitor") {
-            std::string port_text;
-            if (!value(port_text)) return 2;
-            unsigned long long port = 0;
-            if (!ParseNumber(port_text, 65535, port)) {
-                std::cerr << "aibo-world: --monitor: not a port: " << port_text << "\n";
-                return 2;
-            }
-            monitor_port = static_cast<int>(port);
-        } else if (arg == "--monitor-origin") {
-            if (!value(text)) return 2;
-            monitor_origins.push_back(text);
-        } else if (arg == "--record") {
-            if (!value(record_file)) return 2;
-        } else if (arg == "--replay") {
-            if (!value(replay_file)) return 2;
-        } else if (arg == "--summary") {
-            if (!value(summary_file)) return 2;
-        } else {
-            std::cerr << "aibo-world: unknown option " << arg << "\n";
-            Usage(std::cerr);
-            return 2;
-        }
-    }
+            return "";
+        });
+    command_line.Value("--slots", "A,B,...",
+                       "the robots of a match in order: A is robot 1, B robot 2 ...\n"
+                       "whenever they join, and the world steps robots in id order\n"
+                       "(a match repeats whatever order the processes join in)",
+                       [&](const std::string& text) -> std::string {
+                           host_options.slots.clear();
+                           std::stringstream names(text);
+                           for (std::string name; std::getline(names, name, ',');) {
+                               if (name.empty() ||
+                                   std::find(host_options.slots.begin(), host_options.slots.end(),
+                                             name) != host_options.slots.end()) {
+                                   return "--slots needs distinct names, comma-separated: " + text;
+                               }
+                               host_options.slots.push_back(name);
+                           }
+                           return "";
+                       });
+    command_line.Value("--max-robots", "N", "refuse robots beyond N on the field (default 32)",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 1000, number) || number == 0) {
+                               return "--max-robots needs a number from 1 to 1000";
+                           }
+                           host_options.max_robots = number;
+                           return "";
+                       });
+    command_line.Value("--wait-for", "N", "step nothing until N robots have joined",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, 1000, number)) {
+                               return "--wait-for needs a number of robots";
+                           }
+                           host_options.wait_for_robots = number;
+                           return "";
+                       });
+    command_line.Value("--ticks", "N", "stop after N ticks of the world",
+                       [&](const std::string& text) -> std::string {
+                           if (!ParseNumber(text, MAX_TICKS, number) || number == 0) {
+                               return "--ticks needs a number from 1 to " +
+                                      std::to_string(MAX_TICKS);
+                           }
+                           stop_after = number;
+                           return "";
+                       });
+    command_line.Value("--duration", "SECONDS", "stop after SECONDS of world time (ticks of 8 ms)",
+                       [&](const std::string& text) -> std::string {
+                           char* end = nullptr;
+                           const double seconds = std::strtod(text.c_str(), &end);
+                           if (end == text.c_str() || *end != 0 || !(seconds > 0) ||
+                               !(seconds <= MAX_SECONDS)) {
+                               std::ostringstream message;
+                               message << "--duration needs a number of seconds in (0, "
+                                       << MAX_SECONDS << "]";
+                               return message.str();
+                           }
+                           duration_s = seconds;
+                           return "";
+                       });
+    command_line.Value("--summary", "FILE",
+                       "write the summary (robots, goals, touches, distance): JSON\n"
+                       "for a .json file, else the text aibo-match reads",
+                       into(summary_file));
+    command_line.Value("--monitor", "PORT", "serve the web monitor on PORT (0 picks one; printed)",
+                       [&](const std::string& text) -> std::string {
+                           unsigned long long port = 0;
+                           if (!ParseNumber(text, 65535, port)) {
+                               return "--monitor: not a port: " + text;
+                           }
+                           monitor_port = static_cast<int>(port);
+                           return "";
+                       });
+    command_line.Value("--monitor-origin", "URL",
+                       "let pages from URL (e.g. http://laptop:5280; * for any)\n"
+                       "control the world through the monitor; repeatable (default:\n"
+                       "only the monitor's own page)",
+                       [&](const std::string& text) -> std::string {
+                           monitor_origins.push_back(text);
+                           return "";
+                       });
+    command_line.Value("--record", "FILE", "record the match for the monitor (JSON lines)",
+                       into(record_file));
+    command_line.Value("--replay", "FILE", "serve a recording in the monitor and nothing else",
+                       into(replay_file));
+    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
 
     // Checked once the field is known, whatever the order of the options.
     const world::FieldGeometry geometry = world::BuildGeometry(host_options.field);
