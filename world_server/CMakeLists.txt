@@ -64,10 +64,13 @@ aibo_target_warnings(aibo-match)
 # The monitor's HTTP and WebSocket server on Boost.Beast (header-only), talking to the world
 # through MonitorBackend; the page it serves lives in web/. aibo-monitor-demo runs it over a
 # world of its own (robots walking circles, the ball rolling) or replays a recording.
-add_library(world_monitor STATIC src/monitor.cpp src/monitor_json.cpp)
+# JSON (commands in, snapshots out, recordings read back) through nlohmann/json.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(world_monitor STATIC src/monitor.cpp)
 add_library(aibo::world_monitor ALIAS world_monitor)
 target_include_directories(world_monitor PUBLIC include)
-target_link_libraries(world_monitor PUBLIC world_server Boost::boost Threads::Threads)
+target_link_libraries(world_monitor PUBLIC world_server Boost::boost Threads::Threads
+                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(world_monitor PUBLIC BOOST_ASIO_NO_DEPRECATED)
 aibo_target_warnings(world_monitor)
 

@@ -109,7 +109,7 @@ inline bool FuzzParsersOnce(const uint8_t* data, size_t size) {
         }
         case Parser::JSON: {
             std::string error;
-            const std::optional<world::JsonValue> value = world::ParseJson(text, &error);
+            const std::optional<nlohmann::json> value = world::ParseJson(text, &error);
             if (!value) FuzzCheck(!error.empty(), "JSON error without a reason");
             return value.has_value();
         }

@@ -194,17 +194,37 @@ HttpResult HttpGet(uint16_t port, const std::string& target) {
             response.body()};
 }
 
-world::JsonValue Parse(const std::string& text) {
+nlohmann::json Parse(const std::string& text) {
     std::string error;
-    std::optional<world::JsonValue> value = world::ParseJson(text, &error);
+    std::optional<nlohmann::json> value = world::ParseJson(text, &error);
     EXPECT_TRUE(value) << error << " in " << text;
-    return value ? *value : world::JsonValue{};
+    return value ? *value : nlohmann::json();
 }
 
-double Number(const world::JsonValue& object, const std::string& key) {
-    const world::JsonValue* value = object.Find(key);
-    EXPECT_NE(value, nullptr) << key;
-    return value ? value->number : NAN;
+// The member `key` of an object; null (and a failure) when it is not there.
+const nlohmann::json& Member(const nlohmann::json& object, const std::string& key) {
+    static const nlohmann::json NONE;
+    auto value = object.find(key);
+    EXPECT_NE(value, object.end()) << key << " in " << object.dump();
+    return value == object.end() ? NONE : *value;
+}
+
+double Number(const nlohmann::json& object, const std::string& key) {
+    const nlohmann::json& value = Member(object, key);
+    EXPECT_TRUE(value.is_number()) << key;
+    return value.is_number() ? value.get<double>() : NAN;
+}
+
+std::string String(const nlohmann::json& object, const std::string& key) {
+    const nlohmann::json& value = Member(object, key);
+    EXPECT_TRUE(value.is_string()) << key;
+    return value.is_string() ? value.get<std::string>() : "";
+}
+
+bool Bool(const nlohmann::json& object, const std::string& key) {
+    const nlohmann::json& value = Member(object, key);
+    EXPECT_TRUE(value.is_boolean()) << key;
+    return value.is_boolean() && value.get<bool>();
 }
 
 class WsClient {
@@ -220,18 +240,18 @@ public:
         m_ws.write(asio::buffer(text));
     }
 
-    world::JsonValue Read() {
+    nlohmann::json Read() {
         beast::flat_buffer buffer;
         m_ws.read(buffer);
         return Parse(beast::buffers_to_string(buffer.data()));
     }
 
     // The next message that is not a snapshot (an answer), skipping pushes.
-    world::JsonValue ReadAnswer() {
+    nlohmann::json ReadAnswer() {
         for (int i = 0; i < 1000; ++i) {
-            world::JsonValue message = Read();
-            const world::JsonValue* type = message.Find("type");
-            if (type && type->string != "snapshot") return message;
+            nlohmann::json message = Read();
+            auto type = message.find("type");
+            if (type != message.end() && *type != "snapshot") return message;
         }
         ADD_FAILURE() << "no answer among 1000 messages";
         return {};
@@ -244,9 +264,9 @@ private:
     websocket::stream<tcp::socket> m_ws;
 };
 
-std::string Type(const world::JsonValue& message) {
-    const world::JsonValue* type = message.Find("type");
-    return type ? type->string : "";
+std::string Type(const nlohmann::json& message) {
+    auto type = message.find("type");
+    return type != message.end() && type->is_string() ? type->get<std::string>() : "";
 }
 
 TEST(MonitorHttp, ServesThePageAndItsFiles) {
@@ -270,37 +290,36 @@ TEST(MonitorHttp, ServesThePageAndItsFiles) {
 TEST(MonitorHttp, StateHasTheRobotsWhereTheBackendHasThem) {
     Harness harness(TestOptions(), 3);
     harness.backend.PlaceRobot(11, 777.5, -123.25, 1.5);
-    world::JsonValue state = Parse(HttpGet(harness.Port(), "/state").body);
+    nlohmann::json state = Parse(HttpGet(harness.Port(), "/state").body);
     EXPECT_EQ(Type(state), "snapshot");
-    const world::JsonValue* robots = state.Find("robots");
-    ASSERT_NE(robots, nullptr);
-    ASSERT_EQ(robots->array.size(), 3u);
+    const nlohmann::json& robots = Member(state, "robots");
+    ASSERT_EQ(robots.size(), 3u);
     world::WorldState world_state = harness.backend.Snapshot();
     for (size_t i = 0; i < 3; ++i) {
-        const world::JsonValue& robot = robots->array[i];
+        const nlohmann::json& robot = robots.at(i);
         const world::Robot& truth = world_state.robots[i];
         EXPECT_EQ(Number(robot, "id"), truth.id);
         EXPECT_NEAR(Number(robot, "x"), truth.x, 1e-6);
         EXPECT_NEAR(Number(robot, "y"), truth.y, 1e-6);
         EXPECT_NEAR(Number(robot, "heading"), truth.heading, 1e-6);
         EXPECT_DOUBLE_EQ(Number(robot, "head_pan"), 0.5);
-        EXPECT_EQ(robot.Find("team")->string, i % 2 == 0 ? "red" : "blue");
-        EXPECT_EQ(robot.Find("name")->string, truth.name);
+        EXPECT_EQ(String(robot, "team"), i % 2 == 0 ? "red" : "blue");
+        EXPECT_EQ(String(robot, "name"), truth.name);
     }
-    EXPECT_NEAR(Number(robots->array[1], "x"), 777.5, 1e-9);
-    EXPECT_NEAR(Number(*state.Find("ball"), "x"), 120.0, 1e-9);
-    EXPECT_EQ(state.Find("score")->array.at(1).number, 2.0);
-    EXPECT_FALSE(state.Find("paused")->boolean);
+    EXPECT_NEAR(Number(robots.at(1), "x"), 777.5, 1e-9);
+    EXPECT_NEAR(Number(Member(state, "ball"), "x"), 120.0, 1e-9);
+    EXPECT_EQ(Member(state, "score").at(1), 2);
+    EXPECT_FALSE(Bool(state, "paused"));
 }
 
 TEST(MonitorHttp, InfoDescribesTheField) {
     world::MonitorOptions options = TestOptions();
     options.field.field_length = 6000.0;
     Harness harness(options);
-    world::JsonValue info = Parse(HttpGet(harness.Port(), "/info").body);
-    EXPECT_EQ(info.Find("mode")->string, "live");
-    EXPECT_DOUBLE_EQ(Number(*info.Find("field"), "field_length"), 6000.0);
-    EXPECT_DOUBLE_EQ(Number(*info.Find("field"), "goal_width"), 600.0);
+    nlohmann::json info = Parse(HttpGet(harness.Port(), "/info").body);
+    EXPECT_EQ(String(info, "mode"), "live");
+    EXPECT_DOUBLE_EQ(Number(Member(info, "field"), "field_length"), 6000.0);
+    EXPECT_DOUBLE_EQ(Number(Member(info, "field"), "goal_width"), 600.0);
 }
 
 TEST(MonitorHttp, CameraImagesComeFromTheCallback) {
@@ -433,9 +452,9 @@ TEST(MonitorWebSocket, PushesSnapshots) {
     Harness harness(TestOptions());
     WsClient client(harness.Port());
     for (int i = 0; i < 3; ++i) {
-        world::JsonValue message = client.Read();
+        nlohmann::json message = client.Read();
         EXPECT_EQ(Type(message), "snapshot");
-        EXPECT_EQ(message.Find("robots")->array.size(), 2u);
+        EXPECT_EQ(Member(message, "robots").size(), 2u);
     }
     EXPECT_EQ(harness.Stats().clients, 1u);
 }
@@ -452,7 +471,7 @@ TEST(MonitorWebSocket, PlaceRobotMovesTheBackendsRobot) {
     Harness harness(TestOptions());
     WsClient client(harness.Port());
     client.Send(R"({"cmd":"place_robot","id":11,"x":500,"y":-300,"heading":1.0})");
-    world::JsonValue answer = client.ReadAnswer();
+    nlohmann::json answer = client.ReadAnswer();
     EXPECT_EQ(Type(answer), "ok");
     world::WorldState state = harness.backend.Snapshot();
     const world::Robot* robot = world::FindRobot(state, 11);
@@ -461,7 +480,7 @@ TEST(MonitorWebSocket, PlaceRobotMovesTheBackendsRobot) {
     EXPECT_DOUBLE_EQ(robot->y, -300.0);
     EXPECT_DOUBLE_EQ(robot->heading, 1.0);
     // The change is pushed at once, before the next tick of the push timer would.
-    world::JsonValue snapshot = client.Read();
+    nlohmann::json snapshot = client.Read();
     EXPECT_EQ(Type(snapshot), "snapshot");
 
     // Without a heading the robot keeps its own.
@@ -478,23 +497,23 @@ TEST(MonitorWebSocket, PlaceRobotMovesTheBackendsRobot) {
 
     // The backend's refusals reach the page.
     client.Send(R"({"cmd":"place_robot","id":99,"x":0,"y":0})");
-    world::JsonValue unknown = client.ReadAnswer();
+    nlohmann::json unknown = client.ReadAnswer();
     EXPECT_EQ(Type(unknown), "error");
-    EXPECT_NE(unknown.Find("message")->string.find("no robot 99"), std::string::npos);
+    EXPECT_NE(String(unknown, "message").find("no robot 99"), std::string::npos);
     client.Send(R"({"cmd":"place_ball","x":9000,"y":0})");
-    world::JsonValue off = client.ReadAnswer();
+    nlohmann::json off = client.ReadAnswer();
     EXPECT_EQ(Type(off), "error");
     // With the backend's reason, for the page to show.
-    EXPECT_EQ(off.Find("message")->string, "place_ball: the fake field ends at 2300 mm");
+    EXPECT_EQ(String(off, "message"), "place_ball: the fake field ends at 2300 mm");
 }
 
 TEST(MonitorWebSocket, PauseStepAndSpeed) {
     Harness harness(TestOptions());
     WsClient client(harness.Port());
     client.Send(R"({"cmd":"step"})");
-    world::JsonValue refused = client.ReadAnswer();
+    nlohmann::json refused = client.ReadAnswer();
     EXPECT_EQ(Type(refused), "error");
-    EXPECT_NE(refused.Find("message")->string.find("pause"), std::string::npos);
+    EXPECT_NE(String(refused, "message").find("pause"), std::string::npos);
 
     client.Send(R"({"cmd":"pause"})");
     EXPECT_EQ(Type(client.ReadAnswer()), "ok");
@@ -531,11 +550,10 @@ TEST(MonitorWebSocket, AGarbledCommandGetsAnErrorAndTheSocketStaysOpen) {
     };
     for (const auto& [text, why] : bad) {
         client.Send(text);
-        world::JsonValue answer = client.ReadAnswer();
+        nlohmann::json answer = client.ReadAnswer();
         EXPECT_EQ(Type(answer), "error") << text;
-        ASSERT_NE(answer.Find("message"), nullptr);
-        EXPECT_NE(answer.Find("message")->string.find(why), std::string::npos)
-            << answer.Find("message")->string;
+        EXPECT_NE(String(answer, "message").find(why), std::string::npos)
+            << String(answer, "message");
     }
     // Bytes that are not text at all, in a binary message (a text message that is not UTF-8
     // fails the WebSocket itself, as RFC 6455 says).
@@ -591,12 +609,12 @@ TEST(MonitorRecording, OneParseableLinePerSnapshot) {
     bool saw_ball_move = false;
     while (std::getline(in, line)) {
         ++lines;
-        world::JsonValue snapshot = Parse(line);
+        nlohmann::json snapshot = Parse(line);
         EXPECT_EQ(Type(snapshot), "snapshot");
-        EXPECT_EQ(snapshot.Find("robots")->array.size(), 2u);
+        EXPECT_EQ(Member(snapshot, "robots").size(), 2u);
         EXPECT_GE(Number(snapshot, "t_ms"), last_t);
         last_t = Number(snapshot, "t_ms");
-        if (Number(*snapshot.Find("ball"), "x") == 1.0) saw_ball_move = true;
+        if (Number(Member(snapshot, "ball"), "x") == 1.0) saw_ball_move = true;
     }
     EXPECT_GE(lines, 6u);
     EXPECT_EQ(lines, pushed);
@@ -663,8 +681,8 @@ TEST(MonitorReplay, ServesTheRecordingAndRefusesCommands) {
         recording = text.str();
     }
     Harness harness(TestOptions(), path);
-    world::JsonValue info = Parse(HttpGet(harness.Port(), "/info").body);
-    EXPECT_EQ(info.Find("mode")->string, "replay");
+    nlohmann::json info = Parse(HttpGet(harness.Port(), "/info").body);
+    EXPECT_EQ(String(info, "mode"), "replay");
     EXPECT_EQ(Number(info, "frames"), 4.0);
     HttpResult served = HttpGet(harness.Port(), "/recording.jsonl");
     EXPECT_EQ(served.status, 200u);
@@ -674,9 +692,9 @@ TEST(MonitorReplay, ServesTheRecordingAndRefusesCommands) {
 
     WsClient client(harness.Port());
     client.Send(R"({"cmd":"pause"})");
-    world::JsonValue answer = client.ReadAnswer();
+    nlohmann::json answer = client.ReadAnswer();
     EXPECT_EQ(Type(answer), "error");
-    EXPECT_NE(answer.Find("message")->string.find("replay"), std::string::npos);
+    EXPECT_NE(String(answer, "message").find("replay"), std::string::npos);
     std::filesystem::remove(path);
 }
 
@@ -700,17 +718,17 @@ TEST(MonitorReplay, ABadLineIsAnErrorNamingFileAndLine) {
 }
 
 TEST(MonitorJson, ReadsStandardJson) {
-    world::JsonValue value = Parse(
+    nlohmann::json value = Parse(
         R"( {"a": [1, -2.5e2, true, false, null], "s": "q\"\\\/\n\u00e9\ud83d\ude00", "o": {}} )");
-    ASSERT_EQ(value.kind, world::JsonValue::Kind::Object);
-    const world::JsonValue& a = *value.Find("a");
-    ASSERT_EQ(a.array.size(), 5u);
-    EXPECT_EQ(a.array[1].number, -250.0);
-    EXPECT_TRUE(a.array[2].boolean);
-    EXPECT_EQ(a.array[4].kind, world::JsonValue::Kind::Null);
-    EXPECT_EQ(value.Find("s")->string, "q\"\\/\n\xc3\xa9\xf0\x9f\x98\x80");
-    EXPECT_EQ(value.Find("o")->kind, world::JsonValue::Kind::Object);
-    EXPECT_EQ(value.Find("missing"), nullptr);
+    ASSERT_TRUE(value.is_object());
+    const nlohmann::json& a = Member(value, "a");
+    ASSERT_EQ(a.size(), 5u);
+    EXPECT_EQ(a.at(1).get<double>(), -250.0);
+    EXPECT_EQ(a.at(2), true);
+    EXPECT_TRUE(a.at(4).is_null());
+    EXPECT_EQ(String(value, "s"), "q\"\\/\n\xc3\xa9\xf0\x9f\x98\x80");
+    EXPECT_TRUE(Member(value, "o").is_object());
+    EXPECT_FALSE(value.contains("missing"));
 }
 
 TEST(MonitorJson, RefusesWhatIsNotJson) {
@@ -724,6 +742,9 @@ TEST(MonitorJson, RefusesWhatIsNotJson) {
     std::string error;
     EXPECT_FALSE(world::ParseJson(deep + std::string(100, ']'), &error));
     EXPECT_NE(error.find("deeply"), std::string::npos);
+    // 32 levels below the outermost value are still read; one more is not.
+    EXPECT_TRUE(world::ParseJson(std::string(33, '[') + std::string(33, ']'), &error)) << error;
+    EXPECT_FALSE(world::ParseJson(std::string(34, '[') + std::string(34, ']'), &error));
 }
 
 TEST(MonitorJson, SnapshotRoundTrips) {
@@ -739,19 +760,22 @@ TEST(MonitorJson, SnapshotRoundTrips) {
     robot.frozen = true;
     state.robots.push_back(robot);
     state.ball.x = NAN;  // not JSON: written as null, the line stays readable
-    world::JsonValue value = Parse(world::SnapshotJson(state, {{7, "", -0.75}}, true, 0.5, 99));
+    nlohmann::json value = Parse(world::SnapshotJson(state, {{7, "", -0.75}}, true, 0.5, 99));
     EXPECT_EQ(Number(value, "tick"), 1234.0);
     EXPECT_EQ(Number(value, "t_ms"), 99.0);
-    EXPECT_TRUE(value.Find("paused")->boolean);
+    EXPECT_TRUE(Bool(value, "paused"));
     EXPECT_EQ(Number(value, "speed"), 0.5);
-    EXPECT_EQ(value.Find("ball")->Find("x")->kind, world::JsonValue::Kind::Null);
-    const world::JsonValue& r = value.Find("robots")->array.at(0);
-    EXPECT_EQ(r.Find("name")->string, robot.name);
-    EXPECT_EQ(r.Find("team")->string, "blue");
+    EXPECT_TRUE(Member(Member(value, "ball"), "x").is_null());
+    const nlohmann::json& r = Member(value, "robots").at(0);
+    EXPECT_EQ(String(r, "name"), robot.name);
+    EXPECT_EQ(String(r, "team"), "blue");
     EXPECT_NEAR(Number(r, "x"), 1.0 / 3.0, 1e-9);
+    // Nine significant digits, as many as a millimetre pose needs: the lines stay short.
+    EXPECT_NE(world::SnapshotJson(state, {}, false, 1.0, 0).find("\"x\":0.333333333,"),
+              std::string::npos);
     EXPECT_EQ(Number(r, "y"), -2100.125);
     EXPECT_EQ(Number(r, "head_pan"), -0.75);
-    EXPECT_TRUE(r.Find("frozen")->boolean);
+    EXPECT_TRUE(Bool(r, "frozen"));
     // A name that is not UTF-8 cannot break the browser's WebSocket.
     robot.name = "a\xff";
     state.robots = {robot};

@@ -6,6 +6,8 @@
 #include "world/monitor.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <iostream>
@@ -77,23 +79,62 @@ std::optional<std::string> ReadWholeFile(const std::filesystem::path& path) {
     return text.str();
 }
 
+using Json = nlohmann::json;
+// What the monitor writes keeps its members in the order given, as the format above lists them.
+using OrderedJson = nlohmann::ordered_json;
+
+// Deep enough for any message of ours; a deeper text is refused.
+constexpr int MAX_JSON_DEPTH = 32;
+
+// A message as text. Every string in it is UTF-8 by then (Displayable, or parsed JSON); the
+// replacement is only a guard, so that an encoding slip can never end the process.
+std::string Text(const OrderedJson& message) {
+    return message.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
+}
+
+// A browser drops a WebSocket whose text is not UTF-8, so a name in some other encoding (a
+// robot names itself) is shown with its non-ASCII bytes as '?' instead.
+std::string Displayable(std::string text) {
+    try {
+        (void)Json(text).dump();
+    } catch (const Json::type_error&) {
+        for (char& c : text) {
+            if (static_cast<unsigned char>(c) >= 0x80) c = '?';
+        }
+    }
+    return text;
+}
+
+// A number as the monitor writes it: nine significant digits, enough for a millimetre pose
+// and a heading, so that a snapshot stays short. Not finite stays so, and is written as null
+// (JSON has no NaN), so that one bad value cannot make the whole line unreadable.
+double Rounded(double value) {
+    if (!std::isfinite(value)) return value;
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", value);
+    return std::strtod(buffer, nullptr);
+}
+
 std::string ErrorJson(const std::string& message) {
-    return "{\"type\":\"error\",\"message\":" + JsonQuote(message) + "}";
+    OrderedJson error;
+    error["type"] = "error";
+    error["message"] = message;
+    return Text(error);
 }
 
 // A number member that must be there and finite.
-std::optional<double> NumberMember(const JsonValue& command, const std::string& key,
+std::optional<double> NumberMember(const Json& command, const std::string& key,
                                    std::string& error) {
-    const JsonValue* value = command.Find(key);
-    if (!value) {
+    auto value = command.find(key);
+    if (value == command.end()) {
         error = "missing \"" + key + "\"";
         return std::nullopt;
     }
-    if (value->kind != JsonValue::Kind::Number || !std::isfinite(value->number)) {
+    if (!value->is_number() || !std::isfinite(value->get<double>())) {
         error = "\"" + key + "\" must be a number";
         return std::nullopt;
     }
-    return value->number;
+    return value->get<double>();
 }
 
 }  // namespace
@@ -131,13 +172,13 @@ public:
             ++number;
             if (line.empty()) continue;
             std::string error;
-            std::optional<JsonValue> value = ParseJson(line, &error);
-            const JsonValue* type = value ? value->Find("type") : nullptr;
+            std::optional<Json> value = ParseJson(line, &error);
             if (!value) {
                 throw std::runtime_error(recording.string() + ":" + std::to_string(number) +
                                          ": error: not JSON: " + error);
             }
-            if (!type || type->string != "snapshot" || !value->Find("robots")) {
+            auto type = value->find("type");
+            if (type == value->end() || *type != "snapshot" || !value->contains("robots")) {
                 throw std::runtime_error(recording.string() + ":" + std::to_string(number) +
                                          ": error: not a monitor snapshot");
             }
@@ -482,16 +523,18 @@ void Monitor::Impl::RecordTick(uint64_t tick) {
 
 std::string Monitor::Impl::InfoJson() const {
     const FieldSpec& f = m_options.field;
-    std::ostringstream out;
-    out.precision(9);
-    out << "{\"mode\":\"" << (m_backend ? "live" : "replay") << "\"";
-    if (!m_backend) out << ",\"frames\":" << m_replay_frames;
-    out << ",\"push_interval_ms\":" << m_options.push_interval.count();
-    out << ",\"field\":{\"field_length\":" << f.field_length << ",\"field_width\":" << f.field_width
-        << ",\"wall_margin\":" << f.wall_margin << ",\"goal_width\":" << f.goal_width
-        << ",\"goal_depth\":" << f.goal_depth << ",\"goal_post_radius\":" << f.goal_post_radius
-        << ",\"ball_radius\":" << f.ball_radius << "}}";
-    return out.str();
+    OrderedJson info;
+    info["mode"] = m_backend ? "live" : "replay";
+    if (!m_backend) info["frames"] = m_replay_frames;
+    info["push_interval_ms"] = m_options.push_interval.count();
+    info["field"] = {{"field_length", Rounded(f.field_length)},
+                     {"field_width", Rounded(f.field_width)},
+                     {"wall_margin", Rounded(f.wall_margin)},
+                     {"goal_width", Rounded(f.goal_width)},
+                     {"goal_depth", Rounded(f.goal_depth)},
+                     {"goal_post_radius", Rounded(f.goal_post_radius)},
+                     {"ball_radius", Rounded(f.ball_radius)}};
+    return Text(info);
 }
 
 http::response<http::string_body> Monitor::Impl::Handle(
@@ -567,14 +610,14 @@ std::string Monitor::Impl::Command(const std::string& text, bool& changed) {
         return ErrorJson(message);
     };
     std::string error;
-    std::optional<JsonValue> command = ParseJson(text, &error);
+    std::optional<Json> command = ParseJson(text, &error);
     if (!command) return reject("not JSON: " + error);
-    if (command->kind != JsonValue::Kind::Object) return reject("a command is a JSON object");
-    const JsonValue* cmd = command->Find("cmd");
-    if (!cmd || cmd->kind != JsonValue::Kind::String) {
+    if (!command->is_object()) return reject("a command is a JSON object");
+    auto cmd = command->find("cmd");
+    if (cmd == command->end() || !cmd->is_string()) {
         return reject("a command needs \"cmd\" (a string)");
     }
-    const std::string& name = cmd->string;
+    const std::string name = cmd->get<std::string>();
     if (!m_backend) return reject("replay mode: the recording cannot be changed");
 
     if (name == "pause" || name == "resume") {
@@ -604,7 +647,7 @@ std::string Monitor::Impl::Command(const std::string& text, bool& changed) {
         const Robot* robot = FindRobot(state, robot_id);
         if (!robot) return reject("place_robot: no robot " + std::to_string(robot_id));
         double heading = robot->heading;
-        if (command->Find("heading")) {
+        if (command->contains("heading")) {
             std::optional<double> given = NumberMember(*command, "heading", error);
             if (!given) return reject("place_robot: " + error);
             heading = *given;
@@ -630,7 +673,10 @@ std::string Monitor::Impl::Command(const std::string& text, bool& changed) {
     }
     ++m_stats.commands_ok;
     changed = true;
-    return "{\"type\":\"ok\",\"cmd\":" + JsonQuote(name) + "}";
+    OrderedJson ok;
+    ok["type"] = "ok";
+    ok["cmd"] = name;
+    return Text(ok);
 }
 
 Monitor::Monitor(asio::io_context& io, MonitorOptions options, MonitorBackend& backend)
@@ -652,5 +698,90 @@ uint16_t Monitor::Port() const { return m_impl->Port(); }
 void Monitor::OnWorldStep(uint64_t tick) { m_impl->RecordTick(tick); }
 MonitorStats Monitor::Stats() const { return m_impl->Stats(); }
 void Monitor::Stop() { m_impl->Stop(); }
+
+std::optional<nlohmann::json> ParseJson(std::string_view text, std::string* error) {
+    // The parser's callback sees the depth of every value as it opens; a text that nests
+    // too deeply is refused there, before its values are built.
+    struct TooDeep {};
+    auto depth_check = [](int depth, Json::parse_event_t, Json&) {
+        if (depth > MAX_JSON_DEPTH) throw TooDeep{};
+        return true;
+    };
+    std::string why;
+    try {
+        return Json::parse(text.begin(), text.end(), depth_check);
+    } catch (const Json::parse_error& e) {
+        // what() is "[json.exception.parse_error.N] parse error at line L, column C: REASON";
+        // a message is one line, so the byte says where.
+        const std::string what = e.what();
+        const size_t reason = what.find(": ");
+        why = "at byte " + std::to_string(e.byte) + ": " +
+              (reason == std::string::npos ? what : what.substr(reason + 2));
+    } catch (const Json::exception& e) {
+        // A number too large for a double ("number overflow parsing '1e999'").
+        const std::string what = e.what();
+        const size_t reason = what.find("] ");
+        why = reason == std::string::npos ? what : what.substr(reason + 2);
+    } catch (const TooDeep&) {
+        why = "nested too deeply (more than " + std::to_string(MAX_JSON_DEPTH) + " levels)";
+    }
+    if (error) *error = why;
+    return std::nullopt;
+}
+
+std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobotInfo>& info,
+                         bool paused, double speed, uint64_t t_ms) {
+    OrderedJson snapshot;
+    snapshot["type"] = "snapshot";
+    snapshot["t_ms"] = t_ms;
+    snapshot["tick"] = state.tick;
+    snapshot["paused"] = paused;
+    snapshot["speed"] = Rounded(speed);
+    snapshot["score"] = {state.score[0], state.score[1]};
+    snapshot["last_touch"] = state.last_touch_id;
+    snapshot["ball"] = {{"x", Rounded(state.ball.x)},
+                        {"y", Rounded(state.ball.y)},
+                        {"vx", Rounded(state.ball.vx)},
+                        {"vy", Rounded(state.ball.vy)}};
+    OrderedJson robots = OrderedJson::array();
+    for (const Robot& robot : state.robots) {
+        double head_pan = 0.0;
+        std::string name = robot.name;
+        const MonitorRobotInfo* radio = nullptr;
+        for (const MonitorRobotInfo& extra : info) {
+            if (extra.id != robot.id) continue;
+            head_pan = extra.head_pan_rad;
+            if (!extra.name.empty()) name = extra.name;
+            radio = &extra;
+        }
+        OrderedJson r;
+        r["id"] = robot.id;
+        r["name"] = Displayable(name);
+        r["team"] = robot.team == Team::Red ? "red" : "blue";
+        r["x"] = Rounded(robot.x);
+        r["y"] = Rounded(robot.y);
+        r["heading"] = Rounded(robot.heading);
+        r["head_pan"] = Rounded(head_pan);
+        r["length"] = Rounded(robot.length);
+        r["width"] = Rounded(robot.width);
+        r["frozen"] = robot.frozen;
+        if (radio != nullptr) {
+            r["radio"] = {{"sent", radio->radio_sent},
+                          {"received", radio->radio_received},
+                          {"lost", radio->radio_lost}};
+            OrderedJson ports = OrderedJson::array();
+            for (const MonitorRobotInfo::Port& port : radio->ports) {
+                ports.push_back({{"protocol", Displayable(port.protocol)},
+                                 {"robot", port.robot_port},
+                                 {"host", port.host_port}});
+            }
+            r["ports"] = std::move(ports);
+        }
+        r["off_field"] = robot.off_field;
+        robots.push_back(std::move(r));
+    }
+    snapshot["robots"] = std::move(robots);
+    return Text(snapshot);
+}
 
 }  // namespace world

@@ -43,7 +43,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +50,7 @@
 #include <vector>
 
 #include <boost/asio/io_context.hpp>
+#include <nlohmann/json.hpp>
 
 #include "world/field.h"
 #include "world/monitor_backend.h"
@@ -125,26 +125,10 @@ private:
     std::shared_ptr<Impl> m_impl;
 };
 
-// The monitor's JSON: a small reader and writer for its own messages, so that it needs no
-// JSON library. The reader takes standard JSON (RFC 8259) and keeps numbers as doubles.
-struct JsonValue {
-    enum class Kind { Null, Bool, Number, String, Array, Object };
-    Kind kind = Kind::Null;
-    bool boolean = false;
-    double number = 0.0;
-    std::string string;
-    std::vector<JsonValue> array;
-    std::map<std::string, JsonValue> object;
-
-    // The member `key` of an object, or nullptr (also when this is not an object).
-    const JsonValue* Find(const std::string& key) const;
-};
-
-// Parses one JSON text; nullopt with *error set ("at byte N: ...") when it is not JSON.
-std::optional<JsonValue> ParseJson(std::string_view text, std::string* error);
-
-// The string as a JSON string literal, quotes included.
-std::string JsonQuote(std::string_view text);
+// Parses one JSON text (a command, a line of a recording) with nlohmann/json; nullopt with
+// *error set ("at byte N: ...", or "nested too deeply") when it is not JSON or nests deeper
+// than 32 levels, deeper than any message of ours.
+std::optional<nlohmann::json> ParseJson(std::string_view text, std::string* error);
 
 // The snapshot format above for this world, t_ms given.
 std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobotInfo>& info,
