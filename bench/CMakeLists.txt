@@ -102,3 +102,9 @@ openr_add_object(TARGET TcpStream STUB_CFG robots/TcpStream/stub.cfg
                  INCLUDE_DIRS robots/TcpStream LIBS antMCOOP BIN_NAME TCPSTRM.BIN)
 openr_add_memory_stick(TARGET TcpStream_ms DIR TcpStream/MS
                        CONF_DIR robots/TcpStream/MS/OPEN-R/MW/CONF OBJECTS TcpStream)
+
+# The monitor's JSON: snapshots written and read back (world_monitor, nlohmann/json).
+add_executable(monitor_bench monitor_bench.cpp)
+target_link_libraries(monitor_bench PRIVATE aibo::world_monitor benchmark::benchmark)
+set_target_properties(monitor_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(monitor_bench)

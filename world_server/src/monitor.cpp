@@ -5,6 +5,7 @@
 // so that a handler that runs after Stop() finds its objects alive and the stopped flag set.
 #include "world/monitor.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -95,6 +96,9 @@ std::string Text(const OrderedJson& message) {
 // A browser drops a WebSocket whose text is not UTF-8, so a name in some other encoding (a
 // robot names itself) is shown with its non-ASCII bytes as '?' instead.
 std::string Displayable(std::string text) {
+    bool ascii = true;
+    for (const char c : text) ascii = ascii && static_cast<unsigned char>(c) < 0x80;
+    if (ascii) return text;  // the common case, and valid UTF-8 as it is
     try {
         (void)Json(text).dump();
     } catch (const Json::type_error&) {
@@ -111,8 +115,11 @@ std::string Displayable(std::string text) {
 double Rounded(double value) {
     if (!std::isfinite(value)) return value;
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.9g", value);
-    return std::strtod(buffer, nullptr);
+    const auto written =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 9);
+    double rounded = value;
+    std::from_chars(buffer, written.ptr, rounded);
+    return rounded;
 }
 
 std::string ErrorJson(const std::string& message) {
