@@ -9,6 +9,7 @@ target_include_directories(aperios_config PUBLIC include ${CMAKE_SOURCE_DIR}/ope
 aibo_target_warnings(aperios_config)
 
 add_library(aperios SHARED
+  src/cpu.cpp
   src/kernel.cpp
   src/mcoop.cpp
   src/loader.cpp

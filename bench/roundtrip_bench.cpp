@@ -3,12 +3,16 @@
 // ASSERT-READY with a notify, RtObserver every notify with ASSERT-READY.
 // One iteration is one round trip: two dispatched messages, each through its
 // GEN_ENTRY trampoline, stub, OSubject/OObserver and the kernel queue.
+// The ...Cpu variants run as aibo-robot --cpu ers210 does: every handler's
+// thread CPU time read twice and scaled, its object busy for that long.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
+#include "aperios/cpu.h"
 #include "aperios/runner.h"
 
 namespace {
@@ -26,7 +30,7 @@ std::filesystem::path Tree(bool copy) {
     return tree;
 }
 
-void RoundTrips(benchmark::State& state, bool copy) {
+void RoundTrips(benchmark::State& state, bool copy, bool cpu = false) {
     aperios::RunnerOptions options;
     options.ms_dir = Tree(copy);
     aperios::Runner runner(options);
@@ -36,6 +40,13 @@ void RoundTrips(benchmark::State& state, bool copy) {
     }
     aperios::Kernel& kernel = runner.kernel();
     kernel.SetConsole([](std::string_view) {});
+    if (cpu) {
+        auto costs = std::make_shared<aperios::MeasuredCosts>(
+            aperios::CpuFactor(aperios::CpuModel::Ers210));
+        kernel.SetCostSource([costs](const aperios::ObjectInfo& o, Selector s, std::int64_t ns) {
+            return (*costs)(o, s, ns);
+        });
+    }
     // DoStart: RtSubject's first notify and RtObserver's first assert.
     runner.Start();
     const aperios::Micros forever = 1LL << 62;
@@ -52,8 +63,13 @@ void RoundTrips(benchmark::State& state, bool copy) {
 void BM_RoundTripReusedRegion(benchmark::State& state) { RoundTrips(state, false); }
 void BM_RoundTripCopiedData(benchmark::State& state) { RoundTrips(state, true); }
 
+void BM_RoundTripReusedRegionCpu(benchmark::State& state) { RoundTrips(state, false, true); }
+void BM_RoundTripCopiedDataCpu(benchmark::State& state) { RoundTrips(state, true, true); }
+
 BENCHMARK(BM_RoundTripReusedRegion)->MinTime(1.0);
+BENCHMARK(BM_RoundTripReusedRegionCpu)->MinTime(1.0);
 BENCHMARK(BM_RoundTripCopiedData)->MinTime(1.0);
+BENCHMARK(BM_RoundTripCopiedDataCpu)->MinTime(1.0);
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "aperios/cpu.h"
 #include "aperios/crash.h"
 #include "aperios/ms_path.h"
 #include "aperios/runner.h"
@@ -25,6 +26,7 @@
 #include "net/tcp_gateway.h"
 #include "net/process_net.h"
 #include "sound/audio_robot.h"
+#include "find_races.h"
 #include "world_link.h"
 
 namespace {
@@ -47,7 +49,24 @@ void Usage(FILE* out) {
         "  --trace outputs=FILE what the effector sets, as CSV\n"
         "  --trace joints=FILE  each joint's command and measured angle, as CSV\n"
         "  --trace body=FILE    the body's pose, stance and camera height, as CSV\n"
-        "  --trace-hash         print a hash of the whole run at the end (stderr)\n"
+        "  --trace-hash         print a hash of the whole run at the end (stderr), and of its\n"
+        "                       outcome (each object's console; what --find-races compares)\n"
+        "the robot's CPU and the order of messages (docs/cpu.md):\n"
+        "  --cpu MODEL          ers210, ers210a or host: each handler's CPU time on the host,\n"
+        "                       scaled for the model, keeps its object busy (its messages wait,\n"
+        "                       images it was too busy for are skipped); a report at the end\n"
+        "                       (default: every message costs --message-cost, deterministic)\n"
+        "  --cpu-factor X       scale the host's CPU time by X instead of the model's factor\n"
+        "  --cpu-costs FILE     write each handler's cost to FILE (one line each)\n"
+        "  --cpu-replay FILE    take each handler's cost from FILE (from --cpu-costs): the\n"
+        "                       measured run again, message for message\n"
+        "  --schedule-seed S    deliver the messages due at one time all at that time, in an order\n"
+        "                       drawn from S among those the OPEN-R rules leave unordered (from\n"
+        "                       different objects, or for different services); 0: the default\n"
+        "                       order (without the option each waits the one before's cost)\n"
+        "  --find-races N       run seeds 0..N of this run as child processes; report the first\n"
+        "                       whose outcome differs from seed 0's, with the two message orders\n"
+        "                       (exit status %d then)\n"
         "  --pause-at SECONDS   press the pause switch at this virtual time\n"
         "  --lifted             hold the body in the air: no paw touches the ground\n"
         "  --press NAME@T+D     press a touch sensor (head, head-front, chin, back) at T s\n"
@@ -86,7 +105,8 @@ void Usage(FILE* out) {
         "  --help               this text\n\n"
         "exit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an object "
         "crashed\n",
-        static_cast<long long>(aperios::KernelOptions().message_cost), AIBO_DATA_DIR,
+        static_cast<long long>(aperios::KernelOptions().message_cost), aibo_robot::EXIT_RACE_FOUND,
+        AIBO_DATA_DIR,
         aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
 }
 
@@ -119,6 +139,11 @@ int main(int argc, char** argv) {
     world_options.name.clear();
     openr::net::NetConfig net;
     std::optional<openr::net::Ip4> net_ip;
+    aperios::CpuModel cpu_model = aperios::CpuModel::Fixed;
+    std::optional<double> cpu_factor;
+    std::string cpu_costs_file;
+    std::string cpu_replay_file;
+    int find_races = 0;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
         auto value = [&](const char* name) -> const char* {
@@ -321,6 +346,43 @@ int main(int argc, char** argv) {
             net.routes[from] = text.substr(eq + 1);
         } else if (arg == "--trace-hash") {
             print_hash = true;
+        } else if (arg == "--cpu") {
+            const char* text = value("--cpu");
+            std::optional<aperios::CpuModel> model = aperios::ParseCpuModel(text);
+            if (!model) {
+                std::fprintf(stderr, "aibo-robot: --cpu: ers210, ers210a, host or fixed, not %s\n",
+                             text);
+                return 1;
+            }
+            cpu_model = *model;
+        } else if (arg == "--cpu-factor") {
+            const char* text = value("--cpu-factor");
+            if (!ParseDouble(text, &number) || number <= 0) {
+                std::fprintf(stderr, "aibo-robot: --cpu-factor: not a positive number: %s\n", text);
+                return 1;
+            }
+            cpu_factor = number;
+        } else if (arg == "--cpu-costs") {
+            cpu_costs_file = value("--cpu-costs");
+        } else if (arg == "--cpu-replay") {
+            cpu_replay_file = value("--cpu-replay");
+        } else if (arg == "--schedule-seed") {
+            const char* text = value("--schedule-seed");
+            char* end = nullptr;
+            options.schedule_seed = std::strtoull(text, &end, 10);
+            options.group_ties = true;
+            if (end == text || *end != 0) {
+                std::fprintf(stderr, "aibo-robot: --schedule-seed: not a number: %s\n", text);
+                return 1;
+            }
+        } else if (arg == "--find-races") {
+            const char* text = value("--find-races");
+            if (!ParseDouble(text, &number) || number < 1 || number > 100000) {
+                std::fprintf(stderr, "aibo-robot: --find-races: a count of seeds from 1: %s\n",
+                             text);
+                return 1;
+            }
+            find_races = static_cast<int>(number);
         } else if (!arg.empty() && arg[0] == '-') {
             std::fprintf(stderr, "aibo-robot: unknown option %s\n", arg.c_str());
             Usage(stderr);
@@ -337,6 +399,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     setvbuf(stdout, nullptr, _IOLBF, 0);
+    if (find_races > 0) {
+        return aibo_robot::FindRaces("/proc/self/exe", aibo_robot::ChildArgs(argc, argv),
+                                     find_races);
+    }
     aperios::InstallCrashHandlers("aibo-robot");
 
     // The world, when there is one, says where the robot stands before anything boots.
@@ -536,8 +602,41 @@ int main(int argc, char** argv) {
         }
     };
     aperios::Runner runner(options);
+    // The robot's CPU: measured, scaled, and written or read back.
+    const bool cpu_on = cpu_model != aperios::CpuModel::Fixed || !cpu_replay_file.empty() ||
+                        cpu_factor.has_value();
+    if (cpu_on && cpu_model == aperios::CpuModel::Fixed) cpu_model = aperios::CpuModel::Ers210;
+    const double factor = cpu_factor.value_or(aperios::CpuFactor(cpu_model));
+    auto measured = std::make_shared<aperios::MeasuredCosts>(factor);
+    if (!cpu_costs_file.empty() && !measured->RecordTo(cpu_costs_file)) {
+        std::fprintf(stderr, "aibo-robot: cannot write %s\n", cpu_costs_file.c_str());
+        return 1;
+    }
+    if (!cpu_replay_file.empty()) {
+        auto replayed = std::make_shared<aperios::ReplayedCosts>(factor);
+        std::string error;
+        if (!replayed->Open(cpu_replay_file, &error)) {
+            std::fprintf(stderr, "aibo-robot: --cpu-replay: %s\n", error.c_str());
+            return aperios::EXIT_BAD_INPUT;
+        }
+        runner.kernel().SetCostSource(
+            [replayed](const aperios::ObjectInfo& o, Selector s, std::int64_t ns) {
+                return (*replayed)(o, s, ns);
+            });
+    } else if (cpu_on) {
+        runner.kernel().SetCostSource(
+            [measured](const aperios::ObjectInfo& o, Selector s, std::int64_t ns) {
+                return (*measured)(o, s, ns);
+            });
+    }
     if (int status = runner.Boot(); status != 0) return status;
     int status = runner.Run();
+    measured->Flush();
+    if (cpu_on) {
+        std::fprintf(stderr, "%s",
+                     aperios::CpuReport(runner.kernel(), runner.kernel().Now(), cpu_model, factor)
+                         .c_str());
+    }
     if (openr::body::ProcessPower().ShutdownRequested()) {
         std::fprintf(stderr, "aibo-robot: the robot shut down (OPENR::Shutdown)\n");
     }
@@ -545,6 +644,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "trace hash %016llx after %llu messages\n",
                      static_cast<unsigned long long>(runner.kernel().TraceHash()),
                      static_cast<unsigned long long>(runner.kernel().DispatchCount()));
+        std::fprintf(stderr, "outcome hash %016llx\n",
+                     static_cast<unsigned long long>(runner.kernel().OutcomeHash()));
     }
     if (world_link) {
         world_link->Leave("the robot's run ended");

@@ -99,7 +99,8 @@ openr_add_memory_stick(TARGET Goalie_ms DIR Goalie/MS CONF_DIR Goalie/MS/OPEN-R/
 add_custom_target(sample_robots ALL DEPENDS Hello_ms PingPong_ms Ticker_ms Blink_ms HeadPan_ms
                                             PowerWatch_ms Crawl_ms Turn_ms Poses_ms BallTrack_ms
                                             MasterSlave_ms SensorPrint_ms Beep_ms
-                                            Chaser_ms Goalie_ms NetEcho_ms WlanInfo_ms)
+                                            Chaser_ms Goalie_ms NetEcho_ms WlanInfo_ms SlowEye_ms
+                                            Relay_ms)
 
 openr_add_object(TARGET NetEcho STUB_CFG NetEcho/NetEcho/stub.cfg OCF NetEcho/NetEcho/netEcho.ocf
                  SOURCES NetEcho/NetEcho/NetEcho.cc INCLUDE_DIRS NetEcho/NetEcho
@@ -121,3 +122,27 @@ openr_add_object(TARGET Console STUB_CFG Console/Console/stub.cfg OCF Console/Co
                  LIBS antMCOOP BIN_NAME CONSOLE.BIN)
 openr_add_memory_stick(TARGET Console_ms DIR Console/MS CONF_DIR Console/MS/OPEN-R/MW/CONF
                        OBJECTS Console)
+
+# SlowEye: an image handler and a motion module too slow for the ERS-210's CPU (aibo-robot --cpu).
+foreach(obj SlowEye SlowMove)
+  string(TOLOWER ${obj} lower)
+  string(SUBSTRING ${lower} 0 1 first)
+  string(SUBSTRING ${obj} 1 -1 rest)
+  string(TOUPPER ${obj} upper)
+  openr_add_object(TARGET ${obj} STUB_CFG SlowEye/${obj}/stub.cfg
+                   OCF SlowEye/${obj}/${first}${rest}.ocf SOURCES SlowEye/${obj}/${obj}.cc
+                   INCLUDE_DIRS SlowEye/${obj} SlowEye/include BIN_NAME ${upper}.BIN)
+endforeach()
+openr_add_memory_stick(TARGET SlowEye_ms DIR SlowEye/MS CONF_DIR SlowEye/MS/OPEN-R/MW/CONF
+                       OBJECTS SlowEye SlowMove)
+
+# Relay: Judge's deliberate order-dependent bug, for aibo-robot --find-races.
+foreach(obj Scout Keeper Judge)
+  string(TOLOWER ${obj} lower)
+  string(TOUPPER ${obj} upper)
+  openr_add_object(TARGET ${obj} STUB_CFG Relay/${obj}/stub.cfg
+                   OCF Relay/${obj}/${lower}.ocf SOURCES Relay/${obj}/${obj}.cc
+                   INCLUDE_DIRS Relay/${obj} Relay/include BIN_NAME ${upper}.BIN)
+endforeach()
+openr_add_memory_stick(TARGET Relay_ms DIR Relay/MS CONF_DIR Relay/MS/OPEN-R/MW/CONF
+                       OBJECTS Scout Keeper Judge)

@@ -4,7 +4,9 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <set>
+#include <tuple>
 
 #include "aperios/fpu.h"
 
@@ -29,7 +31,7 @@ std::string SecondsText(Micros t) {
 Kernel* ActiveKernel() { return g_active_kernel; }
 void SetActiveKernel(Kernel* kernel) { g_active_kernel = kernel; }
 
-Kernel::Kernel(KernelOptions options) : m_options(options) {
+Kernel::Kernel(KernelOptions options) : m_options(options), m_rng(options.schedule_seed) {
     m_console = [](std::string_view text) {
         std::fwrite(text.data(), 1, text.size(), stdout);
         std::fflush(stdout);
@@ -38,6 +40,11 @@ Kernel::Kernel(KernelOptions options) : m_options(options) {
 
 Kernel::~Kernel() {
     for (Message* m : m_ready) delete m;
+    for (Message* m : m_held) delete m;
+    while (!m_later.empty()) {
+        delete m_later.top().message;
+        m_later.pop();
+    }
     for (Message* m : m_free) delete m;
     if (g_active_kernel == this) g_active_kernel = nullptr;
 }
@@ -96,6 +103,7 @@ Kernel::Message* Kernel::NewMessage(OID dest, Selector selector, const void* msg
     }
     m->due = due;
     m->dest = dest;
+    m->from = m_current;
     m->selector = selector;
     m->size = static_cast<std::uint32_t>(size);
     if (size > sizeof(m->inline_data)) {
@@ -115,7 +123,12 @@ void Kernel::ReleaseMessage(Message* m) {
 
 sError Kernel::Send(OID dest, Selector selector, const void* msg, size_t size) {
     if (Object(dest) == nullptr) return sINVALIDOID;
-    m_ready.push_back(NewMessage(dest, selector, msg, size, m_now));
+    Message* m = NewMessage(dest, selector, msg, size, m_now);
+    if (m_measuring) {
+        m_held.push_back(m);  // leaves when the handler ends
+    } else {
+        m_ready.push_back(m);
+    }
     return sSUCCESS;
 }
 
@@ -168,7 +181,18 @@ longword Kernel::SetTimeEvent(Micros delay, Micros period, OID dest, Selector se
 bool Kernel::CancelEvent(longword event_id) { return m_events.erase(event_id) > 0; }
 
 void Kernel::ReleaseDueEvents(Micros horizon) {
-    while (!m_timed.empty() && m_timed.top().due <= horizon) {
+    for (;;) {
+        while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
+        const bool timed = !m_timed.empty() && m_timed.top().due <= horizon;
+        const bool later = !m_later.empty() && m_later.top().due <= horizon;
+        if (!timed && !later) break;
+        if (later && (!timed || m_later.top().due < m_timed.top().due ||
+                      (m_later.top().due == m_timed.top().due &&
+                       m_later.top().seq < m_timed.top().seq))) {
+            m_ready.push_back(m_later.top().message);
+            m_later.pop();
+            continue;
+        }
         HeapItem item = m_timed.top();
         m_timed.pop();
         auto it = m_events.find(item.id);
@@ -184,28 +208,122 @@ void Kernel::ReleaseDueEvents(Micros horizon) {
     }
 }
 
+std::optional<Micros> Kernel::NextLater() const {
+    while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
+    std::optional<Micros> next;
+    if (!m_timed.empty()) next = m_timed.top().due;
+    if (!m_later.empty() && (!next || m_later.top().due < *next)) next = m_later.top().due;
+    return next;
+}
+
 std::optional<Micros> Kernel::NextDue() const {
     if (!m_ready.empty()) return m_now;
-    while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
-    if (m_timed.empty()) return std::nullopt;
-    return m_timed.top().due;
+    return NextLater();
+}
+
+// The OPEN-R rules order the messages from one object to one service; those due at the
+// same time from different objects, or for different services, may come in any order on
+// the robot, where the objects run concurrently.
+std::deque<Kernel::Message*>::iterator Kernel::PickReady() {
+    if (m_options.schedule_seed == 0 || m_group_left < 2) return m_ready.begin();
+    std::vector<std::deque<Message*>::iterator> heads;
+    std::set<std::tuple<std::uintptr_t, std::uintptr_t, Selector>> seen;
+    std::size_t n = 0;
+    for (auto it = m_ready.begin(); it != m_ready.end() && n < m_group_left; ++it, ++n) {
+        auto key = std::make_tuple(reinterpret_cast<std::uintptr_t>((*it)->from.GetAddress()),
+                                   reinterpret_cast<std::uintptr_t>((*it)->dest.GetAddress()),
+                                   (*it)->selector);
+        if (seen.insert(key).second) heads.push_back(it);
+    }
+    if (heads.size() < 2) return m_ready.begin();
+    // splitmix64: small, seeded from outside, the same on every host.
+    m_rng += 0x9e3779b97f4a7c15ULL;
+    std::uint64_t z = m_rng;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    return heads[z % heads.size()];
 }
 
 bool Kernel::DispatchOne(Micros horizon) {
     if (m_now > horizon) return false;
     ReleaseDueEvents(m_now < horizon ? m_now : horizon);
     if (m_ready.empty()) {
-        while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
-        if (m_timed.empty() || m_timed.top().due > horizon) return false;
-        if (m_timed.top().due > m_now) m_now = m_timed.top().due;
+        std::optional<Micros> next = NextLater();
+        if (!next || *next > horizon) return false;
+        if (*next > m_now) m_now = *next;
         ReleaseDueEvents(m_now);
         if (m_ready.empty()) return false;
     }
-    Message* m = m_ready.front();
-    m_ready.pop_front();
-    if (!IsStopped(m->dest)) Dispatch(m->dest, m->selector, m->Data(), m->size);
-    ReleaseMessage(m);
+    const bool grouped = GroupsTies();
+    if (grouped) {
+        if (m_group_left == 0) {
+            const Micros due = m_ready.front()->due;
+            for (Message* q : m_ready) {
+                if (q->due != due) break;
+                ++m_group_left;
+            }
+            m_group_time = m_now;
+            m_group_end = m_now;
+        }
+        m_now = m_group_time;
+    }
+    auto picked = PickReady();
+    Message* m = *picked;
+    m_ready.erase(picked);
+    bool waits = false;
+    if (!IsStopped(m->dest)) {
+        ObjectInfo* info = Object(m->dest);
+        if (m_cost && info != nullptr && !info->IsSystem()) {
+            if (info->busy_until > m_now) {
+                // Its object is still busy: it waits, behind what waits already.
+                m->due = info->busy_until;
+                m_later.push(LaterItem{m->due, m_seq++, m});
+                waits = true;
+            } else {
+                DispatchMeasured(m, info);
+            }
+        } else {
+            Dispatch(m->dest, m->selector, m->Data(), m->size);
+        }
+    }
+    if (!waits) ReleaseMessage(m);
+    if (grouped) {
+        m_group_end += m_now - m_group_time;  // what this one cost
+        --m_group_left;
+        m_now = m_group_left > 0 ? m_group_time : m_group_end;
+    }
     return true;
+}
+
+namespace {
+
+std::int64_t ThreadCpuNanos() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
+}
+
+}  // namespace
+
+void Kernel::DispatchMeasured(Message* m, ObjectInfo* info) {
+    m_measuring = true;
+    const std::int64_t start = ThreadCpuNanos();
+    Dispatch(m->dest, m->selector, m->Data(), m->size, false);
+    const std::int64_t host_ns = ThreadCpuNanos() - start;
+    m_measuring = false;
+    Micros cost = m_cost(*info, m->selector, host_ns);
+    if (cost < 1) cost = 1;  // a handler takes time, or two objects could stop the clock
+    const Micros end = m_now + cost;
+    info->busy_until = end;
+    info->cpu.handled++;
+    info->cpu.busy_us += cost;
+    info->cpu.costs.push_back(cost);
+    for (Message* sent : m_held) {
+        sent->due = end;
+        m_later.push(LaterItem{end, m_seq++, sent});
+    }
+    m_held.clear();
 }
 
 void Kernel::MarkStopped(OID oid) {
@@ -226,6 +344,11 @@ std::size_t Kernel::RunUntil(Micros horizon) {
 
 std::size_t Kernel::Drain(std::size_t limit) {
     std::size_t count = 0;
+    // What busy objects sent, or waits for them, is sent already: it goes too.
+    while (!m_later.empty()) {
+        m_ready.push_back(m_later.top().message);
+        m_later.pop();
+    }
     while (!m_stop_requested && !m_ready.empty() && count < limit) {
         Message* m = m_ready.front();
         m_ready.pop_front();
@@ -254,7 +377,7 @@ void Kernel::HashWord(std::uint64_t word) {
     m_trace_hash ^= m_trace_hash >> 32;
 }
 
-void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
+void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size, bool advance) {
     ObjectInfo* info = Object(dest);
     if (info == nullptr) return;
     auto entry = info->entries.find(selector);
@@ -292,7 +415,7 @@ void Kernel::Dispatch(OID dest, Selector selector, void* data, size_t size) {
     m_running_entry.store(outer_entry, std::memory_order_relaxed);
     m_current = saved_current;
     m_current_entry = saved_entry;
-    m_now += m_options.message_cost;
+    if (advance) m_now += m_options.message_cost;
 }
 
 OStatus Kernel::RegisterService(const std::string& name, const OServiceEntry& entry) {
@@ -315,7 +438,29 @@ std::vector<std::string> Kernel::ServiceNames() const {
 
 void Kernel::ConsoleWrite(std::string_view text) {
     HashBytes(text.data(), text.size());
+    NoteOutcome(OidIndex(m_current), text.data(), text.size());
     if (m_console) m_console(text);
+}
+
+void Kernel::NoteOutcome(std::uint64_t stream, const void* data, size_t size) {
+    auto [it, inserted] = m_outcome.emplace(stream, 1469598103934665603ULL);
+    const auto* p = static_cast<const std::uint8_t*>(data);
+    for (size_t i = 0; i < size; ++i) {
+        it->second ^= p[i];
+        it->second *= 1099511628211ULL;
+    }
+}
+
+std::uint64_t Kernel::OutcomeHash() const {
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (const auto& [stream, h] : m_outcome) {
+        for (std::uint64_t word : {stream, h}) {
+            hash ^= word;
+            hash *= 0x9e3779b97f4a7c15ULL;
+            hash ^= hash >> 32;
+        }
+    }
+    return hash;
 }
 
 MemoryRegionID Kernel::NewRegion(size_t size, void** base) {

@@ -65,7 +65,7 @@ void Runner::Interrupt() {
 bool Runner::Interrupted() { return g_interrupted != 0; }
 
 Runner::Runner(RunnerOptions options)
-    : m_options(std::move(options)), m_kernel(KernelOptions{m_options.message_cost}) {
+    : m_options(std::move(options)), m_kernel(KernelOptions{m_options.message_cost, m_options.schedule_seed, m_options.group_ties}) {
     SetActiveKernel(&m_kernel);
 }
 

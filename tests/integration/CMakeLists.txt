@@ -112,3 +112,7 @@ add_dependencies(renamed_bin_test aibo-robot SwapObj_ms)
 # libERA201D1 in a booted robot: the card's report follows WLANCONF.TXT.
 aibo_add_test(NAME wlan_info_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/wlan_info_test.cpp)
 add_dependencies(wlan_info_test aibo-robot WlanInfo_ms)
+
+# The robot's CPU (--cpu) and the schedule seeds (--find-races): SlowEye, Relay.
+aibo_add_test(NAME cpu_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cpu_run_test.cpp)
+add_dependencies(cpu_run_test aibo-robot sample_robots)

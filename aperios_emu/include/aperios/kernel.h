@@ -8,6 +8,13 @@
 // per dispatched message and jumps to the next timed event when nothing else
 // is due, so a run is as fast as the host allows and repeatable.
 //
+// With a cost source (SetCostSource, aibo-robot --cpu) each object has its own
+// time instead: a handler's cost makes its object busy for that long, what it
+// sends leaves when it ends, and messages that reach it meanwhile wait. With a
+// schedule seed, messages the OPEN-R rules leave unordered (ready at the same
+// time, from different objects or of different services) are taken in an
+// order a seeded generator picks.
+//
 // The mCOOP C API (Send, Call, GetSystemTime, ...) that robot objects call acts
 // on the process's active kernel (SetActiveKernel); tests may make their own
 // kernel, activate it, and pump it by hand.
@@ -43,6 +50,27 @@ struct KernelOptions {
     // Virtual time one dispatched message costs. Without a cost, two objects
     // that answer each other at once would stop the clock.
     Micros message_cost = 10;
+    // 0: today's order. Else messages due at the same time that the rules leave
+    // unordered are taken in an order drawn from this seed (SetScheduleSeed).
+    std::uint64_t schedule_seed = 0;
+    // The messages due at one time that are queued when the first of them is taken (a
+    // group) are all delivered at that time; the clock moves on by their fixed costs once
+    // the group is done. So the order a seed picks changes no time a handler reads. On
+    // with any schedule seed; aibo-robot --schedule-seed 0 sets it for seed 0's order.
+    bool group_ties = false;
+};
+
+// What one handler of an object cost the robot, in virtual microseconds, given the host's CPU
+// time for it (CLOCK_THREAD_CPUTIME_ID, nanoseconds). See aperios/cpu.h.
+struct ObjectInfo;
+using CostSource = std::function<Micros(const ObjectInfo& object, Selector selector,
+                                        std::int64_t host_ns)>;
+
+// What an object cost over a run with a cost source (the --cpu report).
+struct CpuStats {
+    std::uint64_t handled = 0;    // measured handlers
+    Micros busy_us = 0;           // their costs added up
+    std::vector<Micros> costs;    // each handler's cost, in order
 };
 
 // One entry of an object: the function, and its name for traces and reports.
@@ -64,6 +92,11 @@ struct ObjectInfo {
     // Set once its DoStop has run: no queued message or time event reaches it any more (they
     // are dropped), and a Call to it fails with sINVALIDOID, but for its DoDestroy.
     bool stopped = false;
+    // With a cost source: the time its running handler ends; what reaches it before waits.
+    Micros busy_until = 0;
+    CpuStats cpu;
+    // Named counts the virtual robot keeps per object ("images skipped", "effector underruns").
+    std::map<std::string, std::uint64_t> counters;
     // The emulator's own objects (OVirtualRobotComm, IPStack, ...): their entries run the
     // host's code, under the host's floating-point mode (aperios/fpu.h).
     bool IsSystem() const { return file == SYSTEM_OBJECT_FILE; }
@@ -104,6 +137,19 @@ public:
     void Advance(Micros dt) { m_now += dt; }
 
     // --- scheduling
+    // Measures each handler of the tree's objects (not the emulator's) and makes its object
+    // busy for what `cost` says it cost; null: the fixed message cost, as before.
+    void SetCostSource(CostSource cost) { m_cost = std::move(cost); }
+    bool HasCostSource() const { return static_cast<bool>(m_cost); }
+    void SetScheduleSeed(std::uint64_t seed) {
+        m_options.schedule_seed = seed;
+        m_rng = seed;
+    }
+    bool GroupsTies() const { return m_options.group_ties || m_options.schedule_seed != 0; }
+    // Adds one to an object's named counter (ObjectInfo::counters).
+    void Count(OID oid, const std::string& what, std::uint64_t n = 1) {
+        if (ObjectInfo* info = Object(oid)) info->counters[what] += n;
+    }
     // Runs the next message due at or before horizon; false if there is none.
     bool DispatchOne(Micros horizon);
     // Runs every message due at or before horizon; then, if horizon is past
@@ -167,6 +213,12 @@ public:
     // the console output; equal hashes mean equal runs.
     std::uint64_t TraceHash() const { return m_trace_hash; }
     std::uint64_t DispatchCount() const { return m_dispatch_count; }
+    // What the robot said, whatever order unordered messages took: each object's console
+    // output, hashed per object (and whatever else NoteOutcome is told, per stream). The
+    // effector's outputs are left out: a notify and a ready of one frame may shift a command
+    // by a vector either way (the sample Chaser's), which is no bug.
+    std::uint64_t OutcomeHash() const;
+    void NoteOutcome(std::uint64_t stream, const void* data, size_t size);
     // Writes one line per dispatch: time, object, entry, message size.
     void SetTraceSink(std::function<void(std::string_view)> sink) { m_trace = std::move(sink); }
 
@@ -174,6 +226,7 @@ private:
     struct Message {
         Micros due = 0;
         OID dest;
+        OID from;  // who sent it (OID() for timed events and the runner)
         Selector selector = 0;
         std::uint32_t size = 0;
         std::vector<std::uint8_t> heap;  // only for messages larger than inline
@@ -193,11 +246,25 @@ private:
         bool operator>(const HeapItem& o) const { return due != o.due ? due > o.due : seq > o.seq; }
     };
 
+    struct LaterItem {
+        Micros due;
+        std::uint64_t seq;
+        Message* message;
+        bool operator>(const LaterItem& o) const {
+            return due != o.due ? due > o.due : seq > o.seq;
+        }
+    };
+
     Message* NewMessage(OID dest, Selector selector, const void* msg, size_t size, Micros due);
+    // The next message to take from m_ready: the first, or with a schedule seed one of those
+    // the rules leave unordered with it.
+    std::deque<Message*>::iterator PickReady();
+    void DispatchMeasured(Message* m, ObjectInfo* info);
+    std::optional<Micros> NextLater() const;
     void ReleaseMessage(Message* m);
     void ReleaseDueEvents(Micros horizon);
     bool IsStopped(OID oid) const;
-    void Dispatch(OID dest, Selector selector, void* data, size_t size);
+    void Dispatch(OID dest, Selector selector, void* data, size_t size, bool advance = true);
     void HashBytes(const void* data, size_t size);
     void HashWord(std::uint64_t word);
 
@@ -211,6 +278,19 @@ private:
     mutable std::priority_queue<HeapItem, std::vector<HeapItem>, std::greater<HeapItem>> m_timed;
     std::unordered_map<longword, TimedEvent> m_events;
     longword m_next_event_id = 1;
+    // Messages sent by busy objects' handlers, and messages waiting for busy objects: each
+    // leaves at its due time, in order with the timed events (one sequence for both).
+    std::priority_queue<LaterItem, std::vector<LaterItem>, std::greater<LaterItem>> m_later;
+    CostSource m_cost;
+    bool m_measuring = false;
+    std::vector<Message*> m_held;  // sent by the handler being measured
+    std::uint64_t m_rng = 0;
+    // The group being delivered (KernelOptions::group_ties): how many of it are left at the
+    // front of m_ready, its time, and where the clock goes when it is done.
+    std::size_t m_group_left = 0;
+    Micros m_group_time = 0;
+    Micros m_group_end = 0;
+    std::map<std::uint64_t, std::uint64_t> m_outcome;
     std::uint64_t m_seq = 0;
 
     OID m_current;

@@ -31,6 +31,8 @@ struct RunnerOptions {
     std::string design = "ERS-210";    // selects [ERS-210] sections
     bool realtime = false;             // pace virtual time to the wall clock
     Micros message_cost = KernelOptions().message_cost;
+    std::uint64_t schedule_seed = 0;  // KernelOptions::schedule_seed
+    bool group_ties = false;          // KernelOptions::group_ties
     std::string trace_file;  // one line per dispatch, if set
     // Adds the robot's system objects (OVirtualRobotComm, ...) to the kernel
     // once the tree's objects are loaded; they get the lifecycle hooks after

@@ -14,6 +14,10 @@ namespace {
 // image it is working on) hold regions; a few let the camera go on meanwhile.
 constexpr std::size_t MAX_IMAGE_REGIONS = 4;
 
+std::pair<std::uintptr_t, Selector> Key(const ObserverID& id) {
+    return {reinterpret_cast<std::uintptr_t>(id.oid.GetAddress()), id.selector};
+}
+
 }  // namespace
 
 ImageSensor::ImageSensor() : m_subject(new OSubject) {}
@@ -48,11 +52,30 @@ void ImageSensor::OnFrame(aperios::Micros now, longword frame) {
         }
         return;
     }
+    // An observer still busy with the last image it was sent (it has not asserted ready
+    // since) misses this one, as on the robot: the next image it gets is numbered on, by the
+    // frames it was too busy for. One that never asserted yet keeps it until it does.
+    std::vector<const OObserverInfo*> takers;
+    for (ObserverConstIterator it = m_subject->begin(); it != m_subject->end(); ++it) {
+        const ObserverID& id = it->GetObserverID();
+        if (m_subject->ReadyStatus(*it) == 0 && m_served.count(Key(id)) > 0) {
+            ++m_skipped_busy;
+            if (aperios::Kernel* kernel = aperios::ActiveKernel()) {
+                kernel->Count(id.oid, "images skipped");
+            }
+            continue;
+        }
+        takers.push_back(&*it);
+    }
+    if (takers.empty()) return;
     auto* vector = reinterpret_cast<OFbkImageVectorData*>(region->Base());
     std::memset(vector, 0, size);
     m_source->Capture(now, frame, vector);
-    m_subject->SetData(region);
-    m_subject->NotifyObservers();
+    for (const OObserverInfo* info : takers) {
+        m_subject->SetData(*info, region);
+        m_subject->NotifyObserver(*info);
+        m_served.insert(Key(info->GetObserverID()));
+    }
     ++m_sent;
 }
 

@@ -13,6 +13,9 @@
 
 #include <cstddef>
 #include <memory>
+#include <cstdint>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "aperios/kernel.h"
@@ -50,6 +53,8 @@ public:
     // region was still held by an observer.
     unsigned long Sent() const { return m_sent; }
     unsigned long Skipped() const { return m_skipped; }
+    // Images an observer missed because it was still busy with the one before.
+    unsigned long SkippedBusy() const { return m_skipped_busy; }
 
 private:
     RCRegion* FreeRegion(std::size_t size);
@@ -60,6 +65,9 @@ private:
     unsigned m_phase = 0;
     unsigned long m_sent = 0;
     unsigned long m_skipped = 0;
+    unsigned long m_skipped_busy = 0;
+    // Observers (OID address, selector) sent an image at least once.
+    std::set<std::pair<std::uintptr_t, Selector>> m_served;
 };
 
 }  // namespace body

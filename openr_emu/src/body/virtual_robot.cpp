@@ -184,7 +184,7 @@ VirtualRobot::Channel& VirtualRobot::ChannelFor(const SubjectID& subject) {
     for (Channel& c : m_channels) {
         if (c.subject == subject) return c;
     }
-    m_channels.push_back(Channel{subject, {}, false});
+    m_channels.push_back(Channel{subject, {}, false, false});
     return m_channels.back();
 }
 
@@ -264,6 +264,7 @@ void VirtualRobot::Receive(const ONotifyEvent& event) {
         // after the next assert has handed the notify's references back.
         region->AddReference();
         channel.vectors.push_back(Playing{region, std::move(elements), frames, 0});
+        channel.fed = true;
     }
     // Nothing to play (every vector was refused): ask again, so the run goes on.
     if (channel.vectors.empty()) Ask(channel);
@@ -285,7 +286,12 @@ void VirtualRobot::Tick() {
     if (m_frame_hook) m_frame_hook(m_frame);
     if (m_body_sink) TraceBody();
     for (Channel& channel : m_channels) {
-        if (channel.vectors.empty()) continue;
+        if (channel.vectors.empty()) {
+            // Asked for more and nothing came in time: the buffers ran dry, and the joints
+            // hold what they were last told, as on the robot.
+            if (channel.fed && channel.asked) m_kernel.Count(channel.subject.oid, "effector underruns");
+            continue;
+        }
         Playing& p = channel.vectors.front();
         PlayFrame(reinterpret_cast<OCommandVectorData*>(p.region->Base()), p.elements, p.played);
         if (++p.played >= p.frames) {

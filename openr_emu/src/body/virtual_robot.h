@@ -112,6 +112,7 @@ private:
         SubjectID subject;
         std::deque<Playing> vectors;
         bool asked = false;  // asserted ready, no notify since
+        bool fed = false;    // has had a vector to play
     };
 
     static void OnHook(void* msg);

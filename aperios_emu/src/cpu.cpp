@@ -1,0 +1,137 @@
+// The robot's CPU: models, costs files and the report.
+#include "aperios/cpu.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace aperios {
+
+namespace {
+
+// docs/cpu.md says where these come from and what they assume.
+constexpr double ERS210_FACTOR = 150.0;
+constexpr double ERS210A_FACTOR = ERS210_FACTOR / 2.0;
+
+}  // namespace
+
+std::optional<CpuModel> ParseCpuModel(std::string_view name) {
+    if (name == "ers210") return CpuModel::Ers210;
+    if (name == "ers210a") return CpuModel::Ers210A;
+    if (name == "host") return CpuModel::Host;
+    if (name == "fixed") return CpuModel::Fixed;
+    return std::nullopt;
+}
+
+const char* CpuModelName(CpuModel model) {
+    switch (model) {
+    case CpuModel::Fixed: return "fixed";
+    case CpuModel::Host: return "host";
+    case CpuModel::Ers210: return "ers210";
+    case CpuModel::Ers210A: return "ers210a";
+    }
+    return "?";
+}
+
+double CpuFactor(CpuModel model) {
+    switch (model) {
+    case CpuModel::Ers210: return ERS210_FACTOR;
+    case CpuModel::Ers210A: return ERS210A_FACTOR;
+    default: return 1.0;
+    }
+}
+
+bool MeasuredCosts::RecordTo(const std::string& path) {
+    m_out = std::make_unique<std::ofstream>(path);
+    return static_cast<bool>(*m_out);
+}
+
+Micros MeasuredCosts::operator()(const ObjectInfo& object, Selector selector,
+                                 std::int64_t host_ns) {
+    Micros cost = static_cast<Micros>(std::llround(static_cast<double>(host_ns) * m_factor / 1e3));
+    if (cost < 1) cost = 1;
+    if (m_out) *m_out << object.name << ' ' << selector << ' ' << cost << '\n';
+    return cost;
+}
+
+void MeasuredCosts::Flush() {
+    if (m_out) m_out->flush();
+}
+
+bool ReplayedCosts::Open(const std::string& path, std::string* error) {
+    m_in.open(path);
+    m_path = path;
+    if (!m_in) {
+        *error = "cannot read " + path;
+        return false;
+    }
+    return true;
+}
+
+Micros ReplayedCosts::operator()(const ObjectInfo& object, Selector selector,
+                                 std::int64_t host_ns) {
+    if (!m_diverged) {
+        std::string name;
+        Selector recorded = 0;
+        Micros cost = 0;
+        ++m_line;
+        if (m_in >> name >> recorded >> cost && name == object.name && recorded == selector) {
+            return cost;
+        }
+        m_diverged = true;
+        std::fprintf(stderr,
+                     "aibo-robot: --cpu-replay: %s:%lu does not match this run (%s, selector "
+                     "%u); measured costs from here on\n",
+                     m_path.c_str(), m_line, object.name.c_str(), selector);
+    }
+    return m_fallback(object, selector, host_ns);
+}
+
+std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, double factor) {
+    std::ostringstream out;
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "cpu report (--cpu %s, factor %g, %s s of virtual time)\n"
+                  "%-22s %9s %7s %9s %9s %9s %9s %8s %10s\n",
+                  CpuModelName(model), factor, SecondsText(run_us).c_str(), "object",
+                  "handlers", "cpu%", "p50_us", "p90_us", "p99_us", "max_us", "skipped",
+                  "underruns");
+    out << line;
+    double total_share = 0;
+    for (OID oid : kernel.Objects()) {
+        const ObjectInfo* info = kernel.Object(oid);
+        if (info == nullptr || info->IsSystem()) continue;
+        std::vector<Micros> costs = info->cpu.costs;
+        std::sort(costs.begin(), costs.end());
+        auto percentile = [&costs](double p) -> long long {
+            if (costs.empty()) return 0;
+            std::size_t i = static_cast<std::size_t>(p * static_cast<double>(costs.size() - 1) + 0.5);
+            return static_cast<long long>(costs[i]);
+        };
+        auto counter = [info](const char* name) -> unsigned long long {
+            auto it = info->counters.find(name);
+            return it == info->counters.end() ? 0 : it->second;
+        };
+        const double share =
+            run_us > 0 ? 100.0 * static_cast<double>(info->cpu.busy_us) / static_cast<double>(run_us)
+                       : 0.0;
+        total_share += share;
+        std::snprintf(line, sizeof(line), "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n",
+                      info->name.c_str(), static_cast<unsigned long long>(info->cpu.handled), share,
+                      percentile(0.5), percentile(0.9), percentile(0.99),
+                      costs.empty() ? 0LL : static_cast<long long>(costs.back()),
+                      counter("images skipped"), counter("effector underruns"));
+        out << line;
+    }
+    std::snprintf(line, sizeof(line), "all objects: %.1f%% of one CPU%s\n", total_share,
+                  total_share > 100.0 ? " (more than the robot has: each object is modelled on a "
+                                        "CPU of its own, the robot would fall further behind)"
+                                      : "");
+    out << line;
+    return out.str();
+}
+
+}  // namespace aperios

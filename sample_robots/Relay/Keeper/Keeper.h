@@ -1,0 +1,27 @@
+// Keeper: watches the sensors and reports every sensor vector to Judge.
+#ifndef Keeper_h_DEFINED
+#define Keeper_h_DEFINED
+
+#include <OPENR/OObject.h>
+#include <OPENR/OSubject.h>
+#include <OPENR/OObserver.h>
+#include <OPENR/ODataFormats.h>
+#include "def.h"
+
+class Keeper : public OObject {
+public:
+    Keeper() {}
+    virtual ~Keeper() {}
+
+    OSubject* subject[numOfSubject];
+    OObserver* observer[numOfObserver];
+
+    virtual OStatus DoInit(const OSystemEvent& event);
+    virtual OStatus DoStart(const OSystemEvent& event);
+    virtual OStatus DoStop(const OSystemEvent& event);
+    virtual OStatus DoDestroy(const OSystemEvent& event);
+
+    void Notify(const ONotifyEvent& event);
+};
+
+#endif
