@@ -182,7 +182,6 @@ bool Kernel::CancelEvent(longword event_id) { return m_events.erase(event_id) > 
 
 void Kernel::ReleaseDueEvents(Micros horizon) {
     for (;;) {
-        while (!m_timed.empty() && m_events.count(m_timed.top().id) == 0) m_timed.pop();
         const bool timed = !m_timed.empty() && m_timed.top().due <= horizon;
         const bool later = !m_later.empty() && m_later.top().due <= horizon;
         if (!timed && !later) break;
@@ -270,7 +269,11 @@ bool Kernel::DispatchOne(Micros horizon) {
     }
     auto picked = PickReady();
     Message* m = *picked;
-    m_ready.erase(picked);
+    if (picked == m_ready.begin()) {
+        m_ready.pop_front();  // erase() at the front costs several times as much
+    } else {
+        m_ready.erase(picked);
+    }
     bool waits = false;
     if (!IsStopped(m->dest)) {
         ObjectInfo* info = Object(m->dest);
