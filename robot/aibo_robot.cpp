@@ -12,6 +12,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "aperios/cpu.h"
 #include "aperios/crash.h"
 #include "cli/command_line.h"
 #include "aperios/ms_path.h"
@@ -26,6 +27,7 @@
 #include "net/tcp_gateway.h"
 #include "net/process_net.h"
 #include "sound/audio_robot.h"
+#include "find_races.h"
 #include "world/field.h"
 #include "world_link.h"
 
@@ -60,11 +62,17 @@ int main(int argc, char** argv) {
     world_options.name.clear();
     openr::net::NetConfig net;
     std::optional<openr::net::Ip4> net_ip;
-    char exit_text[160];
+    aperios::CpuModel cpu_model = aperios::CpuModel::Fixed;
+    std::optional<double> cpu_factor;
+    std::string cpu_costs_file;
+    std::string cpu_replay_file;
+    int find_races = 0;
+    char exit_text[200];
     std::snprintf(exit_text, sizeof exit_text,
                   "\nexit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an "
-                  "object crashed\n",
-                  aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED);
+                  "object crashed, %d a race found (--find-races)\n",
+                  aperios::EXIT_BAD_INPUT, aperios::EXIT_OBJECT_CRASHED,
+                  aibo_robot::EXIT_RACE_FOUND);
     cli::CommandLine command_line(
         "aibo-robot",
         "usage: aibo-robot MS_DIR [options]\n"
@@ -132,7 +140,9 @@ int main(int argc, char** argv) {
                       "each joint's command and measured angle, as CSV", trace_to(joints_file));
     command_line.Kind("--trace", "body", "FILE",
                       "the body's pose, stance and camera height, as CSV", trace_to(body_file));
-    command_line.Flag("--trace-hash", "print a hash of the whole run at the end (stderr)",
+    command_line.Flag("--trace-hash",
+                      "print a hash of the whole run at the end (stderr), and of its\n"
+                      "outcome (each object's console; what --find-races compares)",
                       [&] { print_hash = true; });
     command_line.Value("--pause-at", "SECONDS", "press the pause switch at this virtual time",
                        [&](const std::string& text) -> std::string {
@@ -197,6 +207,66 @@ int main(int argc, char** argv) {
                            return "";
                        });
 
+    command_line.Section("the robot's CPU and the order of messages (docs/cpu.md):");
+    command_line.Value(
+        "--cpu", "MODEL",
+        "ers210, ers210a or host: each handler's CPU time on the host,\n"
+        "scaled for the model, keeps its object busy (its messages wait,\n"
+        "images it was too busy for are skipped); a report at the end\n"
+        "(default: every message costs --message-cost, deterministic)",
+        [&](const std::string& text) -> std::string {
+            std::optional<aperios::CpuModel> model = aperios::ParseCpuModel(text.c_str());
+            if (!model) return "--cpu: ers210, ers210a, host or fixed, not " + text;
+            cpu_model = *model;
+            return "";
+        });
+    command_line.Value("--cpu-factor", "X",
+                       "scale the host's CPU time by X instead of the model's factor",
+                       [&](const std::string& text) -> std::string {
+                           double number = 0;
+                           if (!ParseDouble(text, &number) || number <= 0) {
+                               return "--cpu-factor: not a positive number: " + text;
+                           }
+                           cpu_factor = number;
+                           return "";
+                       });
+    command_line.Value("--cpu-costs", "FILE", "write each handler's cost to FILE (one line each)",
+                       [&](const std::string& text) -> std::string {
+                           cpu_costs_file = text;
+                           return "";
+                       });
+    command_line.Value("--cpu-replay", "FILE",
+                       "take each handler's cost from FILE (from --cpu-costs): the\n"
+                       "measured run again, message for message",
+                       [&](const std::string& text) -> std::string {
+                           cpu_replay_file = text;
+                           return "";
+                       });
+    command_line.Value(
+        "--schedule-seed", "S",
+        "deliver the messages due at one time all at that time, in an order\n"
+        "drawn from S among those the OPEN-R rules leave unordered (from\n"
+        "different objects, or for different services); 0: the default\n"
+        "order (without the option each waits the one before's cost)",
+        [&](const std::string& text) -> std::string {
+            char* end = nullptr;
+            options.schedule_seed = std::strtoull(text.c_str(), &end, 10);
+            options.group_ties = true;
+            if (end == text.c_str() || *end != 0) return "--schedule-seed: not a number: " + text;
+            return "";
+        });
+    command_line.Value(
+        "--find-races", "N",
+        "run seeds 0..N of this run as child processes; report the first\n"
+        "whose outcome differs from seed 0's, with the two message orders",
+        [&](const std::string& text) -> std::string {
+            double number = 0;
+            if (!ParseDouble(text, &number) || number < 1 || number > 100000) {
+                return "--find-races: a count of seeds from 1: " + text;
+            }
+            find_races = static_cast<int>(number);
+            return "";
+        });
     command_line.Section("camera (OVirtualRobotComm.FbkImageSensor, on the embedded field):");
     command_line.Value("--scene", "FILE",
                        "the field (default " + std::string(AIBO_DATA_DIR) +
@@ -360,6 +430,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     setvbuf(stdout, nullptr, _IOLBF, 0);
+    if (find_races > 0) {
+        return aibo_robot::FindRaces("/proc/self/exe", aibo_robot::ChildArgs(argc, argv),
+                                     find_races);
+    }
     aperios::InstallCrashHandlers("aibo-robot");
 
     // The world, when there is one, says where the robot stands before anything boots.
@@ -569,8 +643,41 @@ int main(int argc, char** argv) {
         }
     };
     aperios::Runner runner(options);
+    // The robot's CPU: measured, scaled, and written or read back.
+    const bool cpu_on = cpu_model != aperios::CpuModel::Fixed || !cpu_replay_file.empty() ||
+                        cpu_factor.has_value();
+    if (cpu_on && cpu_model == aperios::CpuModel::Fixed) cpu_model = aperios::CpuModel::Ers210;
+    const double factor = cpu_factor.value_or(aperios::CpuFactor(cpu_model));
+    auto measured = std::make_shared<aperios::MeasuredCosts>(factor);
+    if (!cpu_costs_file.empty() && !measured->RecordTo(cpu_costs_file)) {
+        std::fprintf(stderr, "aibo-robot: cannot write %s\n", cpu_costs_file.c_str());
+        return 1;
+    }
+    if (!cpu_replay_file.empty()) {
+        auto replayed = std::make_shared<aperios::ReplayedCosts>(factor);
+        std::string error;
+        if (!replayed->Open(cpu_replay_file, &error)) {
+            std::fprintf(stderr, "aibo-robot: --cpu-replay: %s\n", error.c_str());
+            return aperios::EXIT_BAD_INPUT;
+        }
+        runner.kernel().SetCostSource(
+            [replayed](const aperios::ObjectInfo& o, Selector s, std::int64_t ns) {
+                return (*replayed)(o, s, ns);
+            });
+    } else if (cpu_on) {
+        runner.kernel().SetCostSource(
+            [measured](const aperios::ObjectInfo& o, Selector s, std::int64_t ns) {
+                return (*measured)(o, s, ns);
+            });
+    }
     if (int status = runner.Boot(); status != 0) return status;
     int status = runner.Run();
+    measured->Flush();
+    if (cpu_on) {
+        std::fprintf(stderr, "%s",
+                     aperios::CpuReport(runner.kernel(), runner.kernel().Now(), cpu_model, factor)
+                         .c_str());
+    }
     if (openr::body::ProcessPower().ShutdownRequested()) {
         std::fprintf(stderr, "aibo-robot: the robot shut down (OPENR::Shutdown)\n");
     }
@@ -578,6 +685,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "trace hash %016llx after %llu messages\n",
                      static_cast<unsigned long long>(runner.kernel().TraceHash()),
                      static_cast<unsigned long long>(runner.kernel().DispatchCount()));
+        std::fprintf(stderr, "outcome hash %016llx\n",
+                     static_cast<unsigned long long>(runner.kernel().OutcomeHash()));
     }
     if (world_link) {
         world_link->Leave("the robot's run ended");
