@@ -2,8 +2,11 @@
 # runtime libraries robot objects link with: libObjectComm.so (subjects,
 # observers, regions) and libOPENR.so (objects, logging, the OPENR:: API).
 
-# The OPENR:: API calls (primitives, design data, power, ...).
-add_library(openr_api OBJECT src/openr/openrapi.cpp)
+# The OPENR:: API calls, a file per subsystem: primitives (openrapi.cpp), the value classes,
+# time, ODataArchive, camera, sound and the system calls.
+add_library(openr_api OBJECT src/openr/openrapi.cpp src/openr/values.cpp src/openr/time.cpp
+                             src/openr/data_archive.cpp src/openr/camera.cpp src/openr/sound.cpp
+                             src/openr/system.cpp)
 target_include_directories(openr_api PUBLIC include ${CMAKE_SOURCE_DIR}/aperios_emu/include)
 target_link_libraries(openr_api PRIVATE aibo::camera)
 aibo_target_warnings(openr_api)
