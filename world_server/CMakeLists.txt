@@ -21,6 +21,8 @@ aibo_target_warnings(world_server)
 # lock-step stand-in host and the robot-side client on Boost.Asio (header-only Boost).
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
+# JSON (the summary, the monitor's commands, snapshots and recordings) through nlohmann/json.
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(world_protocol STATIC src/protocol.cpp src/input_check.cpp)
 add_library(aibo::world_protocol ALIAS world_protocol)
@@ -37,7 +39,7 @@ aibo_target_warnings(world_net)
 # world_host: the world library behind the server (SimulationHost, also the monitor's backend).
 add_library(world_host STATIC src/world_host.cpp)
 add_library(aibo::world_host ALIAS world_host)
-target_link_libraries(world_host PUBLIC world_net world_server)
+target_link_libraries(world_host PUBLIC world_net world_server nlohmann_json::nlohmann_json)
 aibo_target_warnings(world_host)
 
 add_executable(aibo-world app/aibo_world.cpp)
@@ -65,7 +67,6 @@ aibo_target_warnings(aibo-match)
 # through MonitorBackend; the page it serves lives in web/. aibo-monitor-demo runs it over a
 # world of its own (robots walking circles, the ball rolling) or replays a recording.
 # JSON (commands in, snapshots out, recordings read back) through nlohmann/json.
-find_package(nlohmann_json 3 REQUIRED)
 add_library(world_monitor STATIC src/monitor.cpp)
 add_library(aibo::world_monitor ALIAS world_monitor)
 target_include_directories(world_monitor PUBLIC include)

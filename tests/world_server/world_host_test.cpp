@@ -21,6 +21,7 @@
 #include <thread>
 
 #include <boost/asio/post.hpp>
+#include <nlohmann/json.hpp>
 
 #include "world/client.h"
 #include "world/server.h"
@@ -631,7 +632,12 @@ TEST(WorldHostRadio, BeyondItsBandwidthARobotsDatagramsQueueAndAFullQueueLosesTh
     for (int i = 0; i < 11; ++i) EXPECT_EQ(heard[i], std::string(1, static_cast<char>('A' + i)));
     EXPECT_EQ(*std::max_element(per_tick.begin(), per_tick.end()), 1u);
     const std::string state = world.OnWorld([](auto& h) { return h.SummaryJson(); });
-    EXPECT_NE(state.find("\"sent\": 30, \"received\": 0, \"lost\": 19"), std::string::npos) << state;
+    const nlohmann::json summary = nlohmann::json::parse(state);
+    ASSERT_EQ(summary["robots"].size(), 2u) << state;
+    EXPECT_EQ(summary["robots"][0]["name"], "a") << state;
+    EXPECT_EQ(summary["robots"][0]["radio"],
+              nlohmann::json({{"sent", 30}, {"received", 0}, {"lost", 19}}))
+        << state;
 }
 
 // A match's robots have the ids of their slots whenever they join, and the world keeps them

@@ -9,27 +9,18 @@
 
 #include "world/input_check.h"
 
+#include <nlohmann/json.hpp>
+
 namespace world {
 
 namespace {
 
 const char* TeamName(Team team) { return team == Team::Red ? "red" : "blue"; }
 
-std::string JsonString(const std::string& text) {
-    std::string out = "\"";
-    for (char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof(buffer), "\\u%04x", static_cast<unsigned>(c));
-            out += buffer;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
+// A number with `digits` decimals, as the summary gives it (a distance to 0.1 mm).
+double Decimals(double value, int digits) {
+    const double scale = std::pow(10.0, digits);
+    return std::round(value * scale) / scale;
 }
 
 std::string Fixed(double value, int digits) {
@@ -666,36 +657,40 @@ std::string SimulationHost::SummaryText() const {
 }
 
 std::string SimulationHost::SummaryJson() const {
-    std::ostringstream out;
-    out << "{\"ticks\": " << m_state.tick
-        << ", \"seconds\": " << Fixed(m_state.tick * m_options.field.tick_s, 3)
-        << ", \"score\": {\"red\": " << m_state.score[0] << ", \"blue\": " << m_state.score[1]
-        << "}, \"dropped_late\": " << m_dropped_late << ", \"robots\": [";
-    bool first = true;
+    nlohmann::ordered_json summary;
+    summary["ticks"] = m_state.tick;
+    summary["seconds"] = Decimals(m_state.tick * m_options.field.tick_s, 3);
+    summary["score"] = {{"red", m_state.score[0]}, {"blue", m_state.score[1]}};
+    summary["dropped_late"] = m_dropped_late;
+    nlohmann::ordered_json robots = nlohmann::ordered_json::array();
     for (const auto& [id, r] : m_records) {
         const Robot* robot = FindRobot(m_state, id);
-        out << (first ? "" : ", ") << "{\"id\": " << id << ", \"name\": " << JsonString(r.name)
-            << ", \"team\": \"" << TeamName(r.team) << "\", \"goals\": " << r.goals
-            << ", \"ball_touches\": " << r.ball_touches
-            << ", \"distance_mm\": " << Fixed(r.distance_walked, 1);
+        nlohmann::ordered_json one;
+        one["id"] = id;
+        one["name"] = r.name;
+        one["team"] = TeamName(r.team);
+        one["goals"] = r.goals;
+        one["ball_touches"] = r.ball_touches;
+        one["distance_mm"] = Decimals(r.distance_walked, 1);
         if (auto radio = m_radio.find(id); radio != m_radio.end()) {
-            out << ", \"radio\": {\"sent\": " << radio->second.sent
-                << ", \"received\": " << radio->second.received
-                << ", \"lost\": " << radio->second.lost << "}";
+            one["radio"] = {{"sent", radio->second.sent},
+                            {"received", radio->second.received},
+                            {"lost", radio->second.lost}};
         }
         if (robot) {
-            out << ", \"x\": " << Fixed(robot->x, 1) << ", \"y\": " << Fixed(robot->y, 1)
-                << ", \"heading\": " << Fixed(robot->heading, 4)
-                << ", \"frozen\": " << (robot->frozen ? "true" : "false");
+            one["x"] = Decimals(robot->x, 1);
+            one["y"] = Decimals(robot->y, 1);
+            one["heading"] = Decimals(robot->heading, 4);
+            one["frozen"] = robot->frozen;
         }
-        out << ", \"left\": " << (r.left ? "true" : "false")
-            << ", \"dropped_late\": " << (r.dropped_late ? "true" : "false");
-        if (r.left) out << ", \"leave_reason\": " << JsonString(r.leave_reason);
-        out << "}";
-        first = false;
+        one["left"] = r.left;
+        one["dropped_late"] = r.dropped_late;
+        if (r.left) one["leave_reason"] = r.leave_reason;
+        robots.push_back(std::move(one));
     }
-    out << "]}\n";
-    return out.str();
+    summary["robots"] = std::move(robots);
+    // Names are the robots' own bytes: one that is not UTF-8 is written with replacements.
+    return summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace world
