@@ -94,9 +94,11 @@ std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, doubl
     std::ostringstream out;
     char line[256];
     std::snprintf(line, sizeof(line),
-                  "cpu report (--cpu %s, factor %g, %s s of virtual time)\n"
+                  "cpu report (--cpu %s, factor %g, %s s of virtual time; %lld ns of clock "
+                  "reading taken off each handler)\n"
                   "%-22s %9s %7s %9s %9s %9s %9s %8s %10s\n",
-                  CpuModelName(model), factor, SecondsText(run_us).c_str(), "object",
+                  CpuModelName(model), factor, SecondsText(run_us).c_str(),
+                  static_cast<long long>(kernel.ClockOverheadNs()), "object",
                   "handlers", "cpu%", "p50_us", "p90_us", "p99_us", "max_us", "skipped",
                   "underruns");
     out << line;

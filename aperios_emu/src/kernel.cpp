@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <cstdint>
 #include <ctime>
 #include <set>
 #include <tuple>
@@ -267,7 +268,7 @@ bool Kernel::DispatchOne(Micros horizon) {
         }
         m_now = m_group_time;
     }
-    auto picked = PickReady();
+    auto picked = m_options.schedule_seed == 0 ? m_ready.begin() : PickReady();
     Message* m = *picked;
     if (picked == m_ready.begin()) {
         m_ready.pop_front();  // erase() at the front costs several times as much
@@ -276,8 +277,8 @@ bool Kernel::DispatchOne(Micros horizon) {
     }
     bool waits = false;
     if (!IsStopped(m->dest)) {
-        ObjectInfo* info = Object(m->dest);
-        if (m_cost && info != nullptr && !info->IsSystem()) {
+        ObjectInfo* info = m_cost ? Object(m->dest) : nullptr;
+        if (info != nullptr && !info->IsSystem()) {
             if (info->busy_until > m_now) {
                 // Its object is still busy: it waits, behind what waits already.
                 m->due = info->busy_until;
@@ -309,11 +310,24 @@ std::int64_t ThreadCpuNanos() {
 
 }  // namespace
 
+void Kernel::SetCostSource(CostSource cost) {
+    m_cost = std::move(cost);
+    if (!m_cost) return;
+    std::int64_t least = INT64_MAX;
+    for (int i = 0; i < 200; ++i) {
+        const std::int64_t a = ThreadCpuNanos();
+        const std::int64_t b = ThreadCpuNanos();
+        if (b - a < least) least = b - a;
+    }
+    m_clock_overhead_ns = least;
+}
+
 void Kernel::DispatchMeasured(Message* m, ObjectInfo* info) {
     m_measuring = true;
     const std::int64_t start = ThreadCpuNanos();
     Dispatch(m->dest, m->selector, m->Data(), m->size, false);
-    const std::int64_t host_ns = ThreadCpuNanos() - start;
+    std::int64_t host_ns = ThreadCpuNanos() - start - m_clock_overhead_ns;
+    if (host_ns < 0) host_ns = 0;
     m_measuring = false;
     Micros cost = m_cost(*info, m->selector, host_ns);
     if (cost < 1) cost = 1;  // a handler takes time, or two objects could stop the clock

@@ -139,7 +139,11 @@ public:
     // --- scheduling
     // Measures each handler of the tree's objects (not the emulator's) and makes its object
     // busy for what `cost` says it cost; null: the fixed message cost, as before.
-    void SetCostSource(CostSource cost) { m_cost = std::move(cost); }
+    // The clock's own cost (what two reads back to back measure at least) is taken off each
+    // measurement: on a virtual machine one read is a system call of a microsecond or more,
+    // which would make every handler cost a robot's hundred microseconds more.
+    void SetCostSource(CostSource cost);
+    std::int64_t ClockOverheadNs() const { return m_clock_overhead_ns; }
     bool HasCostSource() const { return static_cast<bool>(m_cost); }
     void SetScheduleSeed(std::uint64_t seed) {
         m_options.schedule_seed = seed;
@@ -282,6 +286,7 @@ private:
     // leaves at its due time, in order with the timed events (one sequence for both).
     std::priority_queue<LaterItem, std::vector<LaterItem>, std::greater<LaterItem>> m_later;
     CostSource m_cost;
+    std::int64_t m_clock_overhead_ns = 0;
     bool m_measuring = false;
     std::vector<Message*> m_held;  // sent by the handler being measured
     std::uint64_t m_rng = 0;
