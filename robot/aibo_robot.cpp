@@ -646,6 +646,10 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long long>(runner.kernel().DispatchCount()));
         std::fprintf(stderr, "outcome hash %016llx\n",
                      static_cast<unsigned long long>(runner.kernel().OutcomeHash()));
+        for (const auto& [name, hash] : runner.kernel().OutcomeByObject()) {
+            std::fprintf(stderr, "outcome of %s %016llx\n", name.c_str(),
+                         static_cast<unsigned long long>(hash));
+        }
     }
     if (world_link) {
         world_link->Leave("the robot's run ended");

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -21,6 +22,7 @@ namespace {
 struct ChildRun {
     int status = -1;
     std::optional<std::string> outcome;
+    std::map<std::string, std::string> outcome_of;  // by object
     std::filesystem::path trace;
     std::filesystem::path console;
 };
@@ -58,6 +60,10 @@ ChildRun RunSeed(const std::string& self, const std::vector<std::string>& args, 
     std::string line;
     while (std::getline(in, line)) {
         if (line.rfind("outcome hash ", 0) == 0) run.outcome = line.substr(13, 16);
+        if (line.rfind("outcome of ", 0) == 0) {
+            const std::size_t space = line.rfind(' ');
+            run.outcome_of[line.substr(11, space - 11)] = line.substr(space + 1);
+        }
     }
     return run;
 }
@@ -79,6 +85,18 @@ std::optional<std::size_t> FirstDifference(const std::vector<std::string>& a,
     }
     if (a.size() != b.size()) return n;
     return std::nullopt;
+}
+
+// The trace's lines of one object ("TIME OBJECT ENTRY SIZE").
+std::vector<std::string> OfObject(const std::vector<std::string>& trace, const std::string& name) {
+    std::vector<std::string> own;
+    for (const std::string& line : trace) {
+        const std::size_t first = line.find(' ');
+        if (first == std::string::npos) continue;
+        const std::size_t second = line.find(' ', first + 1);
+        if (line.compare(first + 1, second - first - 1, name) == 0) own.push_back(line);
+    }
+    return own;
 }
 
 void PrintWindow(const char* title, const std::vector<std::string>& lines, std::size_t at) {
@@ -140,11 +158,31 @@ int FindRaces(const std::string& self, const std::vector<std::string>& args, int
         }
         std::printf("seed %d: outcome %s differs from seed 0's: a race\n", seed,
                     run.outcome->c_str());
+        // Where the messages of an object that says something else first came in another
+        // order: its own dispatches, side by side (time, object, entry, size).
+        std::vector<std::string> differing;
+        for (const auto& [name, hash] : base.outcome_of) {
+            auto it = run.outcome_of.find(name);
+            if (it == run.outcome_of.end() || it->second != hash) differing.push_back(name);
+        }
+        for (const auto& [name, hash] : run.outcome_of) {
+            if (base.outcome_of.count(name) == 0) differing.push_back(name);
+        }
         const std::vector<std::string> trace0 = Lines(base.trace);
         const std::vector<std::string> trace1 = Lines(run.trace);
+        for (const std::string& name : differing) {
+            const std::vector<std::string> own0 = OfObject(trace0, name);
+            const std::vector<std::string> own1 = OfObject(trace1, name);
+            if (std::optional<std::size_t> at = FirstDifference(own0, own1)) {
+                std::printf("%s says something else; its messages came in another order at its "
+                            "dispatch %zu (time, object, entry, size):\n",
+                            name.c_str(), *at + 1);
+                PrintWindow("seed 0", own0, *at);
+                PrintWindow(("seed " + std::to_string(seed)).c_str(), own1, *at);
+            }
+        }
         if (std::optional<std::size_t> at = FirstDifference(trace0, trace1)) {
-            std::printf("the message orders part at dispatch %zu (time, object, entry, size):\n",
-                        *at + 1);
+            std::printf("the whole message orders first part at dispatch %zu:\n", *at + 1);
             PrintWindow("seed 0", trace0, *at);
             PrintWindow(("seed " + std::to_string(seed)).c_str(), trace1, *at);
         }

@@ -480,6 +480,14 @@ std::uint64_t Kernel::OutcomeHash() const {
     return hash;
 }
 
+std::map<std::string, std::uint64_t> Kernel::OutcomeByObject() const {
+    std::map<std::string, std::uint64_t> by_object;
+    for (const auto& [stream, hash] : m_outcome) {
+        if (stream < m_objects.size()) by_object[m_objects[stream]->name] = hash;
+    }
+    return by_object;
+}
+
 MemoryRegionID Kernel::NewRegion(size_t size, void** base) {
     MemoryRegionID id = m_next_region++;
     auto memory = std::make_unique<std::uint8_t[]>(size > 0 ? size : 1);

@@ -128,7 +128,14 @@ TEST_F(CpuRunTest, FindRacesFindsRelaysOrderDependentBug) {
     RunResult r = RunRobot(BuiltTree("Relay"), "--duration 1 --find-races 20", scratch);
     EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
     EXPECT_NE(r.out.find("differs from seed 0's: a race"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("the message orders part at dispatch"), std::string::npos) << r.out;
+    // Judge's two reports of one vector, in the two orders.
+    EXPECT_NE(r.out.find("judge says something else; its messages came in another order"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("judge Notify[0] 344\n    0.064190 judge Notify[1]"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("judge Notify[1] 344\n    0.064190 judge Notify[0]"), std::string::npos)
+        << r.out;
     EXPECT_NE(r.out.find("Judge: Keeper reports frame"), std::string::npos) << r.out;
     // Seed 0 alone never shows it.
     RunResult plain = RunRobot(BuiltTree("Relay"), "--duration 1", scratch);

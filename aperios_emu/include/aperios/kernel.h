@@ -223,6 +223,8 @@ public:
     // by a vector either way (the sample Chaser's), which is no bug.
     std::uint64_t OutcomeHash() const;
     void NoteOutcome(std::uint64_t stream, const void* data, size_t size);
+    // Each object's part of the outcome, by object name (those that wrote to the console).
+    std::map<std::string, std::uint64_t> OutcomeByObject() const;
     // Writes one line per dispatch: time, object, entry, message size.
     void SetTraceSink(std::function<void(std::string_view)> sink) { m_trace = std::move(sink); }
 
