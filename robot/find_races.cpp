@@ -35,9 +35,9 @@ ChildRun RunSeed(const std::string& self, const std::vector<std::string>& args, 
     const std::filesystem::path err = dir / ("seed" + std::to_string(seed) + ".err");
     std::vector<std::string> argv_text{self};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
-    for (const std::string& a : {std::string("--schedule-seed"), std::to_string(seed),
-                                 std::string("--trace"), run.trace.string(),
-                                 std::string("--trace-hash")}) {
+    for (const std::string& a :
+         {std::string("--schedule-seed"), std::to_string(seed), std::string("--trace"),
+          run.trace.string(), std::string("--trace-hash")}) {
         argv_text.push_back(a);
     }
     std::vector<char*> argv;
@@ -119,8 +119,8 @@ std::vector<std::string> ChildArgs(int argc, char** argv) {
             ++i;
             continue;
         }
-        if (arg == "--trace" && (next.find('=') == std::string::npos ||
-                                 next.rfind("messages=", 0) == 0)) {
+        if (arg == "--trace" &&
+            (next.find('=') == std::string::npos || next.rfind("messages=", 0) == 0)) {
             ++i;
             continue;
         }
@@ -146,7 +146,8 @@ int FindRaces(const std::string& self, const std::vector<std::string>& args, int
     for (int seed = 1; seed <= seeds; ++seed) {
         ChildRun run = RunSeed(self, args, seed, dir);
         if (run.status != 0 || !run.outcome) {
-            std::fprintf(stderr, "aibo-robot: --find-races: the run with seed %d failed (status %d)\n",
+            std::fprintf(stderr,
+                         "aibo-robot: --find-races: the run with seed %d failed (status %d)\n",
                          seed, run.status);
             result = run.status > 0 ? run.status : 1;
             break;
@@ -174,9 +175,10 @@ int FindRaces(const std::string& self, const std::vector<std::string>& args, int
             const std::vector<std::string> own0 = OfObject(trace0, name);
             const std::vector<std::string> own1 = OfObject(trace1, name);
             if (std::optional<std::size_t> at = FirstDifference(own0, own1)) {
-                std::printf("%s says something else; its messages came in another order at its "
-                            "dispatch %zu (time, object, entry, size):\n",
-                            name.c_str(), *at + 1);
+                std::printf(
+                    "%s says something else; its messages came in another order at its "
+                    "dispatch %zu (time, object, entry, size):\n",
+                    name.c_str(), *at + 1);
                 PrintWindow("seed 0", own0, *at);
                 PrintWindow(("seed " + std::to_string(seed)).c_str(), own1, *at);
             }

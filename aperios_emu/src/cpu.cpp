@@ -28,19 +28,26 @@ std::optional<CpuModel> ParseCpuModel(std::string_view name) {
 
 const char* CpuModelName(CpuModel model) {
     switch (model) {
-    case CpuModel::Fixed: return "fixed";
-    case CpuModel::Host: return "host";
-    case CpuModel::Ers210: return "ers210";
-    case CpuModel::Ers210A: return "ers210a";
+        case CpuModel::Fixed:
+            return "fixed";
+        case CpuModel::Host:
+            return "host";
+        case CpuModel::Ers210:
+            return "ers210";
+        case CpuModel::Ers210A:
+            return "ers210a";
     }
     return "?";
 }
 
 double CpuFactor(CpuModel model) {
     switch (model) {
-    case CpuModel::Ers210: return ERS210_FACTOR;
-    case CpuModel::Ers210A: return ERS210A_FACTOR;
-    default: return 1.0;
+        case CpuModel::Ers210:
+            return ERS210_FACTOR;
+        case CpuModel::Ers210A:
+            return ERS210A_FACTOR;
+        default:
+            return 1.0;
     }
 }
 
@@ -98,9 +105,8 @@ std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, doubl
                   "reading taken off each handler)\n"
                   "%-22s %9s %7s %9s %9s %9s %9s %8s %10s\n",
                   CpuModelName(model), factor, SecondsText(run_us).c_str(),
-                  static_cast<long long>(kernel.ClockOverheadNs()), "object",
-                  "handlers", "cpu%", "p50_us", "p90_us", "p99_us", "max_us", "skipped",
-                  "underruns");
+                  static_cast<long long>(kernel.ClockOverheadNs()), "object", "handlers", "cpu%",
+                  "p50_us", "p90_us", "p99_us", "max_us", "skipped", "underruns");
     out << line;
     double total_share = 0;
     for (OID oid : kernel.Objects()) {
@@ -110,18 +116,20 @@ std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, doubl
         std::sort(costs.begin(), costs.end());
         auto percentile = [&costs](double p) -> long long {
             if (costs.empty()) return 0;
-            std::size_t i = static_cast<std::size_t>(p * static_cast<double>(costs.size() - 1) + 0.5);
+            std::size_t i =
+                static_cast<std::size_t>(p * static_cast<double>(costs.size() - 1) + 0.5);
             return static_cast<long long>(costs[i]);
         };
         auto counter = [info](const char* name) -> unsigned long long {
             auto it = info->counters.find(name);
             return it == info->counters.end() ? 0 : it->second;
         };
-        const double share =
-            run_us > 0 ? 100.0 * static_cast<double>(info->cpu.busy_us) / static_cast<double>(run_us)
-                       : 0.0;
+        const double share = run_us > 0 ? 100.0 * static_cast<double>(info->cpu.busy_us) /
+                                              static_cast<double>(run_us)
+                                        : 0.0;
         total_share += share;
-        std::snprintf(line, sizeof(line), "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n",
+        std::snprintf(line, sizeof(line),
+                      "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n",
                       info->name.c_str(), static_cast<unsigned long long>(info->cpu.handled), share,
                       percentile(0.5), percentile(0.9), percentile(0.99),
                       costs.empty() ? 0LL : static_cast<long long>(costs.back()),

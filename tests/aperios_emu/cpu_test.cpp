@@ -39,9 +39,7 @@ void ForwardEntry(void* msg) {
     Send(ActiveKernel()->Objects()[0], 4, const_cast<char*>("from b"), 7);
 }
 
-void PrintEntry(void* msg) {
-    ActiveKernel()->ConsoleWrite(static_cast<const char*>(msg));
-}
+void PrintEntry(void* msg) { ActiveKernel()->ConsoleWrite(static_cast<const char*>(msg)); }
 
 class CpuKernelTest : public ::testing::Test {
 protected:

@@ -38,7 +38,8 @@ std::vector<int> FrameSteps(const std::string& out) {
 
 // The report's row for an object: handlers, cpu%, p50, p90, p99, max, skipped, underruns.
 std::vector<double> ReportRow(const std::string& err, const std::string& object) {
-    std::regex row("\n" + object + " +([0-9]+) +([0-9.]+)% +([0-9]+) +([0-9]+) +([0-9]+) +([0-9]+)"
+    std::regex row("\n" + object +
+                   " +([0-9]+) +([0-9.]+)% +([0-9]+) +([0-9]+) +([0-9]+) +([0-9]+)"
                    " +([0-9]+) +([0-9]+)\n");
     std::smatch m;
     std::vector<double> values;
@@ -71,9 +72,9 @@ TEST_F(CpuRunTest, OnTheHostsOwnCpuNothingIsLate) {
 }
 
 TEST_F(CpuRunTest, OnTheErs210SlowEyeGetsEverySecondOrThirdImage) {
-    RunResult r = RunRobot(BuiltTree("SlowEye"), "--duration 3 --cpu ers210 --trace outputs=" +
-                                                     (scratch / "outputs.csv").string(),
-                           scratch);
+    RunResult r = RunRobot(
+        BuiltTree("SlowEye"),
+        "--duration 3 --cpu ers210 --trace outputs=" + (scratch / "outputs.csv").string(), scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::vector<int> steps = FrameSteps(r.out);
     ASSERT_GE(steps.size(), 15u) << r.out;
@@ -108,12 +109,12 @@ TEST_F(CpuRunTest, OnTheErs210SlowEyeGetsEverySecondOrThirdImage) {
 
 TEST_F(CpuRunTest, AMeasuredRunReplaysExactly) {
     const std::string costs = (scratch / "costs.txt").string();
-    RunResult measured = RunRobot(BuiltTree("SlowEye"),
-                                  "--duration 2 --cpu ers210 --trace-hash --cpu-costs " + costs,
-                                  scratch);
+    RunResult measured =
+        RunRobot(BuiltTree("SlowEye"),
+                 "--duration 2 --cpu ers210 --trace-hash --cpu-costs " + costs, scratch);
     ASSERT_EQ(measured.exit_code, 0) << measured.err;
-    RunResult replayed = RunRobot(BuiltTree("SlowEye"),
-                                  "--duration 2 --trace-hash --cpu-replay " + costs, scratch);
+    RunResult replayed =
+        RunRobot(BuiltTree("SlowEye"), "--duration 2 --trace-hash --cpu-replay " + costs, scratch);
     ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
     std::smatch a, b;
     std::regex hash("trace hash [0-9a-f]+ after [0-9]+ messages");

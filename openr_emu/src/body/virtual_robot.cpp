@@ -289,7 +289,9 @@ void VirtualRobot::Tick() {
         if (channel.vectors.empty()) {
             // Asked for more and nothing came in time: the buffers ran dry, and the joints
             // hold what they were last told, as on the robot.
-            if (channel.fed && channel.asked) m_kernel.Count(channel.subject.oid, "effector underruns");
+            if (channel.fed && channel.asked) {
+                m_kernel.Count(channel.subject.oid, "effector underruns");
+            }
             continue;
         }
         Playing& p = channel.vectors.front();
