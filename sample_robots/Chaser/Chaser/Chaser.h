@@ -13,7 +13,7 @@
 #include <OPENR/OSubject.h>
 #include <OPENR/OObserver.h>
 #include "def.h"
-#include "BallSight.h"
+#include "BallWatch.h"
 #include "PlayerBody.h"
 #include "TeamTalk.h"
 
@@ -47,12 +47,7 @@ public:
 private:
     PlayerBody body_;
     TeamTalk talk_;  // tells the teammates where it sees the ball
-    OPrimitiveID camera_;
-    int images_;
-    int lastSeen_;      // the image the ball was last seen in
-    double bearing_;    // the ball's direction from the body, degrees, left positive
-    double elevation_;  // below the horizon negative, degrees
-    bool seen_;
+    BallWatch ball_;  // where it sees the ball
 };
 
 #endif

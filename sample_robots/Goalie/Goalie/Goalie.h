@@ -15,7 +15,7 @@
 #include <OPENR/OSubject.h>
 #include <OPENR/OObserver.h>
 #include "def.h"
-#include "BallSight.h"
+#include "BallWatch.h"
 #include "PlayerBody.h"
 #include "TeamTalk.h"
 
@@ -49,12 +49,7 @@ private:
     TeamTalk talk_;
     int lastHeard_;  // the image at which a teammate last reported the ball
     bool lookingOut_;
-    OPrimitiveID camera_;
-    int images_;
-    int lastSeen_;
-    double bearing_;    // degrees, left positive
-    double elevation_;  // degrees, below the horizon negative
-    bool seen_;
+    BallWatch ball_;  // where it sees the ball
 };
 
 #endif
