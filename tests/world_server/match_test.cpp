@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 #include "integration/robot_run.h"
@@ -241,6 +242,47 @@ protected:
 
     fs::path scratch;
 };
+
+// The summary says where the cores went: each process's user + system time, their sum and
+// the cores it kept busy over the wall time. A robot that computes shows more than one that
+// sleeps; the figures add up.
+TEST_F(LauncherTest, TheSummaryGivesEveryProcesssCpuTime) {
+    WriteFile(scratch / "robot.sh",
+              "#!/bin/sh\n"
+              "name=$5\n"
+              "if [ \"$name\" = blue1 ]; then i=0; while [ $i -lt 300000 ]; do i=$((i+1)); done;"
+              " else sleep 1; fi\n");
+    fs::permissions(scratch / "robot.sh", fs::perms::owner_all);
+    WriteWorld(
+        "echo 'listening on 127.0.0.1:45678'\n"
+        "echo 'tick 1 score red 0 blue 0'\n"
+        "sleep 1.5\n"
+        "printf 'ticks 250\\nscore red 0 blue 0\\n"
+        "robot red1 touches 0 distance_mm 0\\nrobot blue1 touches 0 distance_mm 0\\n'"
+        " > \"$summary\"\n");
+    auto r = Launch(
+        "world seed=1 duration=2 port=0\n"
+        "robot name=red1 team=red ms=ms/red1 start=-1000,0,0\n"
+        "robot name=blue1 team=blue ms=ms/blue1 start=1000,0,180\n");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m,
+        std::regex("cpu: ([0-9.]+) s user \\+ system \\(world ([0-9.]+) s, robots ([0-9.]+) s\\) "
+                   "over ([0-9.]+) s of wall time: ([0-9.]+) cores busy")))
+        << r.out;
+    const double total = std::stod(m[1]), world = std::stod(m[2]), robots = std::stod(m[3]);
+    const double wall = std::stod(m[4]), cores = std::stod(m[5]);
+    EXPECT_NEAR(total, world + robots, 0.011) << r.out;
+    EXPECT_NEAR(cores, total / wall, 0.011) << r.out;
+    std::smatch red, blue;
+    ASSERT_TRUE(std::regex_search(r.out, red, std::regex("red1 .*process: exit 0, cpu ([0-9.]+) s")))
+        << r.out;
+    ASSERT_TRUE(std::regex_search(r.out, blue, std::regex("blue1 .*process: exit 0, cpu ([0-9.]+) s")))
+        << r.out;
+    EXPECT_NEAR(std::stod(red[1]) + std::stod(blue[1]), robots, 0.011) << r.out;
+    EXPECT_GT(std::stod(blue[1]), std::stod(red[1]) + 0.05) << r.out;
+}
 
 TEST_F(LauncherTest, StartsEveryoneGoesOnPastACrashAndPrintsTheSummary) {
     WriteWorld(

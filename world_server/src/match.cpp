@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -524,6 +525,20 @@ private:
 
 volatile sig_atomic_t g_interrupted = 0;
 
+// The CPU time (user + system, s) of each child the launcher has reaped, for the summary.
+std::map<pid_t, double> g_cpu_s;
+
+// waitpid that keeps the CPU time of the child it reaps.
+pid_t Wait(pid_t pid, int* status, int flags) {
+    struct rusage usage {};
+    const pid_t done = wait4(pid, status, flags, &usage);
+    if (done > 0) {
+        g_cpu_s[done] = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                        static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+    }
+    return done;
+}
+
 void OnInterrupt(int) { g_interrupted = 1; }
 
 // How long a child has between SIGTERM and SIGKILL: a world or robot stuck in a handler
@@ -537,14 +552,14 @@ int StopChild(pid_t pid, const std::string& what, std::ostream& err) {
     int status = 0;
     const Clock::time_point asked = Clock::now();
     while (SecondsSince(asked) < STOP_GRACE_S) {
-        const pid_t done = waitpid(pid, &status, WNOHANG);
+        const pid_t done = Wait(pid, &status, WNOHANG);
         if (done == pid || (done < 0 && errno != EINTR)) return status;
         usleep(20000);
     }
     err << "aibo-match: " << what << " (pid " << pid << ") did not stop within " << STOP_GRACE_S
         << " s of SIGTERM; killing it (SIGKILL)\n";
     kill(pid, SIGKILL);
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    while (Wait(pid, &status, 0) < 0 && errno == EINTR) {
     }
     return status;
 }
@@ -608,12 +623,12 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
     auto stop_all = [&](int sig) { kill(-group, sig); };
     auto reap = [&]() {
         int status = 0;
-        if (world_alive && waitpid(world_pid, &status, WNOHANG) == world_pid) {
+        if (world_alive && Wait(world_pid, &status, WNOHANG) == world_pid) {
             world_alive = false;
             world_status = status;
         }
         for (Child& c : robots) {
-            if (c.alive && waitpid(c.pid, &status, WNOHANG) == c.pid) {
+            if (c.alive && Wait(c.pid, &status, WNOHANG) == c.pid) {
                 c.alive = false;
                 c.end = DescribeStatus(status);
                 if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
@@ -769,6 +784,16 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
     o << "  " << s.ticks << " ticks, " << s.virtual_s << " s of virtual time in " << wall_s
       << " s of wall time: real-time factor " << std::setprecision(2)
       << (wall_s > 0 ? s.virtual_s / wall_s : 0.0) << std::setprecision(1) << "\n";
+    // Where the cores went: every process's user + system time over the match's wall time.
+    double robots_cpu = 0.0;
+    for (const Child& c : robots) {
+        if (auto it = g_cpu_s.find(c.pid); it != g_cpu_s.end()) robots_cpu += it->second;
+    }
+    const double world_cpu = g_cpu_s.count(world_pid) ? g_cpu_s[world_pid] : 0.0;
+    o << "  cpu: " << std::setprecision(2) << world_cpu + robots_cpu
+      << " s user + system (world " << world_cpu << " s, robots " << robots_cpu << " s) over "
+      << wall_s << " s of wall time: " << (wall_s > 0 ? (world_cpu + robots_cpu) / wall_s : 0.0)
+      << " cores busy" << std::setprecision(1) << "\n";
     for (const MatchRobot& r : spec.robots) {
         const RobotSummary* found = nullptr;
         for (const RobotSummary& rs : s.robots)
@@ -787,7 +812,14 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
         }
         else
             o << "  (not in the summary)";
-        o << "; process: " << end << "\n";
+        o << "; process: " << end;
+        for (const Child& c : robots) {
+            if (c.name == r.name && g_cpu_s.count(c.pid)) {
+                o << ", cpu " << std::setprecision(2) << g_cpu_s[c.pid] << " s"
+                  << std::setprecision(1);
+            }
+        }
+        o << "\n";
     }
     if (!spec.world.record.empty()) {
         o << "  recording: " << spec.world.record << " (watch it: aibo-world --replay "
