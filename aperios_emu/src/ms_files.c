@@ -23,9 +23,13 @@
 #include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <ftw.h>
+#include <glob.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -372,4 +376,248 @@ int scandir(const char* path, struct dirent*** names, ScandirFilter filter,
 int scandir64(const char* path, struct dirent64*** names, Scandir64Filter filter,
               Scandir64Compare compare) {
     ONE_PATH(scandir64, 0, path, names, filter, compare)
+}
+
+/* ---- Calls that hand paths back: realpath, glob, nftw and ftw. What they return or pass to a
+ * callback is a robot path again ("/MS/..." with the stick's own spelling of each name), so
+ * that the program can open it in turn; a host path comes back only where the stick's tree
+ * links out of it. */
+
+/* The robot path of a host path inside the stick, malloc()ed; NULL when it is outside. */
+static char* RobotPathOf(const char* host) {
+    char* robot = NULL;
+    return AperiosRobotPathOf(host, &robot) > 0 ? robot : NULL;
+}
+
+#undef FAIL
+#define FAIL NULL
+
+char* realpath(const char* path, char* resolved) {
+    NEXT(realpath)
+    if (path == NULL || AperiosIsRobotPath(path) == 0) return next_realpath(path, resolved);
+    Mapped m;
+    if (!Map(path, 0, &m)) return NULL;
+    char* host = next_realpath(m.host, NULL);
+    Unmap(&m);
+    if (host == NULL) return NULL;
+    char* robot = RobotPathOf(host);
+    char* out = robot != NULL ? robot : host;
+    if (robot != NULL) free(host);
+    if (resolved == NULL) return out;
+    if (strlen(out) >= PATH_MAX) {
+        free(out);
+        errno = ENAMETOOLONG;
+        return NULL;
+    }
+    strcpy(resolved, out);
+    free(out);
+    return resolved;
+}
+
+char* canonicalize_file_name(const char* path) { return realpath(path, NULL); }
+
+#undef FAIL
+#define FAIL (-1)
+
+/* A glob pattern's letters matched in either case, as FAT matches names: "*.wav" becomes
+ * "*.[wW][aA][vV]"; a letter inside brackets gets its other case beside it; escapes and the
+ * rest stay. malloc()ed. */
+static char* EitherCase(const char* pattern) {
+    size_t n = strlen(pattern);
+    char* out = malloc(4 * n + 1);
+    if (out == NULL) return NULL;
+    size_t o = 0;
+    int in_brackets = 0;
+    for (size_t i = 0; i < n; ++i) {
+        char c = pattern[i];
+        int letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+        char other = (char)(c ^ 0x20);
+        if (c == '\\' && i + 1 < n) {
+            out[o++] = c;
+            out[o++] = pattern[++i];
+        } else if (!in_brackets && c == '[') {
+            in_brackets = 1;
+            out[o++] = c;
+            if (i + 1 < n && (pattern[i + 1] == '!' || pattern[i + 1] == '^')) out[o++] = pattern[++i];
+            if (i + 1 < n && pattern[i + 1] == ']') out[o++] = pattern[++i];
+        } else if (in_brackets && c == ']') {
+            in_brackets = 0;
+            out[o++] = c;
+        } else if (letter && in_brackets) {
+            out[o++] = c;
+            out[o++] = other;
+        } else if (letter) {
+            out[o++] = '[';
+            out[o++] = c;
+            out[o++] = other;
+            out[o++] = ']';
+        } else {
+            out[o++] = c;
+        }
+    }
+    out[o] = '\0';
+    return out;
+}
+
+/* The end of a pattern's leading directories that hold no wildcard: for the pattern of every
+ * WAV file in /MS/OPEN-R/MW/DATA/P, the end of "/MS/OPEN-R/MW/DATA/P". */
+static size_t LiteralDirectories(const char* pattern) {
+    size_t end = 0;
+    for (size_t i = 0; pattern[i] != '\0'; ++i) {
+        char c = pattern[i];
+        if (c == '*' || c == '?' || c == '[' || c == '\\') break;
+        if (c == '/') end = i;
+    }
+    return end;
+}
+
+/* glob and glob64 alike: the literal directories mapped, the rest matched in either case
+ * under them, each match handed back under the directories as the pattern spelt them. */
+#define GLOB_BODY(name, glob_type)                                                          \
+    NEXT(name)                                                                              \
+    if (pattern == NULL || AperiosIsRobotPath(pattern) == 0)                                \
+        return next_##name(pattern, flags, errfunc, pglob);                                 \
+    size_t dirs = LiteralDirectories(pattern);                                              \
+    if (pattern[dirs] != '/') return GLOB_NOMATCH; /* "/MS" alone, or a wildcard in it */   \
+    char* prefix = strndup(pattern, dirs);                                                  \
+    if (prefix == NULL) return GLOB_NOSPACE;                                                \
+    Mapped m;                                                                               \
+    int mapped = Map(prefix, 0, &m);                                                        \
+    if (!mapped) {                                                                          \
+        free(prefix);                                                                       \
+        return GLOB_NOMATCH;                                                                \
+    }                                                                                       \
+    char* rest = EitherCase(pattern + dirs);                                                \
+    size_t host_length = strlen(m.host);                                                    \
+    char* host_pattern = rest != NULL ? malloc(host_length + strlen(rest) + 1) : NULL;      \
+    if (host_pattern == NULL) {                                                             \
+        free(rest);                                                                         \
+        free(prefix);                                                                       \
+        Unmap(&m);                                                                          \
+        return GLOB_NOSPACE;                                                                \
+    }                                                                                       \
+    strcpy(host_pattern, m.host);                                                           \
+    strcat(host_pattern, rest);                                                             \
+    size_t before = (flags & GLOB_APPEND) ? pglob->gl_pathc : 0;                            \
+    int result = next_##name(host_pattern, flags & ~GLOB_NOCHECK, errfunc, pglob);          \
+    if (result == 0) {                                                                      \
+        size_t offs = (flags & GLOB_DOOFFS) ? pglob->gl_offs : 0;                           \
+        for (size_t i = before; i < pglob->gl_pathc; ++i) {                                 \
+            char* match = pglob->gl_pathv[offs + i];                                        \
+            if (strncmp(match, m.host, host_length) != 0) continue;                         \
+            char* robot = malloc(dirs + strlen(match + host_length) + 1);                   \
+            if (robot == NULL) continue;                                                    \
+            memcpy(robot, pattern, dirs);                                                   \
+            strcpy(robot + dirs, match + host_length);                                      \
+            free(match);                                                                    \
+            pglob->gl_pathv[offs + i] = robot;                                              \
+        }                                                                                   \
+    } else if (result == GLOB_NOMATCH && (flags & GLOB_NOCHECK)) {                          \
+        result = next_##name(pattern, flags, errfunc, pglob);                               \
+    }                                                                                       \
+    free(host_pattern);                                                                     \
+    free(rest);                                                                             \
+    free(prefix);                                                                           \
+    Unmap(&m);                                                                              \
+    return result;
+
+int glob(const char* pattern, int flags, int (*errfunc)(const char*, int), glob_t* pglob) {
+    GLOB_BODY(glob, glob_t)
+}
+
+int glob64(const char* pattern, int flags, int (*errfunc)(const char*, int), glob64_t* pglob) {
+    GLOB_BODY(glob64, glob64_t)
+}
+
+/* nftw and ftw: the walk runs over the host folder; each path the callback gets is the robot
+ * path, and FTW's base moves with it. The callback and the two prefixes of the walk under
+ * way are the thread's; a walk started inside a callback keeps its own and gives the outer
+ * one back when it ends. */
+typedef int (*NftwCallback)(const char*, const struct stat*, int, struct FTW*);
+typedef int (*Nftw64Callback)(const char*, const struct stat64*, int, struct FTW*);
+typedef int (*FtwCallback)(const char*, const struct stat*, int);
+typedef int (*Ftw64Callback)(const char*, const struct stat64*, int);
+
+typedef struct {
+    void* callback;
+    const char* host;
+    size_t host_length;
+    const char* robot;
+    size_t robot_length;
+} Walk;
+
+static __thread Walk t_walk;
+
+/* The robot path of a host path the walk reached, malloc()ed; NULL (ENOMEM) on failure. */
+static char* WalkPath(const char* fpath) {
+    const char* tail = strncmp(fpath, t_walk.host, t_walk.host_length) == 0 ? fpath + t_walk.host_length : NULL;
+    if (tail == NULL) return strdup(fpath);
+    char* out = malloc(t_walk.robot_length + strlen(tail) + 1);
+    if (out == NULL) return NULL;
+    memcpy(out, t_walk.robot, t_walk.robot_length);
+    strcpy(out + t_walk.robot_length, tail);
+    return out;
+}
+
+#define WALK_CALL(callback_type, ...)                                        \
+    char* robot = WalkPath(fpath);                                           \
+    if (robot == NULL) return -1;                                            \
+    int result = ((callback_type)t_walk.callback)(robot, __VA_ARGS__);       \
+    free(robot);                                                             \
+    return result;
+
+static int NftwTrampoline(const char* fpath, const struct stat* sb, int type, struct FTW* ftw) {
+    struct FTW moved = *ftw;
+    moved.base = (int)(moved.base + (long)t_walk.robot_length - (long)t_walk.host_length);
+    WALK_CALL(NftwCallback, sb, type, &moved)
+}
+
+static int Nftw64Trampoline(const char* fpath, const struct stat64* sb, int type, struct FTW* ftw) {
+    struct FTW moved = *ftw;
+    moved.base = (int)(moved.base + (long)t_walk.robot_length - (long)t_walk.host_length);
+    WALK_CALL(Nftw64Callback, sb, type, &moved)
+}
+
+static int FtwTrampoline(const char* fpath, const struct stat* sb, int type) {
+    WALK_CALL(FtwCallback, sb, type)
+}
+
+static int Ftw64Trampoline(const char* fpath, const struct stat64* sb, int type) {
+    WALK_CALL(Ftw64Callback, sb, type)
+}
+
+/* The walk's robot prefix is the path as given, less a trailing '/'. */
+#define WALK_BODY(name, trampoline, ...)                                   \
+    NEXT(name)                                                             \
+    if (AperiosIsRobotPath(path) == 0)                                     \
+        return next_##name(path, fn, __VA_ARGS__);                         \
+    Mapped m;                                                              \
+    if (!Map(path, 0, &m)) return -1;                                      \
+    Walk outer = t_walk;                                                   \
+    size_t robot_length = strlen(path);                                    \
+    while (robot_length > 1 && path[robot_length - 1] == '/') --robot_length; \
+    t_walk.callback = (void*)fn;                                           \
+    t_walk.host = m.host;                                                  \
+    t_walk.host_length = strlen(m.host);                                   \
+    t_walk.robot = path;                                                   \
+    t_walk.robot_length = robot_length;                                    \
+    int result = next_##name(m.host, trampoline, __VA_ARGS__);             \
+    t_walk = outer;                                                        \
+    Unmap(&m);                                                             \
+    return result;
+
+int nftw(const char* path, NftwCallback fn, int nopenfd, int flags) {
+    WALK_BODY(nftw, NftwTrampoline, nopenfd, flags)
+}
+
+int nftw64(const char* path, Nftw64Callback fn, int nopenfd, int flags) {
+    WALK_BODY(nftw64, Nftw64Trampoline, nopenfd, flags)
+}
+
+int ftw(const char* path, FtwCallback fn, int nopenfd) {
+    WALK_BODY(ftw, FtwTrampoline, nopenfd)
+}
+
+int ftw64(const char* path, Ftw64Callback fn, int nopenfd) {
+    WALK_BODY(ftw64, Ftw64Trampoline, nopenfd)
 }

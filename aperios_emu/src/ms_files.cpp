@@ -61,3 +61,36 @@ extern "C" int AperiosMapMsPath(const char* path, int create, char** host) {
         return -1;
     }
 }
+
+extern "C" int AperiosIsRobotPath(const char* path) {
+    return path != nullptr && aperios::MsPath::IsRobotPath(path) ? 1 : 0;
+}
+
+extern "C" int AperiosRobotPathOf(const char* host, char** robot) {
+    if (host == nullptr || t_mapping) return 0;
+    int saved_errno = errno;
+    MappingGuard guard;
+    try {
+        const aperios::MsPath* root = aperios::ProcessMsRoot();
+        if (root == nullptr) return 0;
+        std::error_code ec;
+        const std::filesystem::path canonical_root = std::filesystem::canonical(root->Root(), ec);
+        errno = saved_errno;
+        if (ec) return 0;
+        const std::string base = canonical_root.native();
+        const std::string path(host);
+        if (path.compare(0, base.size(), base) != 0 ||
+            (path.size() > base.size() && path[base.size()] != '/')) {
+            return 0;
+        }
+        const std::string text = "/MS" + path.substr(base.size());
+        char* copy = static_cast<char*>(std::malloc(text.size() + 1));
+        if (copy == nullptr) return 0;
+        std::memcpy(copy, text.c_str(), text.size() + 1);
+        *robot = copy;
+        return 1;
+    } catch (...) {
+        errno = saved_errno;
+        return 0;
+    }
+}

@@ -8,6 +8,8 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <ftw.h>
+#include <glob.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/stat.h>
@@ -19,10 +21,12 @@
 #include <libxml/tree.h>
 #endif
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -365,6 +369,83 @@ TEST_F(MsFilesTest, ScandirListsAStickFolder) {
     }
     free(names);
     EXPECT_EQ(listed.count("HELLO.TXT"), 1u);
+}
+
+// What comes back is a robot path again, with the stick's own spelling, so that the program
+// can open it in turn: realpath, glob (letters matched in either case, as on FAT), nftw and
+// ftw; host paths pass through as they are.
+TEST_F(MsFilesTest, RealpathGivesTheSticksOwnSpelling) {
+    char* resolved = realpath("/ms/open-r/mw/data/p/../P/./hello.txt", nullptr);
+    ASSERT_NE(resolved, nullptr) << strerror(errno);
+    EXPECT_STREQ(resolved, "/MS/OPEN-R/MW/DATA/P/HELLO.TXT");
+    free(resolved);
+    char buffer[PATH_MAX];
+    ASSERT_EQ(realpath("/MS/open-r", buffer), buffer);
+    EXPECT_STREQ(buffer, "/MS/OPEN-R");
+    char* named = canonicalize_file_name("/MS/OPEN-R/MW/DATA/p/HELLO.txt");
+    ASSERT_NE(named, nullptr);
+    EXPECT_STREQ(named, "/MS/OPEN-R/MW/DATA/P/HELLO.TXT");
+    free(named);
+    errno = 0;
+    EXPECT_EQ(realpath("/MS/OPEN-R/NOPE", buffer), nullptr);
+    EXPECT_EQ(errno, ENOENT);
+    char* host = realpath((m_scratch / "outside.txt").c_str(), nullptr);
+    ASSERT_NE(host, nullptr);
+    EXPECT_EQ(fs::path(host), fs::canonical(m_scratch / "outside.txt"));
+    free(host);
+}
+
+TEST_F(MsFilesTest, GlobMatchesStickNamesInEitherCase) {
+    std::ofstream(m_data / "found.wav") << "w";
+    std::ofstream(m_data / "LOST.WAV") << "w";
+    glob_t g{};
+    ASSERT_EQ(glob("/MS/OPEN-R/MW/DATA/P/*.WAV", 0, nullptr, &g), 0);
+    std::vector<std::string> matches(g.gl_pathv, g.gl_pathv + g.gl_pathc);
+    globfree(&g);
+    std::sort(matches.begin(), matches.end());  // glob's own order follows the locale
+    EXPECT_EQ(matches, (std::vector<std::string>{"/MS/OPEN-R/MW/DATA/P/LOST.WAV",
+                                                 "/MS/OPEN-R/MW/DATA/P/found.wav"}));
+    // A match opens in turn.
+    std::ifstream in(matches[1]);
+    EXPECT_TRUE(in.good());
+    glob_t none{};
+    EXPECT_EQ(glob("/MS/OPEN-R/MW/DATA/P/*.pcm", 0, nullptr, &none), GLOB_NOMATCH);
+    globfree(&none);
+    glob_t dirs{};
+    ASSERT_EQ(glob("/MS/OPEN-R/MW/DATA/[ep]", 0, nullptr, &dirs), 0);
+    std::vector<std::string> found(dirs.gl_pathv, dirs.gl_pathv + dirs.gl_pathc);
+    globfree(&dirs);
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, (std::vector<std::string>{"/MS/OPEN-R/MW/DATA/E", "/MS/OPEN-R/MW/DATA/P"}));
+}
+
+std::map<std::string, int> g_walked;  // path -> FTW's base pointed at its last component
+
+int RecordWalk(const char* path, const struct stat*, int, struct FTW* ftw) {
+    const std::string p(path);
+    g_walked[p] = p.compare(ftw->base, std::string::npos, fs::path(p).filename().string()) == 0;
+    return 0;
+}
+
+int RecordFtw(const char* path, const struct stat*, int) {
+    g_walked[path] = 1;
+    return 0;
+}
+
+TEST_F(MsFilesTest, NftwAndFtwWalkTheStickUnderRobotPaths) {
+    g_walked.clear();
+    ASSERT_EQ(nftw("/ms/open-r/mw/data", RecordWalk, 8, FTW_PHYS), 0) << strerror(errno);
+    EXPECT_EQ(g_walked, (std::map<std::string, int>{{"/ms/open-r/mw/data", 1},
+                                                    {"/ms/open-r/mw/data/E", 1},
+                                                    {"/ms/open-r/mw/data/P", 1},
+                                                    {"/ms/open-r/mw/data/P/HELLO.TXT", 1}}));
+    g_walked.clear();
+    ASSERT_EQ(ftw("/MS/OPEN-R/MW/DATA/P/", RecordFtw, 8), 0);
+    EXPECT_EQ(g_walked.count("/MS/OPEN-R/MW/DATA/P/HELLO.TXT"), 1u);
+    EXPECT_EQ(g_walked.size(), 2u);
+    errno = 0;
+    EXPECT_EQ(nftw("/MS/NOPE", RecordWalk, 8, 0), -1);
+    EXPECT_EQ(errno, ENOENT);
 }
 
 TEST_F(MsFilesTest, TheMappingCallAnswersEachCase) {
