@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "camera/cdt.h"
-#include "cli/command_line.h"
+#include "csv_out.h"
 #include "camera/cdt_file.h"
 #include "camera/cmos.h"
 #include "camera/multires.h"
@@ -129,23 +129,10 @@ double MeanAbsY(const YCrCbImage& a, const YCrCbImage& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string csv_path;
-    cli::CommandLine command_line("camera_tradeoff",
-                                  "usage: camera_tradeoff [OUT.csv]\n"
-                                  "Measures speed against accuracy of the camera pipeline; writes CSV\n"
-                                  "to OUT.csv (default: stdout).\n",
-                                  2);
-    command_line.Positional([&](const std::string& arg) -> std::string {
-        if (!csv_path.empty()) return "one CSV file only (" + csv_path + ", " + arg + ")";
-        csv_path = arg;
-        return "";
-    });
-    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
-    FILE* csv = csv_path.empty() ? stdout : std::fopen(csv_path.c_str(), "w");
-    if (!csv) {
-        std::fprintf(stderr, "camera_tradeoff: cannot write %s\n", csv_path.c_str());
-        return 1;
-    }
+    int status = 0;
+    std::optional<FILE*> opened = CsvOut("camera_tradeoff", "Measures speed against accuracy of the camera pipeline", argc, argv, &status);
+    if (!opened) return status;
+    FILE* csv = *opened;
     try {
         const std::string root = AIBO_SOURCE_DIR;
         Setup s;

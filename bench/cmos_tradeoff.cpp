@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "camera/cmos.h"
-#include "cli/command_line.h"
+#include "csv_out.h"
 #include "camera_scene.h"
 
 namespace {
@@ -70,23 +70,10 @@ Result Measure(const CmosModel& model, int bands, double rate, const YCrCbImage*
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string csv_path;
-    cli::CommandLine command_line("cmos_tradeoff",
-                                  "usage: cmos_tradeoff [OUT.csv]\n"
-                                  "Measures speed against accuracy of the CMOS presets and band counts; writes CSV\n"
-                                  "to OUT.csv (default: stdout).\n",
-                                  2);
-    command_line.Positional([&](const std::string& arg) -> std::string {
-        if (!csv_path.empty()) return "one CSV file only (" + csv_path + ", " + arg + ")";
-        csv_path = arg;
-        return "";
-    });
-    if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
-    FILE* csv = csv_path.empty() ? stdout : std::fopen(csv_path.c_str(), "w");
-    if (!csv) {
-        std::fprintf(stderr, "cmos_tradeoff: cannot write %s\n", csv_path.c_str());
-        return 1;
-    }
+    int status = 0;
+    std::optional<FILE*> opened = CsvOut("cmos_tradeoff", "Measures speed against accuracy of the CMOS presets and band counts", argc, argv, &status);
+    if (!opened) return status;
+    FILE* csv = *opened;
     std::fprintf(csv, "pan_deg_per_ms,preset,bands,ms_per_frame,mean_abs_y_error\n");
     {
         // A warm-up: the first frames of a run come out slower (caches,

@@ -53,37 +53,20 @@ void CommandLine::Section(const std::string& heading) { m_section = heading; }
 
 void CommandLine::Value(const std::string& name, const std::string& value_name,
                         const std::string& help, Handler handler) {
-    Entry entry;
-    entry.name = name;
-    entry.value_name = value_name;
-    entry.help = help;
-    entry.section = m_section;
-    entry.handler = std::move(handler);
-    m_entries.push_back(std::move(entry));
+    m_entries.push_back(Entry{name, "", value_name, help, m_section, true, false,
+                              std::move(handler), nullptr});
 }
 
 void CommandLine::Kind(const std::string& name, const std::string& kind,
                        const std::string& value_name, const std::string& help, Handler handler) {
-    Entry entry;
-    entry.name = name;
-    entry.kind = kind;
-    entry.value_name = value_name;
-    entry.help = help;
-    entry.section = m_section;
-    entry.is_kind = true;
-    entry.handler = std::move(handler);
-    m_entries.push_back(std::move(entry));
+    m_entries.push_back(Entry{name, kind, value_name, help, m_section, true, true,
+                              std::move(handler), nullptr});
 }
 
 void CommandLine::Flag(const std::string& name, const std::string& help,
                        std::function<void()> handler) {
-    Entry entry;
-    entry.name = name;
-    entry.help = help;
-    entry.section = m_section;
-    entry.takes_value = false;
-    entry.flag = std::move(handler);
-    m_entries.push_back(std::move(entry));
+    m_entries.push_back(
+        Entry{name, "", "", help, m_section, false, false, nullptr, std::move(handler)});
 }
 
 void CommandLine::Positional(Handler handler) { m_positional = std::move(handler); }

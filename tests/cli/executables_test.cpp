@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,10 +49,10 @@ std::vector<Program> Programs() {
          "aperios_emu/stubgen/main.cpp", 2, "a.cfg b.cfg",
          "stubgen2: only one stub.cfg may be given\n"},
         {"cmos_tradeoff", std::string(AIBO_BINARY_DIR) + "/bench/cmos_tradeoff",
-         "bench/cmos_tradeoff.cpp", 2, "a.csv b.csv",
+         "bench/cmos_tradeoff.cpp bench/csv_out.h", 2, "a.csv b.csv",
          "cmos_tradeoff: one CSV file only (a.csv, b.csv)\n", true},
         {"camera_tradeoff", std::string(AIBO_BINARY_DIR) + "/bench/camera_tradeoff",
-         "bench/camera_tradeoff.cpp", 2, "a.csv b.csv",
+         "bench/camera_tradeoff.cpp bench/csv_out.h", 2, "a.csv b.csv",
          "camera_tradeoff: one CSV file only (a.csv, b.csv)\n", true},
     };
 }
@@ -82,8 +83,13 @@ protected:
             GTEST_SKIP() << "the benchmarks are not built (AIBO_BUILD_BENCH=OFF)";
 #endif
         }
-        source = aibo_test::Slurp(SRC + "/" + p.source);
-        ASSERT_FALSE(source.empty()) << p.source;
+        // The program's source files (its main, and a header of its own command line).
+        std::istringstream files(p.source);
+        for (std::string file; files >> file;) {
+            const std::string text = aibo_test::Slurp(SRC + "/" + file);
+            ASSERT_FALSE(text.empty()) << file;
+            source += text;
+        }
         scratch = aibo_test::ScratchDir("cli");
     }
     void TearDown() override {
