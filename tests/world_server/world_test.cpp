@@ -99,7 +99,26 @@ TEST(WorldStepTest, AMoveIsCutToWhatLegsCanDoInATick) {
     EXPECT_NEAR(state.robots[0].distance_walked, 40.0, 1e-9);
     // A move within the bound is not touched.
     Step(spec, state, {Walk(20.0)}, rng);
-    EXPECT_NEAR(state.robots[0].distance_walked, 60.0, 1e-9);
+    EXPECT_NEAR(std::hypot(state.robots[0].x - 40.0, state.robots[0].y), 20.0, 1e-9);
+}
+
+// The legs rock the body to and fro within each step; walking is where it gets to. A robot
+// that sways 10 mm sideways every tick while it goes 1 mm forward walks about the 250 mm it
+// went in 2 s, not the 5 m its sway adds up to; placed elsewhere, it walks on from there.
+TEST(WorldStepTest, TheBodysSwayIsNotCountedAsWalking) {
+    const FieldSpec spec = DefaultField2004();
+    WorldState state;
+    state.robots.push_back(MakeRobot(1, 0.0, 0.0, 0.0));
+    Rng rng(1);
+    const int ticks = static_cast<int>(2.0 / spec.tick_s);
+    for (int t = 0; t < ticks; ++t) Step(spec, state, {Walk(1.0, t % 2 == 0 ? 10.0 : -10.0)}, rng);
+    const Robot& robot = state.robots[0];
+    EXPECT_NEAR(robot.x, 250.0, 1e-9);
+    EXPECT_NEAR(robot.distance_walked, 250.0, 12.0);
+    // Straight on, every millimetre counts, at once (not only at the half-second marks).
+    const double before = robot.distance_walked;
+    Step(spec, state, {Walk(7.0)}, rng);
+    EXPECT_NEAR(state.robots[0].distance_walked - before, 7.0, 0.2);
 }
 
 TEST(WorldStepTest, AMoveIsSweptSoItCannotJumpAWall) {

@@ -68,6 +68,10 @@ std::uint64_t HashWorldState(const WorldState& state) {
         h.Value(static_cast<std::uint8_t>(r.blocked));
         h.Value(r.ball_touches);
         h.Value(r.distance_walked);
+        h.Value(static_cast<std::uint8_t>(r.walk_marked));
+        h.Value(r.walk_mark_x);
+        h.Value(r.walk_mark_y);
+        h.Value(r.walked_to_mark);
     }
     return h.Get();
 }

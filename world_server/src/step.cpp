@@ -145,7 +145,20 @@ void MoveRobots(const FieldSpec& spec, const FieldGeometry& geometry, WorldState
         const Pose& p = proposed[i];
         motions[i].velocity = {(p.x - robot.x) / spec.tick_s, (p.y - robot.y) / spec.tick_s};
         motions[i].omega = turns[i] / spec.tick_s;
-        robot.distance_walked += std::hypot(p.x - robot.x, p.y - robot.y);
+        if (!robot.walk_marked) {
+            robot.walk_marked = true;
+            robot.walk_mark_x = robot.x;
+            robot.walk_mark_y = robot.y;
+            robot.walked_to_mark = robot.distance_walked;
+        }
+        robot.distance_walked =
+            robot.walked_to_mark + std::hypot(p.x - robot.walk_mark_x, p.y - robot.walk_mark_y);
+        const auto every = static_cast<std::uint64_t>(std::lround(WALK_SAMPLE_S / spec.tick_s));
+        if (every > 0 && (state.tick + 1) % every == 0) {
+            robot.walked_to_mark = robot.distance_walked;
+            robot.walk_mark_x = p.x;
+            robot.walk_mark_y = p.y;
+        }
         robot.x = p.x;
         robot.y = p.y;
         robot.heading = p.heading;

@@ -616,6 +616,7 @@ bool SimulationHost::PlaceRobot(int id, double x_mm, double y_mm, double heading
     robot->y = y_mm;
     robot->heading = std::remainder(heading_rad, 2.0 * M_PI);
     robot->blocked = false;
+    robot->walk_marked = false;  // the next move walks on from here
     return true;
 }
 

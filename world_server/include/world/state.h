@@ -45,8 +45,19 @@ struct Robot {
     // Set by Step: whether this tick's move was refused (wall or robot).
     bool blocked = false;
     std::uint32_t ball_touches = 0;
-    double distance_walked = 0.0;  // mm, the sum of the moves it made
+    // mm walked: the path through where the body was every half second (WALK_SAMPLE_S), and
+    // on from the last of those to where it is now. The legs' sway within a step (the body
+    // rocks some 10 mm to and fro each 8 ms frame while it walks) is not walking.
+    double distance_walked = 0.0;
+    // The last half-second mark: where the body was, the distance to it; unset until the
+    // robot's first move, and again after it is placed (a placing is not walking).
+    bool walk_marked = false;
+    double walk_mark_x = 0.0, walk_mark_y = 0.0;
+    double walked_to_mark = 0.0;
 };
+
+// How often the distance walked takes the body's place (s).
+constexpr double WALK_SAMPLE_S = 0.5;
 
 struct WorldState {
     std::uint64_t tick = 0;  // ticks stepped so far
