@@ -61,6 +61,10 @@ const std::vector<Key>& Keys() {
         D("noise_sigma_spread", &CmosProfile::noise_sigma_spread, 0.0, 1.0),
         B("fixed_pattern", &CmosProfile::fixed_pattern),
         D("fixed_pattern_sd", &CmosProfile::fixed_pattern_sd, 0.0, 40.0),
+        B("chroma_noise", &CmosProfile::chroma_noise),
+        D("cfa_sigma_r", &CmosProfile::cfa_sigma_r, 0.0, 40.0),
+        D("cfa_sigma_g", &CmosProfile::cfa_sigma_g, 0.0, 40.0),
+        D("cfa_sigma_b", &CmosProfile::cfa_sigma_b, 0.0, 40.0),
         B("line_exposure", &CmosProfile::line_exposure),
         D("band_error_px", &CmosProfile::band_error_px, 0.01, 1000.0),
         I("max_bands", &CmosProfile::max_bands, 1, 100000),
@@ -100,6 +104,7 @@ CmosProfile Preset(const std::string& name) {
         // The paper's filter: settings fixed (4300 K, 1/200 s), no motion blur.
         p.motion_blur = false;
         p.exposure = false;
+        p.chroma_noise = false;  // the paper measured noise on one channel
         return p;
     }
     if (name == "ideal") {
@@ -108,6 +113,7 @@ CmosProfile Preset(const std::string& name) {
         p.blur = false;
         p.noise = false;
         p.fixed_pattern = false;
+        p.chroma_noise = false;
         p.line_exposure = false;
         p.motion_blur = false;
         p.exposure = false;

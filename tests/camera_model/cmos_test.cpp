@@ -224,6 +224,64 @@ TEST(CmosNoise, SeededAndDeterministic) {
     EXPECT_NE(a.y.data, c.y.data);
 }
 
+// Chroma noise as the colour filter array makes it: one draw per 2 x 2 quad,
+// its Cr and Cb sigmas and correlation those the photosite sigmas give
+// through BT.601, scaled by the gain, seeded.
+TEST(CmosChromaNoise, QuadsShareItAndItsSigmasFollowThePhotosites) {
+    CmosProfile p = Bare();
+    p.chroma_noise = true;
+    CmosModel model(p);
+    RgbImage grey = Flat(128);
+    YCrCbImage out;
+    model.ToYCrCbWithNoise(grey, CameraSettings{}, 3, out);
+    double scr = 0, scb = 0, scr2 = 0, scb2 = 0, scc = 0;
+    int n = 0, shared = 0, quads = 0;
+    for (int y = 0; y < SENSOR_HEIGHT; y += 2) {
+        for (int x = 0; x < SENSOR_WIDTH; x += 2) {
+            const int cr = out.cr.At(x, y) - 128, cb = out.cb.At(x, y) - 128;
+            shared += out.cr.At(x + 1, y) - 128 == cr && out.cr.At(x, y + 1) - 128 == cr &&
+                      out.cb.At(x + 1, y + 1) - 128 == cb;
+            ++quads;
+            scr += cr;
+            scb += cb;
+            scr2 += cr * cr;
+            scb2 += cb * cb;
+            scc += cr * cb;
+            ++n;
+        }
+        EXPECT_EQ(out.y.At(0, y), 128);  // Y keeps only the element noise, off here
+    }
+    EXPECT_EQ(shared, quads);
+    const double r = p.cfa_sigma_r, g = p.cfa_sigma_g / std::sqrt(2.0), b = p.cfa_sigma_b;
+    const double want_cr = 0.713 * std::sqrt(std::pow(0.701 * r, 2) + std::pow(0.587 * g, 2) +
+                                             std::pow(0.114 * b, 2));
+    const double want_cb = 0.564 * std::sqrt(std::pow(0.299 * r, 2) + std::pow(0.587 * g, 2) +
+                                             std::pow(0.886 * b, 2));
+    const double want_cov = 0.713 * 0.564 *
+                            (-0.701 * 0.299 * r * r + 0.587 * 0.587 * g * g - 0.114 * 0.886 * b * b);
+    const double var_cr = scr2 / n - std::pow(scr / n, 2), var_cb = scb2 / n - std::pow(scb / n, 2);
+    // Rounding to whole levels adds 1/12 to each variance.
+    EXPECT_NEAR(std::sqrt(var_cr - 1.0 / 12), want_cr, 0.05 * want_cr);
+    EXPECT_NEAR(std::sqrt(var_cb - 1.0 / 12), want_cb, 0.05 * want_cb);
+    EXPECT_NEAR(scc / n - scr * scb / n / n, want_cov, 0.15);
+    EXPECT_NEAR(scr / n, 0.0, 0.05);
+
+    // High gain (+6 dB) doubles it; the same seed and frame repeat it, another frame does not.
+    CameraSettings high;
+    high.gain = Gain::HIGH;
+    p.exposure = true;
+    CmosModel gained(p);
+    YCrCbImage loud, again, other;
+    gained.ToYCrCbWithNoise(grey, high, 3, loud);
+    gained.ToYCrCbWithNoise(grey, high, 3, again);
+    gained.ToYCrCbWithNoise(grey, high, 4, other);
+    double loud2 = 0;
+    for (std::uint8_t v : loud.cr.data) loud2 += (v - 128.0) * (v - 128.0);
+    EXPECT_NEAR(std::sqrt(loud2 / loud.cr.data.size()), 2.0 * want_cr, 0.1 * want_cr);
+    EXPECT_EQ(loud.cr.data, again.cr.data);
+    EXPECT_NE(loud.cr.data, other.cr.data);
+}
+
 TEST(CmosVignetting, FollowsItsRadialProfile) {
     CmosProfile p = Bare();
     p.vignetting = true;
@@ -437,16 +495,19 @@ TEST(CmosExposure, ShutterGainAndWhiteBalance) {
     CmosModel model(Preset("full"));
     double g[3];
     CameraSettings s;
-    model.ChannelGains(s, g);  // fluorescent balance under the field's 4300 K: neutral
-    EXPECT_NEAR(g[0], 1.0, 1e-9);
-    EXPECT_NEAR(g[2], 1.0, 1e-9);
-    s.shutter = Shutter::MID;
+    // The power-on settings (fluorescent balance under the field's 4300 K,
+    // 1/100 s, 0 dB) are those the profile is calibrated for: neutral.
     model.ChannelGains(s, g);
-    EXPECT_NEAR(g[1], 2.0, 1e-9);
+    EXPECT_NEAR(g[0], 1.0, 1e-9);
+    EXPECT_NEAR(g[1], 1.0, 1e-9);
+    EXPECT_NEAR(g[2], 1.0, 1e-9);
+    s.shutter = Shutter::FAST;
+    model.ChannelGains(s, g);
+    EXPECT_NEAR(g[1], 0.5, 1e-9);
     s.shutter = Shutter::SLOW;
     s.gain = Gain::HIGH;
     model.ChannelGains(s, g);
-    EXPECT_NEAR(g[1], 4.0 * std::pow(10.0, 0.3), 1e-9);
+    EXPECT_NEAR(g[1], 2.0 * std::pow(10.0, 0.3), 1e-9);
     s = CameraSettings{};
     s.white_balance = WhiteBalance::INDOOR;  // set for tungsten: the field looks blue
     model.ChannelGains(s, g);

@@ -27,11 +27,11 @@ protected:
     OPrimitiveID camera = 0, pan = 0;
 };
 
-TEST_F(CameraControlTest, StartsWithThePapersSettings) {
+TEST_F(CameraControlTest, StartsWithTheModelInformationDefaults) {
     openr::image::CameraParams p = ProcessCameraSettings().Get();
     EXPECT_EQ(p.white_balance, ocamparamWB_FL_MODE);
     EXPECT_EQ(p.gain, ocamparamGAIN_MID);
-    EXPECT_EQ(p.shutter, ocamparamSHUTTER_FAST);
+    EXPECT_EQ(p.shutter, ocamparamSHUTTER_MID);
 }
 
 TEST_F(CameraControlTest, EachRequestSetsItsOwnParameter) {

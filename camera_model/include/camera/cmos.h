@@ -41,9 +41,12 @@ enum class Gain { LOW, MID, HIGH };                        // 0, 0, +6 dB
 enum class WhiteBalance { INDOOR, FLUORESCENT, OUTDOOR };  // 2800, 4300, 7000 K
 
 // The camera parameters a robot sets through OPrimitiveControl_CameraParam;
-// the defaults are the ERS-210's power-on settings as the paper used them.
+// the defaults are the ERS-210's power-on settings, as Sony's Model
+// Information for ERS-210 (4.1.2) gives them: 4300 K, 1/100 s, 0 dB. They are
+// also the settings Tekkotsu's tekkotsu.xml chooses for the ERS-2xx
+// (fluorescent, mid, mid), and those the shipped colours are calibrated under.
 struct CameraSettings {
-    Shutter shutter = Shutter::FAST;
+    Shutter shutter = Shutter::MID;
     Gain gain = Gain::MID;
     WhiteBalance white_balance = WhiteBalance::FLUORESCENT;
 };
@@ -106,6 +109,19 @@ struct CmosProfile {
     bool fixed_pattern = true;
     double fixed_pattern_sd = 0.8;
 
+    // Chroma noise: the colour filter array puts one red, two green and one
+    // blue photosite under each 2 x 2 quad, so the colour of a pixel is
+    // sampled once per quad. Each quad draws independent normal noise per
+    // photosite colour (sigmas in levels at 0 dB, the two greens averaged),
+    // and its four pixels take the Cr and Cb that noise makes through the
+    // BT.601 conversion: Cr = 0.713 (0.701 nR - 0.587 nG - 0.114 nB),
+    // Cb = 0.564 (-0.299 nR - 0.587 nG + 0.886 nB). Y keeps the element
+    // noise above. A stream of its own, seeded from `seed` and the frame.
+    bool chroma_noise = true;
+    double cfa_sigma_r = 2.5;
+    double cfa_sigma_g = 2.5;
+    double cfa_sigma_b = 3.0;
+
     // Line exposure: rows exposed one after another across the frame period,
     // rendered in bands whose timing error stays under `band_error_px`.
     bool line_exposure = true;
@@ -118,7 +134,7 @@ struct CmosProfile {
     // Exposure, gain and white balance change the signal; off, the rendered
     // image is taken as the exposed one whatever the settings.
     bool exposure = true;
-    double reference_shutter_s = 1.0 / 200.0;  // the shutter the scene is lit for
+    double reference_shutter_s = 1.0 / 100.0;  // the shutter the colours are calibrated for
     double scene_kelvin = 4300.0;              // the field's lights
 
     std::uint64_t seed = 1;
@@ -207,7 +223,8 @@ public:
     void Distort(const RgbImage& ideal, RgbImage& out) const;
     void Vignette(RgbImage& image) const;
     void Blur(RgbImage& image, CmosBuffers& buffers) const;
-    // Colour conversion (BT.601, full range) with the frame's noise on Y.
+    // Colour conversion (BT.601, full range) with the frame's element noise
+    // on Y and its chroma noise on Cr and Cb.
     void ToYCrCbWithNoise(const RgbImage& image, const CameraSettings& settings,
                           std::uint64_t frame_index, YCrCbImage& out) const;
 
@@ -231,6 +248,7 @@ public:
     double FixedPattern(int x, int y) const;  // levels of Y at gain 0 dB
 
 private:
+    void AddChromaNoise(double gain, std::uint64_t frame_index, YCrCbImage& out) const;
     void ApplyGainsAndVignetting(const RgbImage& in, const double gains[3], bool vignette,
                                  RgbImage& out) const;
     void RemapWithGains(const RgbImage& in, const double gains[3], bool vignette,

@@ -15,11 +15,11 @@ namespace image {
 
 struct CameraParams {
     // OPrimitiveControl_CameraParam values; the ERS-210 starts with the
-    // fluorescent white balance (4300 K, the paper's setting), mid gain and
-    // the fast shutter (1/200 s).
+    // fluorescent white balance (4300 K), mid gain (0 dB) and the mid shutter
+    // (1/100 s), the defaults of Sony's Model Information for ERS-210.
     longword white_balance = ocamparamWB_FL_MODE;
     longword gain = ocamparamGAIN_MID;
-    longword shutter = ocamparamSHUTTER_FAST;
+    longword shutter = ocamparamSHUTTER_MID;
 };
 
 class CameraSettings {
