@@ -25,6 +25,11 @@ aibo_target_warnings(aibo-camera)
 # The multiresolution filter (layers H, M, L) and the colour detection engine
 # (layer C).
 target_sources(camera_model PRIVATE src/multires.cpp src/cdt.cpp src/cdt_file.cpp src/panel.cpp)
+# Colour class maps (a real robot's calibration), the colour check and the material fit.
+target_sources(camera_model PRIVATE src/colour_check.cpp)
+add_executable(aibo-colour app/aibo_colour.cpp)
+target_link_libraries(aibo-colour PRIVATE camera_model aibo::cli)
+aibo_target_warnings(aibo-colour)
 # --- CMOS model: profiles, line exposure, distortion, vignetting, blur, noise ---
 set(CAMERA_CMOS_SOURCES src/cmos.cpp src/cmos_profile.cpp)
 target_sources(camera_model PRIVATE ${CAMERA_CMOS_SOURCES})

@@ -40,3 +40,5 @@ add_test(NAME AiboCamera.BadProfileNamesFileAndLine
                  -o ${CMAKE_BINARY_DIR}/aibo_camera_bad_profile.png)
 set_tests_properties(AiboCamera.BadProfileNamesFileAndLine PROPERTIES
                      PASS_REGULAR_EXPRESSION "aibo_camera_bad.profile:2")
+# The camera's colours against a real ERS-210's colour calibration (the fact table).
+aibo_add_test(NAME colour_check_test SOURCES colour_check_test.cpp LIBS aibo::camera)

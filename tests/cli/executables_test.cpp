@@ -38,6 +38,8 @@ std::vector<Program> Programs() {
         {"aibo_camera", BIN + "/aibo-camera", "camera_model/app/aibo_camera.cpp", 2,
          "--scene " + SRC + "/data/scenes/field_2004.scene --camera 1,2 -o never.png",
          "aibo-camera: --camera takes X,Y,Z,YAW,PITCH,ROLL\n"},
+        {"aibo_colour", BIN + "/aibo-colour", "camera_model/app/aibo_colour.cpp", 2,
+         "--gain loud", "aibo-colour: --gain needs low, mid or high\n"},
         {"aibo_world", BIN + "/aibo-world", "world_server/app/aibo_world.cpp", 2, "--seed x",
          "aibo-world: --seed needs a number\n"},
         {"aibo_match", BIN + "/aibo-match", "world_server/app/aibo_match.cpp", 2,
