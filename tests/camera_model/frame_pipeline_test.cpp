@@ -252,10 +252,10 @@ TEST(CdtTableFile, FieldTableNamesItsChannels) {
     EXPECT_EQ(c.Find("pink"), 0);
     EXPECT_EQ(c.Find("white"), 5);
     EXPECT_EQ(c.Find("purple"), -1);
-    // Box 0 covers Y 50..210: segments 6..26, Cr 152..205, Cb 124..156.
+    // Box 0 covers Y 50..210: segments 6..26, Cr 155..215, Cb 127..146.
     EXPECT_EQ(c.table.entry[0][5], camera::CDT_EMPTY);
-    EXPECT_EQ(c.table.entry[0][6], camera::CdtEntry(205, 152, 156, 124));
-    EXPECT_EQ(c.table.entry[0][26], camera::CdtEntry(205, 152, 156, 124));
+    EXPECT_EQ(c.table.entry[0][6], camera::CdtEntry(215, 155, 146, 127));
+    EXPECT_EQ(c.table.entry[0][26], camera::CdtEntry(215, 155, 146, 127));
     EXPECT_EQ(c.table.entry[0][27], camera::CDT_EMPTY);
     EXPECT_EQ(c.table.entry[7][10], camera::CDT_EMPTY);
 }
