@@ -21,8 +21,9 @@ namespace {
 const std::string DATA = std::string(AIBO_CAMERA_DATA_DIR) + "/../";
 
 void PrintTable(const std::vector<camera::ObjectColour>& seen, const camera::ClassMap& map) {
-    std::printf("| view | object | pixels | Y/Cr/Cb mean | Y, Cr, Cb 5-95 %% | Cr, Cb sd | class "
-                "| share | other classes |\n");
+    std::printf(
+        "| view | object | pixels | Y/Cr/Cb mean | Y, Cr, Cb 5-95 %% | Cr, Cb sd | class "
+        "| share | other classes |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     for (const camera::ObjectColour& o : seen) {
         std::string other;
@@ -34,12 +35,12 @@ void PrintTable(const std::vector<camera::ObjectColour>& seen, const camera::Cla
                           100.0 * o.by_class[c] / o.pixels);
             other += part;
         }
-        std::printf("| %s | %s | %d | %.0f/%.0f/%.0f | %.0f-%.0f, %.0f-%.0f, %.0f-%.0f | %.1f, %.1f "
-                    "| %s | %.0f %% | %s |\n",
-                    o.view.c_str(), camera::FieldObjectName(o.object), o.pixels, o.mean[0],
-                    o.mean[1], o.mean[2], o.p05[0], o.p95[0], o.p05[1], o.p95[1], o.p05[2],
-                    o.p95[2], o.sd[1], o.sd[2], camera::FieldObjectClass(o.object),
-                    100.0 * o.Share(), other.c_str());
+        std::printf(
+            "| %s | %s | %d | %.0f/%.0f/%.0f | %.0f-%.0f, %.0f-%.0f, %.0f-%.0f | %.1f, %.1f "
+            "| %s | %.0f %% | %s |\n",
+            o.view.c_str(), camera::FieldObjectName(o.object), o.pixels, o.mean[0], o.mean[1],
+            o.mean[2], o.p05[0], o.p95[0], o.p05[1], o.p95[1], o.p05[2], o.p95[2], o.sd[1], o.sd[2],
+            camera::FieldObjectClass(o.object), 100.0 * o.Share(), other.c_str());
     }
 }
 
@@ -93,7 +94,8 @@ int main(int argc, char** argv) {
     command_line.Value("--source", "TEXT", "where the map came from, for the table's header",
                        into(source));
     command_line.Section("the check and the fit:");
-    command_line.Value("--facts", "FILE", "the fact table (default data/camera/tekkotsu_210genrl.facts)",
+    command_line.Value("--facts", "FILE",
+                       "the fact table (default data/camera/tekkotsu_210genrl.facts)",
                        into(facts_path));
     command_line.Value("--scene", "FILE", "the scene (default data/scenes/field_2004.scene)",
                        into(scene_path));
@@ -101,28 +103,40 @@ int main(int argc, char** argv) {
                        into(profile_path));
     command_line.Value("--white-balance", "indoor|fluorescent|outdoor", "default fluorescent",
                        [&](const std::string& t) -> std::string {
-                           if (t == "indoor") settings.white_balance = camera::WhiteBalance::INDOOR;
+                           if (t == "indoor")
+                               settings.white_balance = camera::WhiteBalance::INDOOR;
                            else if (t == "fluorescent")
                                settings.white_balance = camera::WhiteBalance::FLUORESCENT;
                            else if (t == "outdoor")
                                settings.white_balance = camera::WhiteBalance::OUTDOOR;
-                           else return "--white-balance needs indoor, fluorescent or outdoor";
+                           else
+                               return "--white-balance needs indoor, fluorescent or outdoor";
                            return "";
                        });
-    command_line.Value("--gain", "low|mid|high", "default mid", [&](const std::string& t) -> std::string {
-        if (t == "low") settings.gain = camera::Gain::LOW;
-        else if (t == "mid") settings.gain = camera::Gain::MID;
-        else if (t == "high") settings.gain = camera::Gain::HIGH;
-        else return "--gain needs low, mid or high";
-        return "";
-    });
-    command_line.Value("--shutter", "slow|mid|fast", "default mid", [&](const std::string& t) -> std::string {
-        if (t == "slow") settings.shutter = camera::Shutter::SLOW;
-        else if (t == "mid") settings.shutter = camera::Shutter::MID;
-        else if (t == "fast") settings.shutter = camera::Shutter::FAST;
-        else return "--shutter needs slow, mid or fast";
-        return "";
-    });
+    command_line.Value("--gain", "low|mid|high", "default mid",
+                       [&](const std::string& t) -> std::string {
+                           if (t == "low")
+                               settings.gain = camera::Gain::LOW;
+                           else if (t == "mid")
+                               settings.gain = camera::Gain::MID;
+                           else if (t == "high")
+                               settings.gain = camera::Gain::HIGH;
+                           else
+                               return "--gain needs low, mid or high";
+                           return "";
+                       });
+    command_line.Value("--shutter", "slow|mid|fast", "default mid",
+                       [&](const std::string& t) -> std::string {
+                           if (t == "slow")
+                               settings.shutter = camera::Shutter::SLOW;
+                           else if (t == "mid")
+                               settings.shutter = camera::Shutter::MID;
+                           else if (t == "fast")
+                               settings.shutter = camera::Shutter::FAST;
+                           else
+                               return "--shutter needs slow, mid or fast";
+                           return "";
+                       });
     command_line.Flag("--fit", "fit the scene's materials to the fact table", [&] { fit = true; });
     command_line.Value("-o", "OUT.scene", "with --fit: the scene file to write", into(out_path));
     if (std::optional<int> status = command_line.Parse(argc, argv)) return *status;
@@ -134,11 +148,12 @@ int main(int argc, char** argv) {
             }
             camera::ClassMap map = camera::ReadTekkotsuMap(tmap_path, col_path);
             map.source = source;
-            std::fputs("# A colour calibration of a real ERS-210 as a fact table: per class and\n"
-                       "# Y bin (Y >> 4), the runs of Cb cells (Cb >> 2) at each Cr cell\n"
-                       "# (Cr >> 2) the map gives that class (camera/colour_check.h). Written by\n"
-                       "# aibo-colour --tmap from the source named below; the map is not here.\n",
-                       stdout);
+            std::fputs(
+                "# A colour calibration of a real ERS-210 as a fact table: per class and\n"
+                "# Y bin (Y >> 4), the runs of Cb cells (Cb >> 2) at each Cr cell\n"
+                "# (Cr >> 2) the map gives that class (camera/colour_check.h). Written by\n"
+                "# aibo-colour --tmap from the source named below; the map is not here.\n",
+                stdout);
             std::fputs(camera::WriteClassFacts(
                            map, {"unsaturated", "green", "yellow", "orange", "pink", "blue"})
                            .c_str(),

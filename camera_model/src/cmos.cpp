@@ -637,8 +637,9 @@ void CmosModel::AddChromaNoise(double gain, std::uint64_t frame_index, YCrCbImag
         for (int x = 0; x + 1 < w; x += 2) {
             const std::uint64_t bits = SplitMix(state);
             const float zr = table[bits & (GAUSS_SIZE - 1)];
-            const float zg = static_cast<float>(table[(bits >> GAUSS_BITS) & (GAUSS_SIZE - 1)] +
-                                                table[(bits >> (2 * GAUSS_BITS)) & (GAUSS_SIZE - 1)]);
+            const float zg =
+                static_cast<float>(table[(bits >> GAUSS_BITS) & (GAUSS_SIZE - 1)] +
+                                   table[(bits >> (2 * GAUSS_BITS)) & (GAUSS_SIZE - 1)]);
             const float zb = table[(bits >> (3 * GAUSS_BITS)) & (GAUSS_SIZE - 1)];
             const int dcr = static_cast<int>(std::lround(cr_r * zr + cr_g * zg + cr_b * zb));
             const int dcb = static_cast<int>(std::lround(cb_r * zr + cb_g * zg + cb_b * zb));

@@ -158,22 +158,23 @@ ClassMap LoadClassFacts(const std::string& path) {
 
 const char* FieldObjectName(FieldObject object) {
     static const char* const NAMES[FIELD_OBJECT_COUNT] = {
-        "carpet",        "white",        "ball",        "yellow goal",    "sky-blue goal",
-        "beacon pink",   "beacon yellow", "beacon sky blue", "red robot", "blue robot"};
+        "carpet",        "white",       "ball",          "yellow goal",
+        "sky-blue goal", "beacon pink", "beacon yellow", "beacon sky blue",
+        "red robot",     "blue robot"};
     return NAMES[static_cast<int>(object)];
 }
 
 const char* FieldObjectMaterial(FieldObject object) {
     static const char* const MATERIALS[FIELD_OBJECT_COUNT] = {
-        "carpet", "white", BALL_ORANGE, "yellow", "skyblue", "pink", "yellow", "skyblue",
-        ROBOT_RED, ROBOT_BLUE};
+        "carpet", "white",  BALL_ORANGE, "yellow",  "skyblue",
+        "pink",   "yellow", "skyblue",   ROBOT_RED, ROBOT_BLUE};
     return MATERIALS[static_cast<int>(object)];
 }
 
 const char* FieldObjectClass(FieldObject object) {
     static const char* const CLASSES[FIELD_OBJECT_COUNT] = {
-        "green", "unsaturated", "orange", "yellow", "blue", "pink", "yellow", "blue", "pink",
-        "blue"};
+        "green", "unsaturated", "orange", "yellow", "blue",
+        "pink",  "yellow",      "blue",   "pink",   "blue"};
     return CLASSES[static_cast<int>(object)];
 }
 
@@ -202,10 +203,10 @@ std::vector<ColourView> ColourCheckViews() {
     views.push_back({"ball 290 mm, two robots", MakeCameraPose(0, 0, 150, 0, -20 * DEG, 0), near});
     views.push_back(
         {"ball 1920 mm, yellow goal", MakeCameraPose(0, 0, 150, 0, -3 * DEG, 0), ball(1920, 0)});
-    views.push_back({"yellow beacon", MakeCameraPose(1350, 900, 150, 90 * DEG, 10 * DEG, 0),
-                     WorldState()});
-    views.push_back({"sky-blue goal", MakeCameraPose(-1000, 0, 150, PI, -3 * DEG, 0),
-                     WorldState()});
+    views.push_back(
+        {"yellow beacon", MakeCameraPose(1350, 900, 150, 90 * DEG, 10 * DEG, 0), WorldState()});
+    views.push_back(
+        {"sky-blue goal", MakeCameraPose(-1000, 0, 150, PI, -3 * DEG, 0), WorldState()});
     views.push_back({"sky-blue beacon", MakeCameraPose(-1350, -900, 150, -90 * DEG, 10 * DEG, 0),
                      WorldState()});
     return views;
@@ -228,7 +229,8 @@ FieldScene LabelScene(const FieldScene& scene) {
     const int other = FIELD_OBJECT_COUNT;
     auto label = [](FieldObject o) { return static_cast<int>(o); };
     labels.materials[label(FieldObject::BALL)].name = BALL_ORANGE;
-    labels.materials.push_back({BALL_PINK, {static_cast<std::uint8_t>(label(FieldObject::BALL)), 0, 0}});
+    labels.materials.push_back(
+        {BALL_PINK, {static_cast<std::uint8_t>(label(FieldObject::BALL)), 0, 0}});
     labels.materials[label(FieldObject::RED_ROBOT)].name = ROBOT_RED;
     labels.materials[label(FieldObject::BLUE_ROBOT)].name = ROBOT_BLUE;
     auto name_of = [&](int material) { return scene.materials[material].name; };
@@ -243,12 +245,12 @@ FieldScene LabelScene(const FieldScene& scene) {
     for (Cylinder& c : labels.cylinders) {
         const std::string n = name_of(c.material);
         const bool band = c.z0 > 0.0;  // goal posts stand on the carpet, bands on a post
-        c.material = n == "white"     ? label(FieldObject::WHITE)
-                     : n == "pink"    ? label(FieldObject::BEACON_PINK)
-                     : n == "yellow"  ? label(band ? FieldObject::BEACON_YELLOW : FieldObject::YELLOW_GOAL)
-                     : n == "skyblue" ? label(band ? FieldObject::BEACON_SKYBLUE
-                                                   : FieldObject::SKYBLUE_GOAL)
-                                      : other;
+        c.material =
+            n == "white"     ? label(FieldObject::WHITE)
+            : n == "pink"    ? label(FieldObject::BEACON_PINK)
+            : n == "yellow"  ? label(band ? FieldObject::BEACON_YELLOW : FieldObject::YELLOW_GOAL)
+            : n == "skyblue" ? label(band ? FieldObject::BEACON_SKYBLUE : FieldObject::SKYBLUE_GOAL)
+                             : other;
     }
     for (Ring& r : labels.rings) {
         r.material = name_of(r.material) == "white" ? label(FieldObject::WHITE) : other;
@@ -305,34 +307,35 @@ std::vector<ObjectColour> MeasureObjectColours(const FieldScene& scene, const Cm
                                    b = label_sensor.Row(2 * y)[6 * x + 3],
                                    c = label_sensor.Row(2 * y + 1)[6 * x],
                                    d = label_sensor.Row(2 * y + 1)[6 * x + 3];
-                if (a == b && a == c && a == d) label[static_cast<std::size_t>(y) * LAYER_W + x] = a;
+                if (a == b && a == c && a == d)
+                    label[static_cast<std::size_t>(y) * LAYER_W + x] = a;
             }
         }
         std::vector<ObjectColour> objects(FIELD_OBJECT_COUNT), small(FIELD_OBJECT_COUNT);
         for (int r = INTERIOR_RADIUS; r >= 1; --r) {
-        std::vector<ObjectColour>& into = r == INTERIOR_RADIUS ? objects : small;
-        for (int y = r; y < LAYER_H - r; ++y) {
-            for (int x = r; x < LAYER_W - r; ++x) {
-                const std::uint8_t l = label[static_cast<std::size_t>(y) * LAYER_W + x];
-                if (l >= FIELD_OBJECT_COUNT) continue;
-                bool interior = true;
-                for (int dy = -r; dy <= r && interior; ++dy) {
-                    for (int dx = -r; dx <= r; ++dx) {
-                        if (label[static_cast<std::size_t>(y + dy) * LAYER_W + x + dx] != l) {
-                            interior = false;
-                            break;
+            std::vector<ObjectColour>& into = r == INTERIOR_RADIUS ? objects : small;
+            for (int y = r; y < LAYER_H - r; ++y) {
+                for (int x = r; x < LAYER_W - r; ++x) {
+                    const std::uint8_t l = label[static_cast<std::size_t>(y) * LAYER_W + x];
+                    if (l >= FIELD_OBJECT_COUNT) continue;
+                    bool interior = true;
+                    for (int dy = -r; dy <= r && interior; ++dy) {
+                        for (int dx = -r; dx <= r; ++dx) {
+                            if (label[static_cast<std::size_t>(y + dy) * LAYER_W + x + dx] != l) {
+                                interior = false;
+                                break;
+                            }
                         }
                     }
+                    if (!interior) continue;
+                    const std::uint8_t* row =
+                        layer_h.data() + static_cast<std::size_t>(y) * LAYER_W * MULTIRES_BANDS;
+                    ObjectColour& o = into[l];
+                    o.samples.push_back(row[MULTIRES_Y * LAYER_W + x]);
+                    o.samples.push_back(row[MULTIRES_CR * LAYER_W + x]);
+                    o.samples.push_back(row[MULTIRES_CB * LAYER_W + x]);
                 }
-                if (!interior) continue;
-                const std::uint8_t* row = layer_h.data() + static_cast<std::size_t>(y) * LAYER_W *
-                                                               MULTIRES_BANDS;
-                ObjectColour& o = into[l];
-                o.samples.push_back(row[MULTIRES_Y * LAYER_W + x]);
-                o.samples.push_back(row[MULTIRES_CR * LAYER_W + x]);
-                o.samples.push_back(row[MULTIRES_CB * LAYER_W + x]);
             }
-        }
         }
         for (int k = 0; k < FIELD_OBJECT_COUNT; ++k) {
             if (objects[k].samples.size() < 3 * SMALL_OBJECT) objects[k] = std::move(small[k]);
@@ -430,7 +433,8 @@ std::vector<MaterialFit> FitMaterials(FieldScene& scene, const CmosProfile& prof
                 const int take = std::min(o.pixels, 96);
                 for (int i = 0; i < take; ++i) {
                     const std::size_t at = static_cast<std::size_t>(i) * o.pixels / take * 3;
-                    ob.pixels.insert(ob.pixels.end(), o.samples.begin() + static_cast<std::ptrdiff_t>(at),
+                    ob.pixels.insert(ob.pixels.end(),
+                                     o.samples.begin() + static_cast<std::ptrdiff_t>(at),
                                      o.samples.begin() + static_cast<std::ptrdiff_t>(at + 3));
                 }
                 objects.push_back(std::move(ob));
@@ -480,7 +484,8 @@ std::vector<MaterialFit> FitMaterials(FieldScene& scene, const CmosProfile& prof
                 for (int icr = 0; icr < N; ++icr) {
                     for (int icb = 0; icb < N; ++icb) {
                         const double s = at(iy, icr, icb);
-                        if (s <= 0.0 || score[(static_cast<std::size_t>(iy) * N + icr) * N + icb] < 0) {
+                        if (s <= 0.0 ||
+                            score[(static_cast<std::size_t>(iy) * N + icr) * N + icb] < 0) {
                             continue;
                         }
                         double around = 0.0;
@@ -506,7 +511,8 @@ std::vector<MaterialFit> FitMaterials(FieldScene& scene, const CmosProfile& prof
             if (best > 0.0 && FromYcc(chosen, rgb)) scene.materials[m].colour = rgb;
         }
     }
-    const std::vector<ObjectColour> seen = MeasureObjectColours(scene, profile, settings, map, views);
+    const std::vector<ObjectColour> seen =
+        MeasureObjectColours(scene, profile, settings, map, views);
     for (MaterialFit& fit : fits) {
         fit.after = scene.materials[scene.FindMaterial(fit.material)].colour;
         double worst = 1.0;

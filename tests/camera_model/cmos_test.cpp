@@ -253,12 +253,12 @@ TEST(CmosChromaNoise, QuadsShareItAndItsSigmasFollowThePhotosites) {
     }
     EXPECT_EQ(shared, quads);
     const double r = p.cfa_sigma_r, g = p.cfa_sigma_g / std::sqrt(2.0), b = p.cfa_sigma_b;
-    const double want_cr = 0.713 * std::sqrt(std::pow(0.701 * r, 2) + std::pow(0.587 * g, 2) +
-                                             std::pow(0.114 * b, 2));
-    const double want_cb = 0.564 * std::sqrt(std::pow(0.299 * r, 2) + std::pow(0.587 * g, 2) +
-                                             std::pow(0.886 * b, 2));
-    const double want_cov = 0.713 * 0.564 *
-                            (-0.701 * 0.299 * r * r + 0.587 * 0.587 * g * g - 0.114 * 0.886 * b * b);
+    const double want_cr =
+        0.713 * std::sqrt(std::pow(0.701 * r, 2) + std::pow(0.587 * g, 2) + std::pow(0.114 * b, 2));
+    const double want_cb =
+        0.564 * std::sqrt(std::pow(0.299 * r, 2) + std::pow(0.587 * g, 2) + std::pow(0.886 * b, 2));
+    const double want_cov =
+        0.713 * 0.564 * (-0.701 * 0.299 * r * r + 0.587 * 0.587 * g * g - 0.114 * 0.886 * b * b);
     const double var_cr = scr2 / n - std::pow(scr / n, 2), var_cb = scb2 / n - std::pow(scb / n, 2);
     // Rounding to whole levels adds 1/12 to each variance.
     EXPECT_NEAR(std::sqrt(var_cr - 1.0 / 12), want_cr, 0.05 * want_cr);

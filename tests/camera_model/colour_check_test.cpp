@@ -79,7 +79,8 @@ TEST_F(ColourCheck, BadFactTablesNameFileAndLine) {
         return std::string("no error");
     };
     EXPECT_EQ(error("class 2 green\ncells 3 0 0 0 1\n"), "t.facts:2: class 3 not declared");
-    EXPECT_EQ(error("class 2 green\ncells 2 16 0 0 1\n"), "t.facts:2: cell out of the 16 x 64 x 64 map");
+    EXPECT_EQ(error("class 2 green\ncells 2 16 0 0 1\n"),
+              "t.facts:2: cell out of the 16 x 64 x 64 map");
     EXPECT_EQ(error("colour 2 green\n"), "t.facts:1: unknown record 'colour'");
 }
 
@@ -90,18 +91,18 @@ TEST_F(ColourCheck, EveryObjectTakesItsClassUnderTekkotsusSettings) {
     std::map<FieldObject, int> views_of;
     for (const ObjectColour& o : seen) {
         ++views_of[o.object];
-        std::printf("%-28s %-16s %5d px  Y/Cr/Cb %3.0f/%3.0f/%3.0f  sd %.1f/%.1f/%.1f  %s %.1f %%\n",
-                    o.view.c_str(), FieldObjectName(o.object), o.pixels, o.mean[0], o.mean[1],
-                    o.mean[2], o.sd[0], o.sd[1], o.sd[2], FieldObjectClass(o.object),
-                    100.0 * o.Share());
+        std::printf(
+            "%-28s %-16s %5d px  Y/Cr/Cb %3.0f/%3.0f/%3.0f  sd %.1f/%.1f/%.1f  %s %.1f %%\n",
+            o.view.c_str(), FieldObjectName(o.object), o.pixels, o.mean[0], o.mean[1], o.mean[2],
+            o.sd[0], o.sd[1], o.sd[2], FieldObjectClass(o.object), 100.0 * o.Share());
         if (o.object == FieldObject::WHITE) continue;  // checked below
         EXPECT_GE(o.Share(), 0.9) << o.view << ": " << FieldObjectName(o.object);
     }
     // Every object of the issue is seen: the ball near and far, carpet in every view.
-    for (FieldObject o : {FieldObject::YELLOW_GOAL, FieldObject::SKYBLUE_GOAL,
-                          FieldObject::BEACON_PINK, FieldObject::BEACON_YELLOW,
-                          FieldObject::BEACON_SKYBLUE, FieldObject::BLUE_ROBOT,
-                          FieldObject::RED_ROBOT}) {
+    for (FieldObject o :
+         {FieldObject::YELLOW_GOAL, FieldObject::SKYBLUE_GOAL, FieldObject::BEACON_PINK,
+          FieldObject::BEACON_YELLOW, FieldObject::BEACON_SKYBLUE, FieldObject::BLUE_ROBOT,
+          FieldObject::RED_ROBOT}) {
         EXPECT_GE(views_of[o], 1) << FieldObjectName(o);
     }
     EXPECT_EQ(views_of[FieldObject::BALL], 2);
@@ -132,8 +133,8 @@ TEST_F(ColourCheck, WhiteIsOffGreyAndEveryMaterialHasChromaSpread) {
 // Sony's BallTrackingHead table (sample_robots/BallTrack's BALL.CDT, Sony's
 // figures) holds the pink ball's interior pixels through the whole camera.
 TEST_F(ColourCheck, PinkBallStaysInSonysBallTrackingHeadTable) {
-    std::istringstream table(ReadTextFile(
-        ROOT + "sample_robots/BallTrack/MS/OPEN-R/MW/DATA/P/BALL.CDT"));
+    std::istringstream table(
+        ReadTextFile(ROOT + "sample_robots/BallTrack/MS/OPEN-R/MW/DATA/P/BALL.CDT"));
     struct Range {
         int y0, y1, cr0, cr1, cb0, cb1;
     };

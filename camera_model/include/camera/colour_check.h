@@ -24,9 +24,9 @@ constexpr int CLASS_C_BINS = 64;
 constexpr int CLASS_CELLS = CLASS_Y_BINS * CLASS_C_BINS * CLASS_C_BINS;
 
 struct ClassMap {
-    std::vector<std::string> names;                                       // by class index; 0 unclassified
+    std::vector<std::string> names;  // by class index; 0 unclassified
     std::vector<std::uint8_t> cells = std::vector<std::uint8_t>(CLASS_CELLS, 0);
-    std::string source;                                                   // where the figures came from
+    std::string source;  // where the figures came from
 
     static std::size_t Cell(int y, int cr, int cb) {
         return (static_cast<std::size_t>(y >> 4) * CLASS_C_BINS + (cr >> 2)) * CLASS_C_BINS +
@@ -91,8 +91,8 @@ struct ObjectColour {
     std::string view;
     FieldObject object = FieldObject::CARPET;
     int pixels = 0;
-    int in_class = 0;           // pixels of the object's class
-    std::vector<int> by_class;  // pixels per class of the map
+    int in_class = 0;            // pixels of the object's class
+    std::vector<int> by_class;   // pixels per class of the map
     double mean[3] = {0, 0, 0};  // Y, Cr, Cb
     double sd[3] = {0, 0, 0};
     double p05[3] = {0, 0, 0}, p95[3] = {0, 0, 0};
