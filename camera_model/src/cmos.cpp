@@ -610,47 +610,42 @@ void CmosModel::ToYCrCbWithNoise(const RgbImage& image, const CameraSettings& se
 
 void CmosModel::AddChromaNoise(double gain, std::uint64_t frame_index, YCrCbImage& out) const {
     // One draw per photosite colour and 2 x 2 quad (the colour filter array's
-    // red, two greens and blue), through BT.601 into Cr and Cb.
-    const double q = gain / static_cast<double>(1 << GAUSS_Q);
+    // red, two greens and blue), through BT.601 into Cr and Cb. The table's
+    // normals are Q10; the coefficients are Q16 levels per Q10 unit, so one
+    // quad's Cr or Cb offset is a sum of three products and a rounding shift.
+    const double q = gain * 65536.0 / static_cast<double>(1 << GAUSS_Q);
     const double sr = m_profile.cfa_sigma_r * q, sg = m_profile.cfa_sigma_g * q * 0.5,
                  sb = m_profile.cfa_sigma_b * q;
-    const float cr_r = static_cast<float>(0.713 * 0.701 * sr),
-                cr_g = static_cast<float>(-0.713 * 0.587 * sg),
-                cr_b = static_cast<float>(-0.713 * 0.114 * sb),
-                cb_r = static_cast<float>(-0.564 * 0.299 * sr),
-                cb_g = static_cast<float>(-0.564 * 0.587 * sg),
-                cb_b = static_cast<float>(0.564 * 0.886 * sb);
+    auto fixed = [](double v) { return static_cast<std::int32_t>(std::lround(v)); };
+    const std::int32_t cr_r = fixed(0.713 * 0.701 * sr), cr_g = fixed(-0.713 * 0.587 * sg),
+                       cr_b = fixed(-0.713 * 0.114 * sb), cb_r = fixed(-0.564 * 0.299 * sr),
+                       cb_g = fixed(-0.564 * 0.587 * sg), cb_b = fixed(0.564 * 0.886 * sb);
     const std::int16_t* table = GaussTable().data();
     std::uint64_t state = (m_profile.seed * 0x9E3779B97F4A7C15ull) ^
                           (frame_index * 0xC2B2AE3D27D4EB4Full) ^ 0x5851F42D4C957F2Dull;
     SplitMix(state);
     const int w = out.Width(), h = out.Height();
-    auto add = [](std::uint8_t& v, int d) {
-        const int o = v + d;
-        v = static_cast<std::uint8_t>(o < 0 ? 0 : (o > 255 ? 255 : o));
-    };
+    // Per quad row: the offsets drawn (serial, the generator's order), then
+    // added to both rows' pixels in a loop the compiler vectorises.
+    std::vector<std::int16_t> dcr(static_cast<std::size_t>(w), 0), dcb(dcr);
     for (int y = 0; y + 1 < h; y += 2) {
-        std::uint8_t* cr0 = out.cr.data.data() + static_cast<std::size_t>(y) * w;
-        std::uint8_t* cb0 = out.cb.data.data() + static_cast<std::size_t>(y) * w;
-        std::uint8_t* cr1 = cr0 + w;
-        std::uint8_t* cb1 = cb0 + w;
         for (int x = 0; x + 1 < w; x += 2) {
             const std::uint64_t bits = SplitMix(state);
-            const float zr = table[bits & (GAUSS_SIZE - 1)];
-            const float zg =
-                static_cast<float>(table[(bits >> GAUSS_BITS) & (GAUSS_SIZE - 1)] +
-                                   table[(bits >> (2 * GAUSS_BITS)) & (GAUSS_SIZE - 1)]);
-            const float zb = table[(bits >> (3 * GAUSS_BITS)) & (GAUSS_SIZE - 1)];
-            const int dcr = static_cast<int>(std::lround(cr_r * zr + cr_g * zg + cr_b * zb));
-            const int dcb = static_cast<int>(std::lround(cb_r * zr + cb_g * zg + cb_b * zb));
-            add(cr0[x], dcr);
-            add(cr0[x + 1], dcr);
-            add(cr1[x], dcr);
-            add(cr1[x + 1], dcr);
-            add(cb0[x], dcb);
-            add(cb0[x + 1], dcb);
-            add(cb1[x], dcb);
-            add(cb1[x + 1], dcb);
+            const std::int32_t zr = table[bits & (GAUSS_SIZE - 1)];
+            const std::int32_t zg = table[(bits >> GAUSS_BITS) & (GAUSS_SIZE - 1)] +
+                                    table[(bits >> (2 * GAUSS_BITS)) & (GAUSS_SIZE - 1)];
+            const std::int32_t zb = table[(bits >> (3 * GAUSS_BITS)) & (GAUSS_SIZE - 1)];
+            const auto r =
+                static_cast<std::int16_t>((cr_r * zr + cr_g * zg + cr_b * zb + (1 << 15)) >> 16);
+            const auto b =
+                static_cast<std::int16_t>((cb_r * zr + cb_g * zg + cb_b * zb + (1 << 15)) >> 16);
+            dcr[static_cast<std::size_t>(x)] = dcr[static_cast<std::size_t>(x) + 1] = r;
+            dcb[static_cast<std::size_t>(x)] = dcb[static_cast<std::size_t>(x) + 1] = b;
+        }
+        for (int k = 0; k < 2; ++k) {
+            const std::size_t row = static_cast<std::size_t>(y + k) * w;
+            kernels::AddOffsets(dcr.data(), w, out.cr.data.data() + row);
+            kernels::AddOffsets(dcb.data(), w, out.cb.data.data() + row);
         }
     }
 }

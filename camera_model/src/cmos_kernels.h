@@ -160,4 +160,13 @@ AIBO_CMOS_CLONES inline void AddNoise(const std::int16_t* __restrict z,
     }
 }
 
+// v[i] += d[i], clamped to 0..255 (the chroma noise's offsets).
+AIBO_CMOS_CLONES inline void AddOffsets(const std::int16_t* __restrict d, int count,
+                                        std::uint8_t* __restrict v) {
+    for (int i = 0; i < count; ++i) {
+        int o = v[i] + d[i];
+        v[i] = static_cast<std::uint8_t>(o < 0 ? 0 : (o > 255 ? 255 : o));
+    }
+}
+
 }  // namespace camera::kernels
