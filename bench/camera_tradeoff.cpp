@@ -1,6 +1,7 @@
 // Speed against accuracy of the whole camera frame with the real renderer:
 // for the head still and panning at 0.3 deg/ms, each preset (ideal, paper,
-// full) with its own band count and with 1, 2, 4, 8, 16, 42, 144 and 288
+// full; and full without its chroma noise at its own plan and one band, for
+// what that noise costs) with its own band count and with 1, 2, 4, 8, 16, 42, 144 and 288
 // bands, the median CPU time of a frame (OSMesa render of the shipped field
 // band by band, the CMOS model, the multiresolution filter and the colour
 // detection engine) against the error to the reference: the full model
@@ -130,11 +131,12 @@ double MeanAbsY(const YCrCbImage& a, const YCrCbImage& b) {
 
 int main(int argc, char** argv) {
     std::string csv_path;
-    cli::CommandLine command_line("camera_tradeoff",
-                                  "usage: camera_tradeoff [OUT.csv]\n"
-                                  "Measures speed against accuracy of the camera pipeline; writes CSV\n"
-                                  "to OUT.csv (default: stdout).\n",
-                                  2);
+    cli::CommandLine command_line(
+        "camera_tradeoff",
+        "usage: camera_tradeoff [OUT.csv]\n"
+        "Measures speed against accuracy of the camera pipeline; writes CSV\n"
+        "to OUT.csv (default: stdout).\n",
+        2);
     command_line.Positional([&](const std::string& arg) -> std::string {
         if (!csv_path.empty()) return "one CSV file only (" + csv_path + ", " + arg + ")";
         csv_path = arg;
@@ -167,12 +169,18 @@ int main(int argc, char** argv) {
             CmosModel full(Preset("full"));
             Frame reference;
             Measure(s, renderer, full, rate, SENSOR_HEIGHT, reference);
-            for (const char* preset : {"ideal", "paper", "full"}) {
-                CmosModel model(Preset(preset));
+            // full_no_chroma: the full model without its chroma noise, at its own plan
+            // and one band, so the chart shows what the chroma noise costs a frame.
+            CmosProfile no_chroma = Preset("full");
+            no_chroma.chroma_noise = false;
+            for (const char* preset : {"ideal", "paper", "full", "full_no_chroma"}) {
+                const bool plain = std::string(preset) != "full_no_chroma";
+                CmosModel model(plain ? Preset(preset) : no_chroma);
                 FrameMotion motion;
                 motion.pan_deg_per_ms = rate;
                 const int own = static_cast<int>(model.PlanBands(motion).bands.size());
                 std::vector<int> counts = {0, 1, 2, 4, 8, 16, 42, 144, 288};
+                if (!plain) counts = {0, 1};
                 for (int bands : counts) {
                     Frame f;
                     const double ms = Measure(s, renderer, model, rate, bands, f);
