@@ -82,6 +82,7 @@ std::string WriteClassFacts(const ClassMap& map, const std::vector<std::string>&
     std::ostringstream out;
     if (!map.source.empty()) out << "source " << map.source << "\n";
     for (std::size_t c = 1; c < map.names.size(); ++c) {
+        if (map.names[c].empty()) continue;  // a gap in the .col file's numbering
         if (!keep.empty() && std::find(keep.begin(), keep.end(), map.names[c]) == keep.end()) {
             continue;
         }

@@ -84,6 +84,64 @@ TEST_F(ColourCheck, BadFactTablesNameFileAndLine) {
     EXPECT_EQ(error("colour 2 green\n"), "t.facts:1: unknown record 'colour'");
 }
 
+// A TMAP file as Tekkotsu writes it: header, then one class byte per cell in
+// the file's order, Y, then Cr (the YUV8 swap: V before U), then Cb.
+TEST_F(ColourCheck, ReadsATekkotsuMapInItsFileOrder) {
+    const std::string dir = std::string(AIBO_BINARY_DIR) + "/";
+    std::string bytes = "TMAP\nYUV8\n16 64 64\n";
+    std::string cells(CLASS_CELLS, '\0');
+    cells[(3 * 64 + 50) * 64 + 10] = 4;  // Y bin 3, Cr cell 50, Cb cell 10: orange
+    bytes += cells;
+    {
+        std::FILE* f = std::fopen((dir + "colour_check.tm").c_str(), "wb");
+        ASSERT_NE(f, nullptr);
+        std::fwrite(bytes.data(), 1, bytes.size(), f);
+        std::fclose(f);
+        f = std::fopen((dir + "colour_check.col").c_str(), "w");
+        std::fputs("0 (128 128 128) \"unclassified\" 8 1.00\n4 (235 127 52) \"orange\" 8 0.75\n",
+                   f);
+        std::fclose(f);
+    }
+    const ClassMap map = ReadTekkotsuMap(dir + "colour_check.tm", dir + "colour_check.col");
+    EXPECT_EQ(map.FindClass("orange"), 4);
+    EXPECT_EQ(map.Classify(3 * 16 + 5, 50 * 4 + 1, 10 * 4 + 3), 4);
+    EXPECT_EQ(map.Classify(3 * 16, 10 * 4, 50 * 4), 0);  // Cr and Cb not swapped
+    EXPECT_EQ(WriteClassFacts(map), "class 4 orange\ncells 4 3 50 10 10\n");
+    bytes.resize(bytes.size() - 1);
+    std::FILE* f = std::fopen((dir + "colour_check_short.tm").c_str(), "wb");
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+    EXPECT_THROW(ReadTekkotsuMap(dir + "colour_check_short.tm", dir + "colour_check.col"),
+                 ParseError);
+}
+
+// The calibration tool's fit brings a material drawn in a display colour
+// (the carpet in Tekkotsu's green display colour, 0 % green in the map) into its class.
+TEST_F(ColourCheck, FitBringsAMaterialIntoItsClass) {
+    FieldScene scene = *s_scene;
+    scene.materials[scene.FindMaterial("carpet")].colour = {108, 191, 73};
+    const std::vector<ColourView> views = {ColourCheckViews()[0]};
+    auto carpet_share = [&](const FieldScene& sc) {
+        for (const ObjectColour& o :
+             MeasureObjectColours(sc, *s_profile, Tekkotsu(), *s_map, views)) {
+            if (o.object == FieldObject::CARPET) return o.Share();
+        }
+        return -1.0;
+    };
+    ASSERT_LT(carpet_share(scene), 0.1);
+    const std::vector<MaterialFit> fits =
+        FitMaterials(scene, *s_profile, Tekkotsu(), *s_map, views, 1);
+    EXPECT_GE(carpet_share(scene), 0.9);
+    bool reported = false;
+    for (const MaterialFit& f : fits) {
+        if (f.material != "carpet") continue;
+        reported = true;
+        EXPECT_GE(f.share, 0.9);
+        EXPECT_TRUE(f.note.empty()) << f.note;
+    }
+    EXPECT_TRUE(reported);
+}
+
 TEST_F(ColourCheck, EveryObjectTakesItsClassUnderTekkotsusSettings) {
     const std::vector<ColourView> views = ColourCheckViews();
     ASSERT_EQ(views.size(), 5u);
