@@ -42,3 +42,8 @@ set_tests_properties(AiboCamera.BadProfileNamesFileAndLine PROPERTIES
                      PASS_REGULAR_EXPRESSION "aibo_camera_bad.profile:2")
 # The camera's colours against a real ERS-210's colour calibration (the fact table).
 aibo_add_test(NAME colour_check_test SOURCES colour_check_test.cpp LIBS aibo::camera)
+# aibo-colour end to end: the shipped scene's table, every object in its class (no share under 90 %).
+add_test(NAME AiboColour.PrintsEveryObjectInItsClass COMMAND aibo-colour)
+set_tests_properties(AiboColour.PrintsEveryObjectInItsClass PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ball 1920 mm, yellow goal \\| ball \\|.*\\| orange \\| 100 %"
+                     FAIL_REGULAR_EXPRESSION "\\| [0-9] % \\||\\| [1-8][0-9] % \\|")
