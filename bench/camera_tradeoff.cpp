@@ -1,8 +1,8 @@
 // Speed against accuracy of the whole camera frame with the real renderer:
 // for the head still and panning at 0.3 deg/ms, each preset (ideal, paper,
-// full; and full without its chroma noise at its own plan and one band, for
-// what that noise costs) with its own band count and with 1, 2, 4, 8, 16, 42, 144 and 288
-// bands, the median CPU time of a frame (OSMesa render of the shipped field
+// full) with its own band count and with 1, 2, 4, 8, 16, 42, 144 and 288
+// bands (and full without its chroma noise, at its own plan and one band, for
+// what that noise costs), the median CPU time of a frame (OSMesa render of the shipped field
 // band by band, the CMOS model, the multiresolution filter and the colour
 // detection engine) against the error to the reference: the full model
 // rendered one band per row (the most exact line exposure), same noise seed.
@@ -131,12 +131,11 @@ double MeanAbsY(const YCrCbImage& a, const YCrCbImage& b) {
 
 int main(int argc, char** argv) {
     std::string csv_path;
-    cli::CommandLine command_line(
-        "camera_tradeoff",
-        "usage: camera_tradeoff [OUT.csv]\n"
-        "Measures speed against accuracy of the camera pipeline; writes CSV\n"
-        "to OUT.csv (default: stdout).\n",
-        2);
+    cli::CommandLine command_line("camera_tradeoff",
+                                  "usage: camera_tradeoff [OUT.csv]\n"
+                                  "Measures speed against accuracy of the camera pipeline; writes CSV\n"
+                                  "to OUT.csv (default: stdout).\n",
+                                  2);
     command_line.Positional([&](const std::string& arg) -> std::string {
         if (!csv_path.empty()) return "one CSV file only (" + csv_path + ", " + arg + ")";
         csv_path = arg;
