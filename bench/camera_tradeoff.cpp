@@ -1,7 +1,8 @@
 // Speed against accuracy of the whole camera frame with the real renderer:
 // for the head still and panning at 0.3 deg/ms, each preset (ideal, paper,
 // full) with its own band count and with 1, 2, 4, 8, 16, 42, 144 and 288
-// bands, the median CPU time of a frame (OSMesa render of the shipped field
+// bands (and full without its chroma noise, at its own plan and one band, for
+// what that noise costs), the median CPU time of a frame (OSMesa render of the shipped field
 // band by band, the CMOS model, the multiresolution filter and the colour
 // detection engine) against the error to the reference: the full model
 // rendered one band per row (the most exact line exposure), same noise seed.
@@ -154,12 +155,18 @@ int main(int argc, char** argv) {
             CmosModel full(Preset("full"));
             Frame reference;
             Measure(s, renderer, full, rate, SENSOR_HEIGHT, reference);
-            for (const char* preset : {"ideal", "paper", "full"}) {
-                CmosModel model(Preset(preset));
+            // full_no_chroma: the full model without its chroma noise, at its own plan
+            // and one band, so the chart shows what the chroma noise costs a frame.
+            CmosProfile no_chroma = Preset("full");
+            no_chroma.chroma_noise = false;
+            for (const char* preset : {"ideal", "paper", "full", "full_no_chroma"}) {
+                const bool plain = std::string(preset) != "full_no_chroma";
+                CmosModel model(plain ? Preset(preset) : no_chroma);
                 FrameMotion motion;
                 motion.pan_deg_per_ms = rate;
                 const int own = static_cast<int>(model.PlanBands(motion).bands.size());
                 std::vector<int> counts = {0, 1, 2, 4, 8, 16, 42, 144, 288};
+                if (!plain) counts = {0, 1};
                 for (int bands : counts) {
                     Frame f;
                     const double ms = Measure(s, renderer, model, rate, bands, f);
