@@ -23,11 +23,13 @@
 #include "body/touch.h"
 #include "body/virtual_robot.h"
 #include "camera/camera_source.h"
+#include "camera/fbk_image_vector.h"
 #include "net/ip_stack.h"
 #include "net/tcp_gateway.h"
 #include "net/process_net.h"
 #include "sound/audio_robot.h"
 #include "find_races.h"
+#include "sense_record.h"
 #include "world/field.h"
 #include "world_link.h"
 
@@ -67,6 +69,8 @@ int main(int argc, char** argv) {
     std::string cpu_costs_file;
     std::string cpu_replay_file;
     int find_races = 0;
+    std::string record_file;
+    std::string replay_file;
     char exit_text[200];
     std::snprintf(exit_text, sizeof exit_text,
                   "\nexit status: 0 clean end, 1 usage, %d bad input (nothing started), %d an "
@@ -319,6 +323,25 @@ int main(int argc, char** argv) {
                            return "";
                        });
 
+    command_line.Section("the robot's senses, recorded and replayed (docs/record.md):");
+    command_line.Value("--record", "FILE",
+                       "write every sensor and image vector the objects receive, the\n"
+                       "effector's outputs and the true pose and ball to FILE (a sense\n"
+                       "log: zstd chunks, an index at the end)",
+                       [&](const std::string& text) -> std::string {
+                           record_file = text;
+                           return "";
+                       });
+    command_line.Value("--replay", "FILE",
+                       "feed the sensor and image vectors of FILE (a sense log) to the\n"
+                       "objects at their logged times in place of the body's and the\n"
+                       "camera's; the effector's outputs are compared with the log's\n"
+                       "(default --duration: the log's)",
+                       [&](const std::string& text) -> std::string {
+                           replay_file = text;
+                           return "";
+                       });
+
     command_line.Section("world server (aibo-world):");
     command_line.Value("--world", "HOST:PORT",
                        "join the world there: it places the robot (its start pose\n"
@@ -436,6 +459,36 @@ int main(int argc, char** argv) {
     }
     aperios::InstallCrashHandlers("aibo-robot");
 
+    // The senses' log: one to replay is checked whole before anything boots.
+    std::unique_ptr<aibo_robot::SenseReplay> replay;
+    if (!replay_file.empty()) {
+        replay = std::make_unique<aibo_robot::SenseReplay>();
+        std::string error;
+        if (!replay->Open(replay_file, &error)) {
+            std::fprintf(stderr, "aibo-robot: --replay: %s\n", error.c_str());
+            return aperios::EXIT_BAD_INPUT;
+        }
+        replay->SetNotice([](const std::string& line) {
+            std::fprintf(stderr, "aibo-robot: --replay: %s\n", line.c_str());
+        });
+        if (!options.duration_s && replay->DurationS() > 0) {
+            options.duration_s = replay->DurationS();
+        }
+    }
+    std::unique_ptr<aibo_robot::SenseRecorder> recorder;
+    if (!record_file.empty()) {
+        recorder = std::make_unique<aibo_robot::SenseRecorder>();
+        sense_log::LogMeta meta;
+        meta.tree = options.ms_dir;
+        meta.duration_s = options.duration_s.value_or(0.0);
+        meta.image_vector_bytes = openr::image::FbkImageVectorBytes();
+        std::string error;
+        if (!recorder->Open(record_file, meta, &error)) {
+            std::fprintf(stderr, "aibo-robot: --record: %s\n", error.c_str());
+            return 1;
+        }
+    }
+
     // The world, when there is one, says where the robot stands before anything boots.
     std::unique_ptr<aibo_robot::WorldLink> world_link;
     if (world_given) {
@@ -500,6 +553,7 @@ int main(int argc, char** argv) {
     // before anything starts.
     std::unique_ptr<openr::image::EmbeddedField> field;
     std::unique_ptr<openr::image::CameraImageSource> camera_source;
+    std::unique_ptr<openr::body::ImageSource> image_source;
     try {
         camera::WorldState scenario;
         if (!scenario_file.empty()) scenario = camera::LoadScenario(scenario_file);
@@ -517,6 +571,12 @@ int main(int argc, char** argv) {
             camera, [f] { return f->CameraNow(); },
             [f](aperios::Micros at, camera::WorldState& out) { f->StateAt(at, out); });
         if (world_link) world_link->SetCamera(camera_source.get());
+        image_source = std::move(camera_source);
+        if (replay) image_source = replay->ImageSource(std::move(image_source));
+        if (recorder) {
+            image_source = std::make_unique<aibo_robot::RecordingImageSource>(
+                std::move(image_source), recorder.get());
+        }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "aibo-robot: %s\n", e.what());
         return aperios::EXIT_BAD_INPUT;
@@ -550,11 +610,11 @@ int main(int argc, char** argv) {
     std::unique_ptr<openr::net::TcpGateway> gateway;
     options.system_files = {"/MS/OPEN-R/SYSTEM/OBJS/TCPGW.BIN"};
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &camera_source, &world_link, &ip_stack, &gateway,
+                                      &body, &image_source, &world_link, &recorder, &replay, &field, &ip_stack, &gateway,
                                       &net, &net_ip, pause_at, lifted,
                                       start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
-        robot->SetImageSource(std::move(camera_source));
+        robot->SetImageSource(std::move(image_source));
         if (lifted) openr::body::ProcessBody().SetLifted(true);
         robot->SetNoticeSink([](const std::string& text) {
             std::fprintf(stderr, "aibo-robot: %s\n", text.c_str());
@@ -569,10 +629,37 @@ int main(int argc, char** argv) {
             std::ofstream* out = body.get();
             robot->SetBodySink([out](const std::string& line) { *out << line; });
         }
-        if (outputs) {
+        if (outputs || recorder || replay) {
             std::ofstream* out = outputs.get();
-            robot->SetEventSink([out](const openr::body::EffectorEvent& e) {
-                *out << openr::body::EffectorCsvLine(e);
+            aibo_robot::SenseRecorder* rec = recorder.get();
+            aibo_robot::SenseReplay* rep = replay.get();
+            robot->SetEventSink([out, rec, rep](const openr::body::EffectorEvent& e) {
+                if (out) *out << openr::body::EffectorCsvLine(e);
+                if (rec) rec->OnOutput(e);
+                if (rep) rep->OnOutput(e);
+            });
+        }
+        if (recorder || replay) {
+            // A replay's vectors first, so that a replay can be recorded again.
+            aibo_robot::SenseRecorder* rec = recorder.get();
+            aibo_robot::SenseReplay* rep = replay.get();
+            const openr::image::EmbeddedField* f = field.get();
+            robot->SetSensorHook([rec, rep, f](aperios::Micros now, OSensorFrameVectorData* vector,
+                                               std::size_t size) {
+                if (rep) rep->OnSensors(now, vector, size);
+                if (!rec) return;
+                sense_log::TruthRecord truth;
+                truth.at_us = now;
+                const openr::body::BodyPose pose = openr::body::ProcessBody().Pose();
+                truth.x_mm = pose.x_mm;
+                truth.y_mm = pose.y_mm;
+                truth.heading_rad = pose.heading_rad;
+                camera::WorldState world;
+                f->StateAt(now, world);
+                truth.has_ball = world.has_ball;
+                truth.ball_x_mm = world.ball.position[0];
+                truth.ball_y_mm = world.ball.position[1];
+                rec->OnSensors(now, vector, size, truth);
             });
         }
         if (world_link) {
@@ -678,6 +765,14 @@ int main(int argc, char** argv) {
                      aperios::CpuReport(runner.kernel(), runner.kernel().Now(), cpu_model, factor)
                          .c_str());
     }
+    if (recorder) {
+        std::string error;
+        if (!recorder->Close(runner.kernel().Now(), &error)) {
+            std::fprintf(stderr, "aibo-robot: --record: %s\n", error.c_str());
+            if (status == 0) status = 1;
+        }
+    }
+    if (replay) std::fprintf(stderr, "aibo-robot: --replay: %s\n", replay->Summary().c_str());
     if (openr::body::ProcessPower().ShutdownRequested()) {
         std::fprintf(stderr, "aibo-robot: the robot shut down (OPENR::Shutdown)\n");
     }

@@ -354,7 +354,10 @@ void VirtualRobot::SampleSensors() {
 }
 
 void VirtualRobot::SendSensors(longword first_frame) {
-    if (m_sensor->NumberOfObservers() == 0) return;
+    if (m_sensor->NumberOfObservers() == 0) {
+        if (m_sensor_hook) m_sensor_hook(m_kernel.Now(), nullptr, 0);
+        return;
+    }
     const std::size_t n = ERS210_NUM_SENSOR_FRAMES;
     const std::size_t info_offset = sizeof(ODataVectorInfo);
     const std::size_t data_offset = info_offset + n * sizeof(OSensorFrameInfo);
@@ -395,6 +398,7 @@ void VirtualRobot::SendSensors(longword first_frame) {
             data->frame[f] = m_staging[k * SENSOR_FRAMES_PER_VECTOR + f];
         }
     }
+    if (m_sensor_hook) m_sensor_hook(m_kernel.Now(), vector, total);
     m_sensor->SetData(region);
     m_sensor->NotifyObservers();
 }

@@ -95,6 +95,11 @@ public:
     // the camera sample it: the world server's link sends the frame's move there and waits
     // for the world's answer, so one world tick passes per motion frame.
     void SetFrameHook(std::function<void(longword frame)> hook) { m_frame_hook = std::move(hook); }
+    // Called every 32 ms with the sensor vector about to go to the observers (null when
+    // none observes): --record copies it, --replay writes the logged one over it.
+    using SensorHook = std::function<void(aperios::Micros now, OSensorFrameVectorData* vector,
+                                          std::size_t size)>;
+    void SetSensorHook(SensorHook hook) { m_sensor_hook = std::move(hook); }
     // Presses the pause switch at virtual time at (after Install).
     void SchedulePause(aperios::Micros at);
     // What OVirtualRobotComm.FbkImageSensor's images are made of (the camera
@@ -156,6 +161,7 @@ private:
     JointSink m_body_sink;
     JointSink m_notice_sink;
     std::function<void(longword frame)> m_frame_hook;
+    SensorHook m_sensor_hook;
     int m_falls_told = 0;
     void TraceJoints();
     void TraceBody();
