@@ -12,7 +12,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(glm CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-target_sources(camera_model PRIVATE src/pose.cpp src/png.cpp src/renderer.cpp src/robot.cpp
+target_sources(camera_model PRIVATE src/pose.cpp src/png.cpp src/image_file.cpp src/renderer.cpp src/robot.cpp
                                     src/scene.cpp)
 target_link_libraries(camera_model PRIVATE PkgConfig::OSMESA glm::glm ZLIB::ZLIB)
 # The field's shapes come from the one field description, the world's (world/field.h).

@@ -232,7 +232,8 @@ std::unique_ptr<openr::body::ImageSource> SenseReplay::ImageSource(
 }
 
 void SenseReplay::OnOutput(const openr::body::EffectorEvent& event) {
-    if (m_difference) return;
+    // Imported images come with no outputs to compare.
+    if (m_difference || m_commands.empty()) return;
     const std::string locator = Locator(static_cast<std::uint32_t>(event.primitive));
     if (m_next_command >= m_commands.size()) {
         char text[256];
@@ -263,6 +264,7 @@ void SenseReplay::OnOutput(const openr::body::EffectorEvent& event) {
 std::string SenseReplay::Summary() const {
     std::string line = "replayed " + std::to_string(m_sensors_replayed) + " sensor vectors and " +
                        std::to_string(m_images_replayed) + " images; ";
+    if (m_commands.empty()) return line + "the log holds no effector outputs to compare";
     if (m_difference) return line + "the effector's outputs differ, first " + *m_difference;
     if (m_next_command < m_commands.size()) {
         const sense_log::CommandRecord& c = m_commands[m_next_command];

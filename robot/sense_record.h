@@ -78,7 +78,6 @@ public:
         std::unique_ptr<openr::body::ImageSource> fallback);
     // One line on what was replayed and the first difference in the outputs, if any.
     std::string Summary() const;
-    bool OutputsMatch() const { return !m_difference && m_next_command == m_commands.size(); }
 
     // For the image source: the logged image for `now` into vector; false if none.
     bool Image(aperios::Micros now, longword frame, OFbkImageVectorData* vector, std::size_t size);

@@ -363,9 +363,9 @@ bool Reader::Open(const std::string& path, std::string* error) {
         }
         const std::uint64_t data_at = offset + CHUNK_HEADER_BYTES;
         if (m_size - data_at < h.stored_size) {
-            return fail(At(data_at) + "the " + KindName(h.kind) + " chunk at byte " +
-                        std::to_string(offset) + " expects " + std::to_string(h.stored_size) +
-                        " bytes, only " + std::to_string(m_size - data_at) +
+            return fail(At(data_at) + "expected the " + std::to_string(h.stored_size) +
+                        " bytes of the " + KindName(h.kind) + " chunk at byte " +
+                        std::to_string(offset) + ", only " + std::to_string(m_size - data_at) +
                         " are left: truncated");
         }
         payload.resize(h.stored_size);

@@ -116,3 +116,7 @@ add_dependencies(wlan_info_test aibo-robot WlanInfo_ms)
 # The robot's CPU (--cpu) and the schedule seeds (--find-races): SlowEye, Relay.
 aibo_add_test(NAME cpu_run_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cpu_run_test.cpp)
 add_dependencies(cpu_run_test aibo-robot sample_robots)
+
+# The robot's senses recorded and replayed (--record, --replay), images brought in.
+aibo_add_test(NAME record_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/record_test.cpp)
+add_dependencies(record_test aibo-robot aibo-camera aibo-import-images sample_robots)

@@ -39,6 +39,31 @@ size_t DataOffset() {
     return offsetof(OFbkImageVectorData, info) + NUM_LAYERS * sizeof(OFbkImageInfo);
 }
 
+// Layer C from layer M, then the tags of all four layers.
+void DetectAndTag(const ::camera::CdtEngine& cdt, const FbkFrame& frame, OFbkImageVectorData* vec) {
+    byte* layer_h = vec->GetData(ofbkimageLAYER_H);
+    byte* layer_m = vec->GetData(ofbkimageLAYER_M);
+    byte* layer_l = vec->GetData(ofbkimageLAYER_L);
+    byte* layer_c = vec->GetData(ofbkimageLAYER_C);
+    // The engine reads layer M before the tags overwrite its last row's
+    // first pixels: on the robot it works on the pixel stream, the tag is
+    // put in on the way out.
+    std::uint32_t counts[::camera::CDT_CHANNELS];
+    cdt.Detect(layer_m, ::camera::LAYER_M_WIDTH, ::camera::LAYER_M_HEIGHT, ::camera::MULTIRES_BANDS,
+               layer_c, counts);
+
+    ::camera::FrameTag tag;
+    tag.field_counter = frame.field_counter;
+    for (int channel = 0; channel < ::camera::CDT_CHANNELS; ++channel) {
+        tag.color_frequency[channel] = ::camera::ColorFrequencyOf(counts[channel]);
+    }
+    byte* data[NUM_LAYERS] = {layer_h, layer_m, layer_l, layer_c};
+    for (int layer = 0; layer < NUM_LAYERS; ++layer) {
+        ::camera::WriteLayerTag(data[layer], LAYERS[layer].width, LAYERS[layer].height,
+                                LAYERS[layer].bands, tag);
+    }
+}
+
 }  // namespace
 
 size_t FbkImageVectorBytes() {
@@ -82,28 +107,22 @@ void WriteFbkImageVector(const ::camera::YCrCbImage& sensor, const ::camera::Cdt
         offset += LayerBytes(LAYERS[layer]);
     }
 
-    byte* layer_h = vec->GetData(ofbkimageLAYER_H);
-    byte* layer_m = vec->GetData(ofbkimageLAYER_M);
-    byte* layer_l = vec->GetData(ofbkimageLAYER_L);
-    byte* layer_c = vec->GetData(ofbkimageLAYER_C);
-    ::camera::MultiresFilter(sensor, layer_h, layer_m, layer_l);
-    // The engine reads layer M before the tags overwrite its last row's
-    // first pixels: on the robot it works on the pixel stream, the tag is
-    // put in on the way out.
-    std::uint32_t counts[::camera::CDT_CHANNELS];
-    cdt.Detect(layer_m, ::camera::LAYER_M_WIDTH, ::camera::LAYER_M_HEIGHT, ::camera::MULTIRES_BANDS,
-               layer_c, counts);
+    ::camera::MultiresFilter(sensor, vec->GetData(ofbkimageLAYER_H), vec->GetData(ofbkimageLAYER_M),
+                             vec->GetData(ofbkimageLAYER_L));
+    DetectAndTag(cdt, frame, vec);
+}
 
-    ::camera::FrameTag tag;
-    tag.field_counter = frame.field_counter;
-    for (int channel = 0; channel < ::camera::CDT_CHANNELS; ++channel) {
-        tag.color_frequency[channel] = ::camera::ColorFrequencyOf(counts[channel]);
+void RedetectFbkImageVector(const ::camera::CdtEngine& cdt, const FbkFrame& frame,
+                            OFbkImageVectorData* vec) {
+    if (vec == NULL) {
+        throw std::invalid_argument("openr::image::RedetectFbkImageVector: null vector");
     }
-    byte* data[NUM_LAYERS] = {layer_h, layer_m, layer_l, layer_c};
     for (int layer = 0; layer < NUM_LAYERS; ++layer) {
-        ::camera::WriteLayerTag(data[layer], LAYERS[layer].width, LAYERS[layer].height,
-                                LAYERS[layer].bands, tag);
+        OFbkImageInfo* info = vec->GetInfo(layer);
+        info->primitiveID = frame.primitive_id;
+        info->frameNumber = frame.frame_number;
     }
+    DetectAndTag(cdt, frame, vec);
 }
 
 }  // namespace image

@@ -39,5 +39,15 @@ size_t FbkImageVectorBytes();
 void WriteFbkImageVector(const ::camera::YCrCbImage& sensor, const ::camera::CdtEngine& cdt,
                          const FbkFrame& frame, MemoryRegionID mem_id, OFbkImageVectorData* vec);
 
+// For an image brought in from elsewhere (aibo-import-images): runs the colour
+// detection engine again on layer M of a vector WriteFbkImageVector wrote, with
+// the tables set now, and renumbers it: frame number and primitive ID in the
+// four records, field counter and colour frequencies in the tags. Layer M's
+// last row starts with its tag, so layer C's last row is not the camera's (it
+// is not meant to be read: Sony's samples stop at height - 1). Throws
+// std::invalid_argument if vec is null.
+void RedetectFbkImageVector(const ::camera::CdtEngine& cdt, const FbkFrame& frame,
+                            OFbkImageVectorData* vec);
+
 }  // namespace image
 }  // namespace openr
