@@ -26,7 +26,8 @@ std::string Seconds(std::int64_t us) { return aperios::SecondsText(us); }
 
 }  // namespace
 
-bool SenseRecorder::Open(const std::string& path, const sense_log::LogMeta& meta, std::string* error) {
+bool SenseRecorder::Open(const std::string& path, const sense_log::LogMeta& meta,
+                         std::string* error) {
     if (!m_writer.Open(path, error)) return false;
     m_writer.Append(sense_log::KIND_META, 0, sense_log::EncodeMeta(meta));
     return true;
@@ -116,8 +117,7 @@ void SenseReplay::ReadOrDie(std::size_t i, std::string* payload) {
     }
 }
 
-void SenseReplay::OnSensors(aperios::Micros now, OSensorFrameVectorData* vector,
-                            std::size_t size) {
+void SenseReplay::OnSensors(aperios::Micros now, OSensorFrameVectorData* vector, std::size_t size) {
     const auto& index = m_reader.Index();
     while (m_next_sensor < m_sensors.size() && index[m_sensors[m_next_sensor]].time_us < now) {
         ++m_next_sensor;
@@ -166,9 +166,9 @@ bool SenseReplay::Image(aperios::Micros now, longword frame, OFbkImageVectorData
     }
     if (m_next_image >= m_images.size()) return false;
     const std::int64_t at = index[m_images[m_next_image]].time_us;
-    const bool usable =
-        imported ? at <= now && now < at + static_cast<std::int64_t>(m_meta.hold_s * 1e6)
-                 : at == now;
+    const bool usable = imported
+                            ? at <= now && now < at + static_cast<std::int64_t>(m_meta.hold_s * 1e6)
+                            : at == now;
     if (!usable) return false;
     std::string payload;
     ReadOrDie(m_images[m_next_image], &payload);
@@ -243,15 +243,16 @@ void SenseReplay::OnOutput(const openr::body::EffectorEvent& event) {
         return;
     }
     const sense_log::CommandRecord& logged = m_commands[m_next_command++];
-    if (logged.at_us == event.at && logged.primitive == static_cast<std::uint32_t>(event.primitive) &&
+    if (logged.at_us == event.at &&
+        logged.primitive == static_cast<std::uint32_t>(event.primitive) &&
         logged.kind == static_cast<std::uint32_t>(event.kind) && logged.value == event.value) {
         return;
     }
     char text[384];
     if (logged.primitive == static_cast<std::uint32_t>(event.primitive) &&
         logged.at_us == event.at) {
-        std::snprintf(text, sizeof text, "at %s s: %s: logged %d, now %d", Seconds(event.at).c_str(),
-                      locator.c_str(), logged.value, event.value);
+        std::snprintf(text, sizeof text, "at %s s: %s: logged %d, now %d",
+                      Seconds(event.at).c_str(), locator.c_str(), logged.value, event.value);
     } else {
         std::snprintf(text, sizeof text, "at %s s: %s: logged %d (%s at %s s), now %d",
                       Seconds(event.at).c_str(), locator.c_str(), logged.value,
@@ -268,8 +269,8 @@ std::string SenseReplay::Summary() const {
     if (m_difference) return line + "the effector's outputs differ, first " + *m_difference;
     if (m_next_command < m_commands.size()) {
         const sense_log::CommandRecord& c = m_commands[m_next_command];
-        return line + "the effector's outputs differ, first at " + Seconds(c.at_us) + " s: " +
-               Locator(c.primitive) + ": logged " + std::to_string(c.value) +
+        return line + "the effector's outputs differ, first at " + Seconds(c.at_us) +
+               " s: " + Locator(c.primitive) + ": logged " + std::to_string(c.value) +
                ", now nothing (the run ended or stopped commanding)";
     }
     return line + "the effector's outputs are the log's (" + std::to_string(m_commands.size()) +

@@ -39,7 +39,8 @@ RgbImage DecodePng(const std::string& b, const std::string& name) {
     std::string idat;
     bool ended = false;
     while (!ended) {
-        if (b.size() - at < 12) Fail(name, "byte " + std::to_string(at) + ": expected a PNG chunk, the file ends");
+        if (b.size() - at < 12)
+            Fail(name, "byte " + std::to_string(at) + ": expected a PNG chunk, the file ends");
         const std::uint32_t length = BigU32(b, at);
         const std::string type = b.substr(at + 4, 4);
         if (length > b.size() - at - 12) {
@@ -47,7 +48,8 @@ RgbImage DecodePng(const std::string& b, const std::string& name) {
         }
         const std::size_t data = at + 8;
         if (type == "IHDR") {
-            if (length != 13) Fail(name, "byte " + std::to_string(at) + ": expected a 13-byte IHDR");
+            if (length != 13)
+                Fail(name, "byte " + std::to_string(at) + ": expected a 13-byte IHDR");
             width = static_cast<int>(BigU32(b, data));
             height = static_cast<int>(BigU32(b, data + 4));
             const int depth = static_cast<unsigned char>(b[data + 8]);
@@ -55,8 +57,9 @@ RgbImage DecodePng(const std::string& b, const std::string& name) {
             const int interlace = static_cast<unsigned char>(b[data + 12]);
             if (depth != 8 || (colour != 0 && colour != 2 && colour != 4 && colour != 6) ||
                 interlace != 0 || width <= 0 || height <= 0 || width > 8192 || height > 8192) {
-                Fail(name, "expected an 8-bit grey, grey+alpha, RGB or RGBA PNG, not interlaced, "
-                           "up to 8192 x 8192");
+                Fail(name,
+                     "expected an 8-bit grey, grey+alpha, RGB or RGBA PNG, not interlaced, "
+                     "up to 8192 x 8192");
             }
         } else if (type == "IDAT") {
             idat.append(b, data, length);
@@ -73,8 +76,8 @@ RgbImage DecodePng(const std::string& b, const std::string& name) {
     if (uncompress(raw.data(), &raw_size, reinterpret_cast<const Bytef*>(idat.data()),
                    static_cast<uLong>(idat.size())) != Z_OK ||
         raw_size != raw.size()) {
-        Fail(name, "expected zlib data of " + std::to_string(raw.size()) +
-                       " bytes in the IDAT chunks");
+        Fail(name,
+             "expected zlib data of " + std::to_string(raw.size()) + " bytes in the IDAT chunks");
     }
     std::vector<unsigned char> previous(stride, 0), row(stride);
     RgbImage image(width, height);
@@ -87,12 +90,23 @@ RgbImage DecodePng(const std::string& b, const std::string& name) {
             const int c = x >= static_cast<std::size_t>(channels) ? previous[x - channels] : 0;
             int value = in[x + 1];
             switch (filter) {
-                case 0: break;
-                case 1: value += a; break;
-                case 2: value += up; break;
-                case 3: value += (a + up) / 2; break;
-                case 4: value += Paeth(a, up, c); break;
-                default: Fail(name, "row " + std::to_string(y) + ": unknown PNG filter " + std::to_string(filter));
+                case 0:
+                    break;
+                case 1:
+                    value += a;
+                    break;
+                case 2:
+                    value += up;
+                    break;
+                case 3:
+                    value += (a + up) / 2;
+                    break;
+                case 4:
+                    value += Paeth(a, up, c);
+                    break;
+                default:
+                    Fail(name, "row " + std::to_string(y) + ": unknown PNG filter " +
+                                   std::to_string(filter));
             }
             row[x] = static_cast<unsigned char>(value);
         }
@@ -129,7 +143,8 @@ RgbImage DecodePnm(const std::string& b, const std::string& name) {
         }
     }
     ++at;  // the one whitespace byte before the pixels
-    if (fields[2] != 255 || fields[0] <= 0 || fields[1] <= 0 || fields[0] > 8192 || fields[1] > 8192) {
+    if (fields[2] != 255 || fields[0] <= 0 || fields[1] <= 0 || fields[0] > 8192 ||
+        fields[1] > 8192) {
         Fail(name, "expected maxval 255 and a size up to 8192 x 8192");
     }
     const int channels = colour ? 3 : 1;
@@ -141,7 +156,8 @@ RgbImage DecodePnm(const std::string& b, const std::string& name) {
     RgbImage image(fields[0], fields[1]);
     for (std::size_t i = 0; i < static_cast<std::size_t>(fields[0]) * fields[1]; ++i) {
         for (int k = 0; k < 3; ++k) {
-            image.rgb[3 * i + k] = static_cast<std::uint8_t>(b[at + i * channels + (colour ? k : 0)]);
+            image.rgb[3 * i + k] =
+                static_cast<std::uint8_t>(b[at + i * channels + (colour ? k : 0)]);
         }
     }
     return image;

@@ -44,9 +44,8 @@ camera::YCrCbImage SensorImage(const camera::RgbImage& rgb) {
 
 bool IsImageName(const fs::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
-        return static_cast<char>(std::tolower(c));
-    });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext == ".png" || ext == ".ppm" || ext == ".pgm" || ext == ".pnm";
 }
 
@@ -68,16 +67,16 @@ int main(int argc, char** argv) {
         out_file = text;
         return std::string();
     });
-    command_line.Value("--hold", "SECONDS", "how long each image is shown (default 1)",
-                       [&](const std::string& text) -> std::string {
-                           char* end = nullptr;
-                           hold_s = std::strtod(text.c_str(), &end);
-                           if (end == text.c_str() || *end != 0 || !(hold_s >= 0.04) ||
-                               hold_s > 3600) {
-                               return "--hold: not a number of seconds from 0.04 to 3600: " + text;
-                           }
-                           return "";
-                       });
+    command_line.Value(
+        "--hold", "SECONDS", "how long each image is shown (default 1)",
+        [&](const std::string& text) -> std::string {
+            char* end = nullptr;
+            hold_s = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != 0 || !(hold_s >= 0.04) || hold_s > 3600) {
+                return "--hold: not a number of seconds from 0.04 to 3600: " + text;
+            }
+            return "";
+        });
     command_line.Positional([&](const std::string& arg) -> std::string {
         if (!input.empty()) return "one DIR or FILE only (" + input + ", " + arg + ")";
         input = arg;

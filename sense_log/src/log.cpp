@@ -118,14 +118,22 @@ bool ReadAt(std::FILE* file, std::uint64_t offset, char* out, std::size_t size) 
 
 const char* KindName(std::uint16_t kind) {
     switch (kind) {
-        case KIND_META: return "meta";
-        case KIND_SENSOR: return "sensor";
-        case KIND_IMAGE: return "image";
-        case KIND_COMMANDS: return "commands";
-        case KIND_TRUTH: return "truth";
-        case KIND_INDEX: return "index";
-        case KIND_END: return "end";
-        default: return "unknown";
+        case KIND_META:
+            return "meta";
+        case KIND_SENSOR:
+            return "sensor";
+        case KIND_IMAGE:
+            return "image";
+        case KIND_COMMANDS:
+            return "commands";
+        case KIND_TRUTH:
+            return "truth";
+        case KIND_INDEX:
+            return "index";
+        case KIND_END:
+            return "end";
+        default:
+            return "unknown";
     }
 }
 
@@ -276,9 +284,9 @@ bool Writer::Close(std::string* error) {
     }
     const std::uint64_t index_offset = m_offset;
     const std::int64_t last = m_index.empty() ? 0 : m_index.back().time_us;
-    bool ok = !m_failed && WriteChunk(KIND_INDEX, CODEC_STORED, last,
-                                      static_cast<std::uint32_t>(index.size()), index.data(),
-                                      index.size());
+    bool ok = !m_failed &&
+              WriteChunk(KIND_INDEX, CODEC_STORED, last, static_cast<std::uint32_t>(index.size()),
+                         index.data(), index.size());
     char footer[FOOTER_BYTES] = {};
     std::memcpy(footer, FOOTER_MAGIC, 8);
     PutU64(footer + 8, index_offset);
@@ -350,8 +358,8 @@ bool Reader::Open(const std::string& path, std::string* error) {
                         ", the header gives " + Hex(Crc32(raw, 36)) + ": corrupt");
         }
         if (h.sequence != walked.size()) {
-            return fail(At(offset + 24) + "expected chunk number " +
-                        std::to_string(walked.size()) + ", found " + std::to_string(h.sequence) +
+            return fail(At(offset + 24) + "expected chunk number " + std::to_string(walked.size()) +
+                        ", found " + std::to_string(h.sequence) +
                         ": a chunk is missing or repeated");
         }
         if (h.stored_size > MAX_PAYLOAD_BYTES || h.raw_size > MAX_PAYLOAD_BYTES ||
@@ -392,7 +400,8 @@ bool Reader::Open(const std::string& path, std::string* error) {
         ReadAt(m_file, footer_at, footer, sizeof footer);
         if (std::memcmp(footer, FOOTER_MAGIC, 8) != 0 || Crc32(footer, 16) != GetU32(footer + 16) ||
             GetU64(footer + 8) != offset) {
-            return fail(At(footer_at) + "expected the footer (magic \"AIBOSIDX\", the index at byte " +
+            return fail(At(footer_at) +
+                        "expected the footer (magic \"AIBOSIDX\", the index at byte " +
                         std::to_string(offset) + "), found \"" + Shown(footer, 8) + "\": corrupt");
         }
         if (payload.size() != walked.size() * INDEX_ENTRY_BYTES) {
@@ -431,10 +440,10 @@ bool Reader::Read(std::size_t i, std::string* payload, std::string* error) {
     std::size_t n = ZSTD_decompress(payload->empty() ? nullptr : &(*payload)[0], h.raw_size,
                                     stored.data(), stored.size());
     if (ZSTD_isError(n) || n != h.raw_size) {
-        *error = At(e.offset + CHUNK_HEADER_BYTES) + "the " + KindName(h.kind) +
-                 " chunk: expected zstd data of " + std::to_string(h.raw_size) + " bytes, " +
-                 (ZSTD_isError(n) ? std::string(ZSTD_getErrorName(n))
-                                  : "found " + std::to_string(n));
+        *error =
+            At(e.offset + CHUNK_HEADER_BYTES) + "the " + KindName(h.kind) +
+            " chunk: expected zstd data of " + std::to_string(h.raw_size) + " bytes, " +
+            (ZSTD_isError(n) ? std::string(ZSTD_getErrorName(n)) : "found " + std::to_string(n));
         return false;
     }
     return true;

@@ -83,15 +83,15 @@ TEST_F(RecordTest, ReplayedSensorVectorsAreTheLogsNotTheBodys) {
     // The head sensor pressed while recording, not while replaying: SensorPrint prints the
     // same readings, because they come from the log.
     const fs::path log = scratch / "sensors.slog";
-    auto rec = RunRobot(BuiltTree("SensorPrint"),
-                        "--duration 2.5 --press head@0.9+1.2 --trace-hash --record '" +
-                            log.string() + "'",
-                        scratch);
+    auto rec =
+        RunRobot(BuiltTree("SensorPrint"),
+                 "--duration 2.5 --press head@0.9+1.2 --trace-hash --record '" + log.string() + "'",
+                 scratch);
     ASSERT_EQ(rec.exit_code, 0) << rec.err;
     auto plain = RunRobot(BuiltTree("SensorPrint"), "--duration 2.5", scratch);
     ASSERT_NE(plain.out, rec.out) << "the press shows in what SensorPrint prints";
-    auto r = RunRobot(BuiltTree("SensorPrint"), "--trace-hash --replay '" + log.string() + "'",
-                      scratch);
+    auto r =
+        RunRobot(BuiltTree("SensorPrint"), "--trace-hash --replay '" + log.string() + "'", scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, rec.out);
     EXPECT_EQ(TraceHash(r.err), TraceHash(rec.err)) << r.err;
@@ -105,15 +105,16 @@ TEST_F(RecordTest, AnotherTreeOnTheLogIsToldWhereItsOutputsFirstDiffer) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(
         r.err, m,
-        std::regex(R"(the effector's outputs differ, first at ([\d.]+) s: (PRM:\S+): logged (-?\d+))")))
+        std::regex(
+            R"(the effector's outputs differ, first at ([\d.]+) s: (PRM:\S+): logged (-?\d+))")))
         << r.err;
 }
 
 TEST_F(RecordTest, ALogWithoutImagesIntoATreeThatWatchesTheCameraSaysSoAndRenders) {
     // SensorPrint observes the sensors only: its log has no image.
-    auto rec = RunRobot(BuiltTree("SensorPrint"),
-                        "--duration 1.5 --record '" + (scratch / "sensors.slog").string() + "'",
-                        scratch);
+    auto rec =
+        RunRobot(BuiltTree("SensorPrint"),
+                 "--duration 1.5 --record '" + (scratch / "sensors.slog").string() + "'", scratch);
     ASSERT_EQ(rec.exit_code, 0) << rec.err;
     WriteFile(scratch / "ball.scenario", "ball pink 500 -150\nrobot red 0 0 0\n");
     auto r = RunRobot(BuiltTree("BallTrack"),
