@@ -610,8 +610,8 @@ int main(int argc, char** argv) {
     std::unique_ptr<openr::net::TcpGateway> gateway;
     options.system_files = {"/MS/OPEN-R/SYSTEM/OBJS/TCPGW.BIN"};
     options.install_system_objects = [&robot, &audio, &mic_samples, &speaker_wav, &outputs, &joints,
-                                      &body, &image_source, &world_link, &recorder, &replay, &field, &ip_stack, &gateway,
-                                      &net, &net_ip, pause_at, lifted,
+                                      &body, &image_source, &world_link, &recorder, &replay,
+                                      &field, &ip_stack, &gateway, &net, &net_ip, pause_at, lifted,
                                       start](aperios::Kernel& kernel) {
         robot = std::make_unique<openr::body::VirtualRobot>(kernel);
         robot->SetImageSource(std::move(image_source));
