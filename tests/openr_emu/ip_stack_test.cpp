@@ -370,14 +370,38 @@ TEST_F(IpStackTest, DataOutsideASharedBufferIsRefused) {
     EXPECT_EQ(fits.error, TCP_SUCCESS);
 }
 
-TEST_F(IpStackTest, AHostPortInUseIsRefused) {
+// The robot's port is the robot's: one another program on the PC holds still listens, on a
+// host port of the host's choosing that the port map and a line name, and a PC client there
+// reaches it; what the program sees does not depend on what else runs on the PC. A port
+// another endpoint of the same robot holds is in use on the robot itself.
+TEST_F(IpStackTest, AHostPortInUseGivesTheRobotAnotherHostPort) {
     HostSocket squatter(SOCK_STREAM);
     ASSERT_TRUE(squatter.Bind(7020 + Offset()));
     ASSERT_EQ(listen(squatter.fd, 1), 0);
     antModuleRef ep = Endpoint(EndpointType_TCP);
     TCPEndpointListenMsg listen_msg(ep, IP_ADDR_ANY, 7020);
-    listen_msg.Call(ref, sizeof(listen_msg));
-    EXPECT_EQ(listen_msg.error, TCP_ADDRESSINUSE);
+    ASSERT_EQ(listen_msg.Send(ref, program, REPLY, sizeof(listen_msg)), ANT_SUCCESS);
+    kernel.Drain(10);
+    const std::string prefix = "net: tcp 7020 -> 127.0.0.1:";
+    ASSERT_EQ(notices.back().rfind(prefix, 0), 0u) << notices.back();
+    const int host_port = std::stoi(notices.back().substr(prefix.size()));
+    EXPECT_NE(host_port, 7020 + Offset());
+    EXPECT_NE(notices[notices.size() - 2].find("Address already in use; the PC reaches it on "
+                                               "another port"),
+              std::string::npos)
+        << notices[notices.size() - 2];
+    HostSocket client(SOCK_STREAM);
+    ASSERT_TRUE(client.Connect(host_port));
+    EXPECT_EQ(AwaitReply<TCPEndpointListenMsg>().error, TCP_SUCCESS);
+
+    antModuleRef first = Endpoint(EndpointType_UDP);
+    UDPEndpointBindMsg bind_first(first, IP_ADDR_ANY, 7021);
+    bind_first.Call(ref, sizeof(bind_first));
+    ASSERT_EQ(bind_first.error, UDP_SUCCESS);
+    antModuleRef second = Endpoint(EndpointType_UDP);
+    UDPEndpointBindMsg bind_second(second, IP_ADDR_ANY, 7021);
+    bind_second.Call(ref, sizeof(bind_second));
+    EXPECT_EQ(bind_second.error, UDP_ADDRESSINUSE);
 }
 
 TEST_F(IpStackTest, ConnectReachesAHostServerAndARefusalIsPortUnreachable) {

@@ -701,14 +701,15 @@ struct IpStack::Impl {
                                       config.bind_address + ":" + std::to_string(host_port) +
                                       "): " + ec.message();
             error_code again;
-            if (radio_tcp && host_port != 0) acceptor = open(0, again);
-            if (!radio_tcp || host_port == 0 || again) {
+            if (host_port != 0) acceptor = open(0, again);
+            if (host_port == 0 || again) {
                 Refuse(*p, where);
                 Finish(p, ec == asio::error::address_in_use ? TCP_ADDRESSINUSE : TCP_ADDRESSERROR);
                 return nullptr;
             }
             // The port is free on the robot; only the PC's way in was taken (by another
-            // program on the PC). The robots' radio must not depend on what else runs here.
+            // program on the PC). What the robot's program sees, and the robots' radio, must
+            // not depend on what else runs here.
             Refuse(*p, where + "; the PC reaches it on another port (see the port map)");
         }
         Acceptor& a = acceptors[port];
@@ -1011,6 +1012,12 @@ struct IpStack::Impl {
 
     // Binds the endpoint's socket to the robot's port (0: any); a code on failure.
     int UdpOpen(const EndpointPtr& ep, int port, const PendingPtr& p) {
+        // A port another endpoint of this robot holds is in use on the robot itself.
+        for (const auto& [index, other] : endpoints) {
+            if (port != 0 && other != ep && other->udp_socket && other->udp_port == port) {
+                return UDP_ADDRESSINUSE;
+            }
+        }
         std::optional<int> mapped = HostPortOf(port, p);
         if (!mapped) return UDP_ADDRESSERROR;
         const int host_port = *mapped;
@@ -1029,12 +1036,12 @@ struct IpStack::Impl {
                                       config.bind_address + ":" + std::to_string(host_port) +
                                       "): " + ec.message();
             error_code again;
-            if (radio_tcp && host_port != 0) socket = open(0, again);
-            if (!radio_tcp || host_port == 0 || again) {
+            if (host_port != 0) socket = open(0, again);
+            if (host_port == 0 || again) {
                 Refuse(*p, where);
                 return ec == asio::error::address_in_use ? UDP_ADDRESSINUSE : UDP_ADDRESSERROR;
             }
-            // As for TCP: the radio does not depend on the PC's ports.
+            // As for TCP: the robot's program does not depend on the PC's ports.
             Refuse(*p, where + "; the PC reaches it on another port (see the port map)");
             ec.clear();
         }
