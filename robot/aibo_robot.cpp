@@ -454,8 +454,9 @@ int main(int argc, char** argv) {
     }
     setvbuf(stdout, nullptr, _IOLBF, 0);
     if (find_races > 0) {
-        return aibo_robot::FindRaces("/proc/self/exe", aibo_robot::ChildArgs(argc, argv),
-                                     find_races);
+        return aibo_robot::FindRaces(
+            "/proc/self/exe", command_line.Arguments(argc, argv, aibo_robot::ChildSetsItself),
+            find_races);
     }
     aperios::InstallCrashHandlers("aibo-robot");
 

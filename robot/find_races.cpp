@@ -109,28 +109,10 @@ void PrintWindow(const char* title, const std::vector<std::string>& lines, std::
 
 }  // namespace
 
-std::vector<std::string> ChildArgs(int argc, char** argv) {
-    std::vector<std::string> args;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        const std::string next = i + 1 < argc ? argv[i + 1] : "";
-        // The command line takes `--name VALUE` and `--name=VALUE` alike.
-        const std::string name = arg.substr(0, arg.find('='));
-        const bool joined = name.size() < arg.size();
-        const std::string value = joined ? arg.substr(name.size() + 1) : next;
-        if (arg == "--trace-hash") continue;
-        if (name == "--find-races" || name == "--schedule-seed") {
-            if (!joined) ++i;
-            continue;
-        }
-        if (name == "--trace" &&
-            (value.find('=') == std::string::npos || value.rfind("messages=", 0) == 0)) {
-            if (!joined) ++i;
-            continue;
-        }
-        args.push_back(arg);
-    }
-    return args;
+bool ChildSetsItself(const std::string& name, const std::string& value) {
+    if (name == "--trace-hash" || name == "--find-races" || name == "--schedule-seed") return true;
+    return name == "--trace" &&
+           (value.find('=') == std::string::npos || value.rfind("messages=", 0) == 0);
 }
 
 int FindRaces(const std::string& self, const std::vector<std::string>& args, int seeds) {

@@ -20,9 +20,10 @@ int FindRaces(const std::string& self, const std::vector<std::string>& args, int
 
 constexpr int EXIT_RACE_FOUND = 4;
 
-// This run's arguments (argv[1..]) without those FindRaces gives each child itself:
-// --find-races N, --schedule-seed S, --trace-hash and the message trace (--trace FILE,
-// --trace messages=FILE).
-std::vector<std::string> ChildArgs(int argc, char** argv);
+// Whether an option of this run is one FindRaces gives each child itself (--find-races N,
+// --schedule-seed S, --trace-hash and the message trace, --trace FILE or --trace
+// messages=FILE), and so leaves out of the arguments it passes on (cli::CommandLine's
+// Arguments).
+bool ChildSetsItself(const std::string& name, const std::string& value);
 
 }  // namespace aibo_robot

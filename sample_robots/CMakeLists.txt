@@ -23,12 +23,12 @@ openr_add_memory_stick(TARGET Ticker_ms DIR Ticker/MS CONF_DIR Ticker/MS/OPEN-R/
                        DATA_DIR Ticker/MS/OPEN-R/MW/DATA OBJECTS Ticker)
 
 openr_add_object(TARGET Blink STUB_CFG Blink/Blink/stub.cfg OCF Blink/Blink/blink.ocf
-                 SOURCES Blink/Blink/Blink.cc INCLUDE_DIRS Blink/Blink BIN_NAME BLINK.BIN)
+                 SOURCES Blink/Blink/Blink.cc INCLUDE_DIRS Blink/Blink include BIN_NAME BLINK.BIN)
 openr_add_memory_stick(TARGET Blink_ms DIR Blink/MS CONF_DIR Blink/MS/OPEN-R/MW/CONF
                        OBJECTS Blink)
 
 openr_add_object(TARGET HeadPan STUB_CFG HeadPan/HeadPan/stub.cfg OCF HeadPan/HeadPan/headPan.ocf
-                 SOURCES HeadPan/HeadPan/HeadPan.cc INCLUDE_DIRS HeadPan/HeadPan BIN_NAME HEADPAN.BIN)
+                 SOURCES HeadPan/HeadPan/HeadPan.cc INCLUDE_DIRS HeadPan/HeadPan include BIN_NAME HEADPAN.BIN)
 openr_add_memory_stick(TARGET HeadPan_ms DIR HeadPan/MS CONF_DIR HeadPan/MS/OPEN-R/MW/CONF
                        OBJECTS HeadPan)
 
@@ -45,13 +45,13 @@ openr_add_memory_stick(TARGET Crawl_ms DIR Crawl/MS CONF_DIR Crawl/MS/OPEN-R/MW/
 
 openr_add_object(TARGET BallTrack STUB_CFG BallTrack/BallTrack/stub.cfg
                  OCF BallTrack/BallTrack/ballTrack.ocf SOURCES BallTrack/BallTrack/BallTrack.cc
-                 INCLUDE_DIRS BallTrack/BallTrack BIN_NAME BALLTRAK.BIN)
+                 INCLUDE_DIRS BallTrack/BallTrack include BIN_NAME BALLTRAK.BIN)
 openr_add_memory_stick(TARGET BallTrack_ms DIR BallTrack/MS CONF_DIR BallTrack/MS/OPEN-R/MW/CONF
                        DATA_DIR BallTrack/MS/OPEN-R/MW/DATA OBJECTS BallTrack)
 
 openr_add_object(TARGET MasterSlave STUB_CFG MasterSlave/MasterSlave/stub.cfg
                  OCF MasterSlave/MasterSlave/masterSlave.ocf
-                 SOURCES MasterSlave/MasterSlave/MasterSlave.cc INCLUDE_DIRS MasterSlave/MasterSlave
+                 SOURCES MasterSlave/MasterSlave/MasterSlave.cc INCLUDE_DIRS MasterSlave/MasterSlave include
                  BIN_NAME MASTERSL.BIN)
 openr_add_memory_stick(TARGET MasterSlave_ms DIR MasterSlave/MS
                        CONF_DIR MasterSlave/MS/OPEN-R/MW/CONF OBJECTS MasterSlave)
@@ -64,7 +64,7 @@ openr_add_memory_stick(TARGET SensorPrint_ms DIR SensorPrint/MS
                        CONF_DIR SensorPrint/MS/OPEN-R/MW/CONF OBJECTS SensorPrint)
 
 openr_add_object(TARGET Beep STUB_CFG Beep/Beep/stub.cfg OCF Beep/Beep/beep.ocf
-                 SOURCES Beep/Beep/Beep.cc INCLUDE_DIRS Beep/Beep BIN_NAME BEEP.BIN)
+                 SOURCES Beep/Beep/Beep.cc INCLUDE_DIRS Beep/Beep include BIN_NAME BEEP.BIN)
 openr_add_memory_stick(TARGET Beep_ms DIR Beep/MS CONF_DIR Beep/MS/OPEN-R/MW/CONF
                        OBJECTS Beep)
 
@@ -74,7 +74,7 @@ openr_add_memory_stick(TARGET Turn_ms DIR Turn/MS CONF_DIR Turn/MS/OPEN-R/MW/CON
                        OBJECTS Turn)
 
 openr_add_object(TARGET Poses STUB_CFG Poses/Poses/stub.cfg OCF Poses/Poses/poses.ocf
-                 SOURCES Poses/Poses/Poses.cc INCLUDE_DIRS Poses/Poses BIN_NAME POSES.BIN)
+                 SOURCES Poses/Poses/Poses.cc INCLUDE_DIRS Poses/Poses include BIN_NAME POSES.BIN)
 openr_add_memory_stick(TARGET Poses_ms DIR Poses/MS CONF_DIR Poses/MS/OPEN-R/MW/CONF
                        OBJECTS Poses)
 
@@ -131,7 +131,7 @@ foreach(obj SlowEye SlowMove)
   string(TOUPPER ${obj} upper)
   openr_add_object(TARGET ${obj} STUB_CFG SlowEye/${obj}/stub.cfg
                    OCF SlowEye/${obj}/${first}${rest}.ocf SOURCES SlowEye/${obj}/${obj}.cc
-                   INCLUDE_DIRS SlowEye/${obj} SlowEye/include BIN_NAME ${upper}.BIN)
+                   INCLUDE_DIRS SlowEye/${obj} SlowEye/include include BIN_NAME ${upper}.BIN)
 endforeach()
 openr_add_memory_stick(TARGET SlowEye_ms DIR SlowEye/MS CONF_DIR SlowEye/MS/OPEN-R/MW/CONF
                        OBJECTS SlowEye SlowMove)

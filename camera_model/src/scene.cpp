@@ -77,6 +77,17 @@ std::uint8_t Channel(const Line& line, std::size_t i) {
     return static_cast<std::uint8_t>(v);
 }
 
+// The axis-aligned box with corners a and c, in either order.
+Box BoxBetween(int material, const double a[3], const double c[3]) {
+    Box b;
+    b.material = material;
+    for (int i = 0; i < 3; ++i) {
+        b.lo[i] = std::min(a[i], c[i]);
+        b.hi[i] = std::max(a[i], c[i]);
+    }
+    return b;
+}
+
 int MaterialOf(const FieldScene& scene, const Line& line, std::size_t i) {
     const int m = scene.FindMaterial(line.words[i]);
     if (m < 0) line.Fail("unknown material '" + line.words[i] + "' (declare it first)");
@@ -114,14 +125,8 @@ void SetField(FieldScene& scene, const world::FieldSpec& f, const std::string& w
     scene.cylinders.resize(scene.own.cylinders);
     scene.rings.resize(scene.own.rings);
     auto box = [&](int m, double x0, double y0, double z0, double x1, double y1, double z1) {
-        Box b;
-        b.material = m;
         const double a[3] = {x0, y0, z0}, c[3] = {x1, y1, z1};
-        for (int i = 0; i < 3; ++i) {
-            b.lo[i] = std::min(a[i], c[i]);
-            b.hi[i] = std::max(a[i], c[i]);
-        }
-        scene.boxes.push_back(b);
+        scene.boxes.push_back(BoxBetween(m, a, c));
     };
     const double hl = f.HalfLength(), hw = f.HalfWidth();
     const double gy = f.goal_width / 2.0, gx = hl + f.goal_depth;
@@ -254,15 +259,14 @@ FieldScene ParseScene(const std::string& text, const std::string& file) {
             if (scene.ball_radius <= 0.0) line.Fail("ball radius must be positive");
         } else if (kind == "box") {
             line.Expect(8, "box MATERIAL X0 Y0 Z0 X1 Y1 Z1");
-            Box b;
-            b.material = MaterialOf(scene, line, 1);
+            const int material = MaterialOf(scene, line, 1);
+            double a[3], c[3];
             for (int i = 0; i < 3; ++i) {
-                const double a = line.Number(2 + i), c = line.Number(5 + i);
-                b.lo[i] = std::min(a, c);
-                b.hi[i] = std::max(a, c);
-                if (a == c) line.Fail("box is flat");
+                a[i] = line.Number(2 + i);
+                c[i] = line.Number(5 + i);
+                if (a[i] == c[i]) line.Fail("box is flat");
             }
-            scene.boxes.push_back(b);
+            scene.boxes.push_back(BoxBetween(material, a, c));
         } else if (kind == "cylinder") {
             line.Expect(7, "cylinder MATERIAL X Y Z0 Z1 RADIUS");
             Cylinder c;

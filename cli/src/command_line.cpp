@@ -170,12 +170,15 @@ std::optional<int> CommandLine::Parse(int argc, char** argv) const {
     return Parse(argc, argv, std::cout, std::cerr);
 }
 
-std::optional<int> CommandLine::Parse(int argc, const char* const* argv, std::ostream& out,
-                                      std::ostream& err) const {
-    po::options_description description;
+namespace {
+
+// The options of a command line as Boost reads them: every registered name once, with a value
+// or without, the positional arguments under POSITIONAL_KEY.
+template <class Entries>
+void Describe(const Entries& entries, po::options_description& description) {
     description.add_options()("help,h", "");
     std::vector<std::string> declared;
-    for (const Entry& entry : m_entries) {
+    for (const auto& entry : entries) {
         if (std::find(declared.begin(), declared.end(), entry.name) != declared.end()) continue;
         declared.push_back(entry.name);
         const std::string boost_name = BoostName(entry.name);
@@ -186,15 +189,53 @@ std::optional<int> CommandLine::Parse(int argc, const char* const* argv, std::os
         }
     }
     description.add_options()(POSITIONAL_KEY, po::value<std::vector<std::string>>(), "");
+}
+
+// Whole names only (no guessing from a prefix), "--name VALUE" or "--name=VALUE"; a value may
+// start with '-' ("--watchdog -1") unless it is one of the options. Throws po::error.
+po::parsed_options Split(int argc, const char* const* argv,
+                         const po::options_description& description) {
     po::positional_options_description positional;
     positional.add(POSITIONAL_KEY, -1);
-    // Whole names only (no guessing from a prefix), "--name VALUE" or "--name=VALUE"; a value
-    // may start with '-' ("--watchdog -1") unless it is one of the options.
     namespace style = po::command_line_style;
     const int parse_style = style::allow_long | style::long_allow_adjacent |
                             style::long_allow_next | style::allow_short |
                             style::allow_dash_for_short | style::short_allow_adjacent |
                             style::short_allow_next;
+    return po::command_line_parser(argc, argv)
+        .options(description)
+        .positional(positional)
+        .style(parse_style)
+        .run();
+}
+
+}  // namespace
+
+std::vector<std::string> CommandLine::Arguments(
+    int argc, const char* const* argv,
+    const std::function<bool(const std::string& name, const std::string& value)>& drop) const {
+    po::options_description description;
+    Describe(m_entries, description);
+    std::vector<std::string> kept;
+    try {
+        for (const po::option& option : Split(argc, argv, description).options) {
+            const bool positional = option.string_key == POSITIONAL_KEY;
+            const std::string name = positional ? std::string() : OurName(option.string_key);
+            const std::string value = option.value.empty() ? std::string() : option.value.front();
+            if (!positional && drop(name, value)) continue;
+            kept.insert(kept.end(), option.original_tokens.begin(), option.original_tokens.end());
+        }
+    } catch (const po::error&) {
+        // A command line Parse refused: every argument as given.
+        kept.assign(argv + 1, argv + argc);
+    }
+    return kept;
+}
+
+std::optional<int> CommandLine::Parse(int argc, const char* const* argv, std::ostream& out,
+                                      std::ostream& err) const {
+    po::options_description description;
+    Describe(m_entries, description);
 
     auto usage_error = [&](const std::string& message) {
         err << m_program << ": " << message << "\n";
@@ -202,11 +243,7 @@ std::optional<int> CommandLine::Parse(int argc, const char* const* argv, std::os
     };
     po::parsed_options parsed(&description);
     try {
-        parsed = po::command_line_parser(argc, argv)
-                     .options(description)
-                     .positional(positional)
-                     .style(parse_style)
-                     .run();
+        parsed = Split(argc, argv, description);
     } catch (const po::unknown_option& e) {
         const std::string wanted = Reported(e.get_option_name());
         // Only names of a few letters are worth a guess: any letter is one edit from "-o".

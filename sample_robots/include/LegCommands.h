@@ -13,6 +13,7 @@
 #include <OPENR/ODataFormats.h>
 #include <OPENR/RCRegion.h>
 #include "FourBeatGait.h"
+#include "FreeRegion.h"
 
 const int LEG_VECTORS = 2;
 
@@ -65,13 +66,7 @@ public:
     template <class Targets>
     RCRegion* NextOf(Targets targets)
     {
-        RCRegion* region = 0;
-        for (int v = 0; v < LEG_VECTORS; v++) {
-            if (region_[v]->NumberOfReference() == 1) {
-                region = region_[v];
-                break;
-            }
-        }
+        RCRegion* region = FreeRegion(region_, LEG_VECTORS);
         if (region == 0) return 0;
         OCommandVectorData* vec = (OCommandVectorData*)region->Base();
         for (int f = 0; f < ocommandMAX_FRAMES; f++) {

@@ -11,6 +11,7 @@
 #include <OPENR/OSubject.h>
 #include <OPENR/ODataFormats.h>
 #include "GaitRunner.h"
+#include "FreeRegion.h"
 
 const int PLAYER_HEAD_JOINTS = 2;  // tilt, pan
 const int PLAYER_JOINTS = PLAYER_HEAD_JOINTS + GAIT_JOINTS;
@@ -92,13 +93,7 @@ struct PlayerBody {
 
     // Fills a free vector with the next 32 ms and sets it as the subject's data.
     void SendNext(OSubject* move) {
-        RCRegion* free = 0;
-        for (int v = 0; v < PLAYER_VECTORS; v++) {
-            if (region[v]->NumberOfReference() == 1) {
-                free = region[v];
-                break;
-            }
-        }
+        RCRegion* free = FreeRegion(region, PLAYER_VECTORS);
         if (free == 0) return;
         OCommandVectorData* vec = (OCommandVectorData*)free->Base();
         for (int f = 0; f < PLAYER_FRAMES; f++) {

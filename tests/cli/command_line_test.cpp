@@ -128,4 +128,27 @@ TEST(CommandLine, AProgramWithoutPositionalArgumentsRefusesThem) {
     EXPECT_EQ(err.str(), "prog: unexpected argument stray\n");
 }
 
+// The arguments as written, less the options a predicate picks: what a program passes on to
+// run itself again with some options changed (aibo-robot's --find-races children). Both forms
+// of a value go whole; a flag goes alone; positional arguments stay.
+TEST(CommandLine, ArgumentsLeaveOutWhatIsDroppedAsWritten) {
+    Fixture f;
+    const std::vector<std::string> args = {"prog",       "MS",        "--duration=3", "--trace",
+                                           "t.txt",      "--lifted",  "--trace",      "joints=j.csv",
+                                           "--offset",   "-5",        "-o",           "out"};
+    std::vector<const char*> argv;
+    for (const std::string& arg : args) argv.push_back(arg.c_str());
+    const int argc = static_cast<int>(argv.size());
+    auto drop = [](const std::string& name, const std::string& value) {
+        return name == "--duration" || name == "--lifted" ||
+               (name == "--trace" && value.find('=') == std::string::npos);
+    };
+    EXPECT_EQ(f.command_line.Arguments(argc, argv.data(), drop),
+              (std::vector<std::string>{"MS", "--trace", "joints=j.csv", "--offset", "-5", "-o",
+                                        "out"}));
+    auto keep = [](const std::string&, const std::string&) { return false; };
+    EXPECT_EQ(f.command_line.Arguments(argc, argv.data(), keep),
+              std::vector<std::string>(args.begin() + 1, args.end()));
+}
+
 }  // namespace

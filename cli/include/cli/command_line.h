@@ -53,6 +53,13 @@ public:
                              std::ostream& err) const;
     std::optional<int> Parse(int argc, char** argv) const;
 
+    // The arguments of a command line Parse took, as they were written ("--x V" or "--x=V"
+    // alike), without the options drop(name, value) picks (a positional argument is never
+    // dropped): to run the program again with some options changed.
+    std::vector<std::string> Arguments(
+        int argc, const char* const* argv,
+        const std::function<bool(const std::string& name, const std::string& value)>& drop) const;
+
     // The --help text: the usage, then every option (each kind of one on its own line).
     std::string Help() const;
     // Every option's name, "--help" included, in the order of registration.

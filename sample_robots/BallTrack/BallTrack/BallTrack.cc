@@ -5,6 +5,7 @@
 #include <OPENR/OUnits.h>
 #include <OPENR/core_macro.h>
 #include "BallTrack.h"
+#include "FreeRegion.h"
 
 static const char* const LOCATORS[BALLTRACK_JOINTS] = {
     "PRM:/r1/c1-Joint2:j1", "PRM:/r1/c1/c2-Joint2:j2"
@@ -185,13 +186,7 @@ void BallTrack::Notify(const ONotifyEvent& event)
 // The next 32 ms towards the target, no faster than the head can follow.
 void BallTrack::SendNext()
 {
-    RCRegion* region = 0;
-    for (int v = 0; v < BALLTRACK_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) {
-            region = region_[v];
-            break;
-        }
-    }
+    RCRegion* region = FreeRegion(region_, BALLTRACK_VECTORS);
     if (region == 0) return;
     OCommandVectorData* vec = (OCommandVectorData*)region->Base();
     for (int j = 0; j < BALLTRACK_JOINTS; j++) {

@@ -3,6 +3,7 @@
 #include <OPENR/core_macro.h>
 #include <math.h>
 #include "Beep.h"
+#include "FreeRegion.h"
 
 static const char* const SPEAKER_LOCATOR = "PRM:/r1/c1/c2/c3/s1-Speaker:S1";
 
@@ -87,14 +88,6 @@ bool Beep::Fill(RCRegion* region)
 }
 
 // A region is free again once the speaker has played it and handed it back.
-RCRegion* Beep::FindFreeRegion()
-{
-    for (int i = 0; i < BEEP_REGIONS; i++) {
-        if (region_[i]->NumberOfReference() == 1) return region_[i];
-    }
-    return 0;
-}
-
 void Beep::Ready(const OReadyEvent& event)
 {
     if (!event.IsAssert()) return;
@@ -102,7 +95,7 @@ void Beep::Ready(const OReadyEvent& event)
         OSYSPRINT(("Beep: the speaker is ready before DoStart\n"));
         return;
     }
-    RCRegion* region = FindFreeRegion();
+    RCRegion* region = FreeRegion(region_, BEEP_REGIONS);
     if (region == 0 || !Fill(region)) return;
     subject[sbjSpeaker]->SetData(region);
     subject[sbjSpeaker]->NotifyObservers();

@@ -37,7 +37,6 @@ public:
 private:
     // Fills the next 32 ms of the tone; false once the tone is over.
     bool Fill(RCRegion* region);
-    RCRegion* FindFreeRegion();
 
     OPrimitiveID speaker_;
     RCRegion* region_[BEEP_REGIONS];

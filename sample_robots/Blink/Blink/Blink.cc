@@ -2,6 +2,7 @@
 #include <OPENR/OPENRAPI.h>
 #include <OPENR/core_macro.h>
 #include "Blink.h"
+#include "FreeRegion.h"
 
 static const char* const LOCATORS[BLINK_ELEMENTS] = {
     "PRM:/r1/c1/c2/c3/l1-LED2:l1", "PRM:/r1/c1/c2/c3/l2-LED2:l2", "PRM:/r1/c1/c2/c3/l3-LED2:l3",
@@ -82,18 +83,10 @@ void Blink::Fill(OCommandVectorData* vec, bool even_on)
 }
 
 // A vector is free again once the effector has played it and handed it back.
-RCRegion* Blink::FindFreeRegion()
-{
-    for (int v = 0; v < BLINK_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) return region_[v];
-    }
-    return 0;
-}
-
 void Blink::Ready(const OReadyEvent& event)
 {
     if (!event.IsAssert()) return;
-    RCRegion* region = FindFreeRegion();
+    RCRegion* region = FreeRegion(region_, BLINK_VECTORS);
     if (region == 0) return;
     subject[sbjFace]->SetData(region);
     subject[sbjFace]->NotifyObservers();

@@ -32,7 +32,6 @@ public:
 
 private:
     void Fill(OCommandVectorData* vec, bool even_on);
-    RCRegion* FindFreeRegion();
 
     OPrimitiveID primitive_[BLINK_ELEMENTS];
     RCRegion* region_[BLINK_VECTORS];

@@ -4,6 +4,7 @@
 #include <OPENR/OUnits.h>
 #include <OPENR/core_macro.h>
 #include "HeadPan.h"
+#include "FreeRegion.h"
 
 static const char* const LOCATORS[HEADPAN_JOINTS] = {
     "PRM:/r1/c1-Joint2:j1", "PRM:/r1/c1/c2-Joint2:j2", "PRM:/r1/c1/c2/c3-Joint2:j3"
@@ -85,13 +86,7 @@ double HeadPan::Target(int joint, int frame) const
 // Fills the first region no one holds with the next 16 frames.
 void HeadPan::SendNext()
 {
-    RCRegion* region = 0;
-    for (int v = 0; v < HEADPAN_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) {
-            region = region_[v];
-            break;
-        }
-    }
+    RCRegion* region = FreeRegion(region_, HEADPAN_VECTORS);
     if (region == 0) return;
     OCommandVectorData* vec = (OCommandVectorData*)region->Base();
     for (int j = 0; j < HEADPAN_JOINTS; j++) {

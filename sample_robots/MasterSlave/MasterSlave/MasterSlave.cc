@@ -3,6 +3,7 @@
 #include <OPENR/OUnits.h>
 #include <OPENR/core_macro.h>
 #include "MasterSlave.h"
+#include "FreeRegion.h"
 
 // Masters first (left fore, left hind), then their slaves in the same order.
 static const char* const LOCATORS[MASTERSLAVE_LEG_JOINTS] = {
@@ -79,13 +80,7 @@ OStatus MasterSlave::DoDestroy(const OSystemEvent& event)
 // masters' angles for the six right-leg joints.
 void MasterSlave::SendNext()
 {
-    RCRegion* region = 0;
-    for (int v = 0; v < MASTERSLAVE_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) {
-            region = region_[v];
-            break;
-        }
-    }
+    RCRegion* region = FreeRegion(region_, MASTERSLAVE_VECTORS);
     if (region == 0) return;
     if (!slaving_ && frame_ >= MASTERSLAVE_HOLD_FRAMES && have_master_) {
         for (int j = 0; j < MASTERSLAVE_SLAVES; j++) OPENR::DisableJointGain(joint_[j]);

@@ -4,6 +4,7 @@
 #include <OPENR/OUnits.h>
 #include <OPENR/core_macro.h>
 #include "Poses.h"
+#include "FreeRegion.h"
 
 // Legs in the order r2 (left fore), r3 (left hind), r4 (right fore), r5 (right hind).
 static const char* const LOCATORS[POSES_JOINTS] = {
@@ -77,13 +78,7 @@ OStatus Poses::DoDestroy(const OSystemEvent& event)
 
 void Poses::SendNext()
 {
-    RCRegion* region = 0;
-    for (int v = 0; v < POSES_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) {
-            region = region_[v];
-            break;
-        }
-    }
+    RCRegion* region = FreeRegion(region_, POSES_VECTORS);
     if (region == 0) return;
     OCommandVectorData* vec = (OCommandVectorData*)region->Base();
     for (int f = 0; f < ocommandMAX_FRAMES; f++) {

@@ -5,6 +5,7 @@
 #include <OPENR/core_macro.h>
 #include "SlowMove.h"
 #include "Burn.h"
+#include "FreeRegion.h"
 
 static const char* const PAN_LOCATOR = "PRM:/r1/c1/c2-Joint2:j2";
 
@@ -64,13 +65,7 @@ OStatus SlowMove::DoDestroy(const OSystemEvent& event)
 // not catch up, it goes on from where the head was left.
 void SlowMove::SendNext()
 {
-    RCRegion* region = 0;
-    for (int v = 0; v < SLOWMOVE_VECTORS; v++) {
-        if (region_[v]->NumberOfReference() == 1) {
-            region = region_[v];
-            break;
-        }
-    }
+    RCRegion* region = FreeRegion(region_, SLOWMOVE_VECTORS);
     if (region == 0) return;
     OCommandVectorData* vec = (OCommandVectorData*)region->Base();
     OJointCommandValue2* value = (OJointCommandValue2*)vec->GetData(0)->value;
