@@ -17,6 +17,7 @@ add_library(aperios SHARED
   src/runner.cpp
   src/crash.cpp
   src/emon_log.cpp
+  src/float_cast.cpp
   src/fpu.cpp
   src/watchdog.cpp
   src/ms_files.c

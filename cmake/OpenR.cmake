@@ -113,6 +113,19 @@ if(CXX IN_LIST _openr_languages)
     list(APPEND OPENR_CXX_FLAGS -fno-gnu-unique)
   endif()
 endif()
+# Robot code's float to integer conversions are checked as the robot's FPU checks them
+# (aperios/fpu.h): the check calls the emulator's own handlers (libaperios), so these flags go
+# only where code is compiled, and no sanitizer runtime is linked.
+set(OPENR_COMPILE_ONLY_FLAGS)
+if(CXX IN_LIST _openr_languages)
+  check_cxx_compiler_flag(-fsanitize=float-cast-overflow OPENR_HAVE_FLOAT_CAST_CHECK)
+  if(OPENR_HAVE_FLOAT_CAST_CHECK)
+    list(APPEND OPENR_COMPILE_ONLY_FLAGS -fsanitize=float-cast-overflow)
+  else()
+    message(STATUS "OpenR: the host compiler has no -fsanitize=float-cast-overflow; robot code's "
+                   "conversions out of range will not trap as on the robot")
+  endif()
+endif()
 if(C IN_LIST _openr_languages)
   # GCC 14 made int-conversion and incompatible-pointer-types errors in C; -fpermissive
   # (C++-only before GCC 14) turns them back into warnings.
@@ -282,7 +295,8 @@ function(openr_add_object)
   list(REMOVE_DUPLICATES include_dirs)
   target_include_directories(${name} PRIVATE ${include_dirs})
   target_compile_options(${name} PRIVATE "$<$<COMPILE_LANGUAGE:CXX>:${OPENR_CXX_FLAGS}>"
-                                         "$<$<COMPILE_LANGUAGE:C>:${OPENR_C_FLAGS}>")
+                                         "$<$<COMPILE_LANGUAGE:C>:${OPENR_C_FLAGS}>"
+                                         ${OPENR_COMPILE_ONLY_FLAGS})
   if(O_DEFINES)
     target_compile_definitions(${name} PRIVATE ${O_DEFINES})
   endif()

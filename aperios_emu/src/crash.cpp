@@ -210,6 +210,12 @@ void OnSignal(int sig, siginfo_t* info, void* ucontext) {
         fault.badvaddr = reinterpret_cast<std::uintptr_t>(info->si_addr);
     } else if (sig == SIGFPE) {
         const char* kind = FpeKind(info, ucontext);
+        // The invalid-operation trap is also taken where the robot goes on (aperios/fpu.h).
+        if (info->si_code != FPE_INTDIV && info->si_code != FPE_INTOVF) {
+            const char* robot_kind = nullptr;
+            if (ResolveRobotFpuTrap(ucontext, &robot_kind)) return;
+            if (robot_kind != nullptr) kind = robot_kind;
+        }
         std::snprintf(what, sizeof(what), "%s (%s) at instruction %p", strsignal(sig), kind,
                       info->si_addr);
         if (fault.exception_code == 15) fault.fpu_kind = kind;
@@ -252,6 +258,16 @@ void OnExit(int status, void*) {
 
 void ReportObjectFault(const char* what) { Report(what); }
 
+void ReportFpuException(const char* kind, const char* detail, void* ucontext) {
+    char what[640];
+    std::snprintf(what, sizeof(what), "%s (%s): %s", strsignal(SIGFPE), kind, detail);
+    EmonFault fault;
+    fault.exception_code = 15;
+    fault.fpu_kind = kind;
+    fault.ucontext = ucontext;
+    Report(what, &fault);
+}
+
 void SetEmonLogFile(const std::filesystem::path& host_path) {
     std::snprintf(g_emon_log, sizeof(g_emon_log), "%s", host_path.c_str());
 }
@@ -281,7 +297,12 @@ void InstallCrashHandlers(const char* program) {
     sa.sa_sigaction = OnSignal;
     sa.sa_flags = SA_SIGINFO | SA_ONSTACK | SA_RESETHAND;
     sigemptyset(&sa.sa_mask);
-    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT}) sigaction(sig, &sa, nullptr);
+    for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGABRT}) sigaction(sig, &sa, nullptr);
+    // A floating-point trap may be one the robot does not take, after which the handler
+    // returns and must stay (aperios/fpu.h).
+    sa.sa_flags = SA_SIGINFO | SA_ONSTACK;
+    sigaction(SIGFPE, &sa, nullptr);
+    InstallRobotFpuStepHandler();
     std::set_terminate(OnTerminate);
     on_exit(OnExit, nullptr);
 }

@@ -61,6 +61,8 @@ foreach(sub IN LISTS OPENR_INCLUDE_SUBDIRS)
 endforeach()
 string(STRIP "${OPENR_INCLUDES_SH}" OPENR_INCLUDES_SH)
 
+_sdk_sh_words(OPENR_COMPILE_ONLY_FLAGS_SH ${OPENR_COMPILE_ONLY_FLAGS})
+
 set(tool_files)
 set(tool_outputs)
 # _sdk_tool(name template host host_var flag_list_var): one wrapper.

@@ -1,17 +1,20 @@
-// Tests the robot's floating-point mode: robot entries trap a denormalized operand and flush
-// tiny results to zero, as Aperios's FPU does; 0/0 and a conversion out of range do not
-// trap (aperios/fpu.h says why); overflow and
-// division by zero do not trap; system objects' entries, and everything outside entries,
-// run in the host's mode; each guard restores the mode it found.
+// Tests the robot's floating-point mode: robot entries trap a denormalized operand, a NaN
+// operand and a conversion out of range, and flush tiny results to zero, as Aperios's FPU
+// does; making a NaN, carrying and comparing one, overflow and division by zero do not trap
+// (aperios/fpu.h says how x86 is made to); system objects' entries, and everything outside
+// entries, run in the host's mode; each guard restores the mode it found.
 #include "aperios/fpu.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
+#include <xmmintrin.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "aperios/kernel.h"
 
@@ -55,34 +58,164 @@ TEST(RobotFpuMode, OverflowAndDivisionByZeroGiveInfinityAndTinyResultsFlushToZer
     EXPECT_EQ(g_result, 0.0f);
 }
 
-// A SIGFPE handler that names the trap and ends the process.
+// A SIGFPE handler as the crash handler's: a trap the robot does not take goes on, the
+// robot's own is named and ends the process.
 void SayKind(int, siginfo_t*, void* ucontext) {
-    const char* kind = FpuTrapKind(ucontext);
+    const char* kind = nullptr;
+    if (ResolveRobotFpuTrap(ucontext, &kind)) return;
     char line[128];
     int n = std::snprintf(line, sizeof(line), "trap: %s\n", kind ? kind : "(none)");
     if (write(STDERR_FILENO, line, static_cast<size_t>(n)) < 0) _exit(2);
     _exit(1);
 }
 
-void Trap(void (*operation)()) {
+// Runs operation in the robot's mode and exits with what it returns (0 for no trap).
+void Trap(int (*operation)()) {
     struct sigaction sa;
     std::memset(&sa, 0, sizeof(sa));
     sa.sa_sigaction = SayKind;
     sa.sa_flags = SA_SIGINFO;
     sigaction(SIGFPE, &sa, nullptr);
-    RobotFpuMode robot;
-    operation();
-    _exit(0);  // no trap
+    InstallRobotFpuStepHandler();
+    int status;
+    {
+        RobotFpuMode robot;
+        status = operation();
+    }
+    _exit(status);
 }
 
-// A denormalized operand traps; a NaN's making and a conversion out of range do not (see
-// fpu.h: x86's invalid-operation trap would also stop code the robot runs).
-TEST(RobotFpuModeDeathTest, TrapsADenormalizedOperandOnly) {
-    EXPECT_EXIT(Trap([] { g_result = g_zero / g_zero; }), ::testing::ExitedWithCode(0), "");
-    EXPECT_EXIT(Trap([] { g_int = static_cast<int>(g_huge); }), ::testing::ExitedWithCode(0), "");
-    EXPECT_EXIT(Trap([] { g_result = g_denormal * 3.0f; }), ::testing::ExitedWithCode(1),
-                "trap: denormalized operand");
-    EXPECT_EXIT(Trap([] { g_result = g_big * g_big; }), ::testing::ExitedWithCode(0), "");
+bool Signalling(float f) {
+    std::uint32_t v;
+    std::memcpy(&v, &f, 4);
+    return std::isnan(f) && (v & 0x00400000u) == 0;
+}
+
+bool Signalling(double d) {
+    std::uint64_t v;
+    std::memcpy(&v, &d, 8);
+    return std::isnan(d) && (v & 0x0008000000000000ull) == 0;
+}
+
+volatile float g_three = 3.0f;
+volatile float g_minus_one = -1.0f;
+volatile double g_double;
+volatile __m128 g_vector;
+
+TEST(RobotFpuModeDeathTest, MakingANanGoesOnAndMarksIt) {
+    // 0/0: the robot answers with a NaN; here it is marked as signalling.
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_zero / g_zero;
+                    HostFpuMode host;
+                    return Signalling(g_result) ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+    // The root of a negative number too.
+    EXPECT_EXIT(Trap([] {
+                    g_result = std::sqrt(g_minus_one);
+                    HostFpuMode host;
+                    return Signalling(g_result) ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+}
+
+TEST(RobotFpuModeDeathTest, UsingAMadeNanTraps) {
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_zero / g_zero;
+                    g_result = g_result * g_three;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // Carried to double, it keeps its mark and still traps when used.
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_zero / g_zero;
+                    g_double = g_result;
+                    {
+                        HostFpuMode host;
+                        if (!Signalling(static_cast<double>(g_double))) return 7;
+                    }
+                    g_double = g_double + 1.0;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // Four lanes at once: one made, then used.
+    EXPECT_EXIT(Trap([] {
+                    __m128 a = _mm_set_ps(1.0f, 2.0f, g_zero, 4.0f);
+                    __m128 b = _mm_set_ps(1.0f, 1.0f, g_zero, 2.0f);
+                    __m128 q = _mm_div_ps(a, b);
+                    float lanes[4];
+                    _mm_storeu_ps(lanes, q);
+                    {
+                        HostFpuMode host;
+                        if (lanes[0] != 2.0f || !Signalling(lanes[1]) || lanes[2] != 2.0f ||
+                            lanes[3] != 1.0f)
+                            return 7;
+                    }
+                    g_vector = _mm_mul_ps(q, b);
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+}
+
+TEST(RobotFpuModeDeathTest, ComparingAMadeNanAnswersUnordered) {
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_zero / g_zero;
+                    const float nan = g_result;
+                    const bool unordered = nan != nan && !(nan < 1.0f) && !(nan >= 1.0f);
+                    return unordered ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+}
+
+TEST(RobotFpuModeDeathTest, ConvertingOutOfRangeOrANanToIntegerTraps) {
+    EXPECT_EXIT(Trap([] {
+                    g_int = static_cast<int>(g_huge);
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: conversion out of range");
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_zero / g_zero;
+                    g_int = static_cast<int>(g_result);
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: conversion out of range");
+}
+
+// What stays as before: a denormalized operand traps, overflow does not, and a NaN that no
+// instruction made in the robot's mode (a constant) is quiet and runs through (fpu.h).
+TEST(RobotFpuModeDeathTest, DenormalsTrapOverflowDoesNotAQuietNanRunsThrough) {
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_denormal * 3.0f;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: denormalized operand");
+    EXPECT_EXIT(Trap([] {
+                    g_result = g_big * g_big;
+                    return std::isinf(g_result) ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(Trap([] {
+                    volatile float quiet = std::numeric_limits<float>::quiet_NaN();
+                    g_result = quiet * g_three;
+                    return std::isnan(g_result) ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+}
+
+// The robot's range for a conversion (fpu.h): 32-bit in hardware, long long in software.
+TEST(RobotConversion, TrapsOutsideTheRobotsRangeNotCs) {
+    EXPECT_TRUE(RobotConversionTraps(8589934590.0, 32, false, "'unsigned int'"));
+    EXPECT_FALSE(RobotConversionTraps(4294967295.0, 32, false, "'unsigned int'"));
+    EXPECT_FALSE(RobotConversionTraps(-5.0, 32, false, "'unsigned int'"));  // C: undefined
+    EXPECT_TRUE(RobotConversionTraps(-3.0e9, 32, false, "'unsigned int'"));
+    EXPECT_TRUE(RobotConversionTraps(2147483648.0, 32, true, "'int'"));
+    EXPECT_FALSE(RobotConversionTraps(2147483647.9, 32, true, "'int'"));
+    EXPECT_FALSE(RobotConversionTraps(-2147483648.9, 32, true, "'int'"));
+    EXPECT_TRUE(RobotConversionTraps(-2147483649.0, 32, true, "'int'"));
+    EXPECT_FALSE(RobotConversionTraps(40000.0, 16, true, "'short int'"));  // C: undefined
+    EXPECT_TRUE(RobotConversionTraps(3.0e9, 64, true, "'long int'"));      // 32 bits on the robot
+    EXPECT_FALSE(RobotConversionTraps(1.0e12, 64, true, "'long long int'"));
+    EXPECT_TRUE(RobotConversionTraps(std::nan(""), 32, true, "'int'"));
 }
 
 // What each entry saw.

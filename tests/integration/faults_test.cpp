@@ -297,7 +297,12 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_pair(std::string("exit2"), std::string("the object called exit(2)")),
         // The robot's FPU takes this as a CPU exception (aperios/fpu.h).
         std::make_pair(std::string("fpu-denormal"),
-                       std::string("Floating point exception (denormalized operand)"))));
+                       std::string("Floating point exception (denormalized operand)")),
+        std::make_pair(std::string("fpu-nan-use"),
+                       std::string("Floating point exception (not-a-number operand)")),
+        std::make_pair(std::string("fpu-convert"),
+                       std::string("Floating point exception (conversion out of range): 1e+10 "
+                                   "to 'int' at "))));
 
 // Overflow and division by zero give infinity on the robot too: no trap.
 TEST(FpuTraps, OverflowAndDivisionByZeroDoNotTrap) {
@@ -314,16 +319,20 @@ TEST(FpuTraps, OverflowAndDivisionByZeroDoNotTrap) {
     std::filesystem::remove_all(scratch);
 }
 
-// A NaN made by 0/0 and a conversion out of range do not stop the robot here (aperios/fpu.h:
-// x86 cannot trap where the robot does without also trapping where it does not).
-TEST(FpuTraps, MakingANanAndAConversionOutOfRangeRunThrough) {
-    for (const char* mode : {"fpu-nan", "fpu-convert"}) {
+// Making a NaN and comparing it, and conversions that C leaves undefined but the robot's FPU
+// converts, go on as on the robot (aperios/fpu.h), with the robot's results.
+TEST(FpuTraps, MakingANanAndConvertingWithinTheRobotsRangeGoOn) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"fpu-nan", "Crasher: 0/0 is not a number"},
+        {"fpu-convert-ok", "Crasher: converted 4294967291 -25536 10000000000"}};
+    for (const auto& [mode, said] : cases) {
         auto scratch = ScratchDir(mode);
         auto ms = CopyTree(std::filesystem::path(AIBO_BINARY_DIR) / "tests/integration/Crasher/MS",
                            scratch);
         WriteFile(ms / "OPEN-R/MW/DATA/P/MODE.TXT", std::string(mode) + "\n");
         RunResult r = RunRobot(ms, "--duration 0.5", scratch);
         EXPECT_EQ(r.exit_code, 0) << mode << r.out << r.err;
+        EXPECT_NE(r.out.find(said), std::string::npos) << mode << r.out;
         EXPECT_NE(r.out.find("Crasher: survived"), std::string::npos) << mode << r.out;
         std::filesystem::remove_all(scratch);
     }
@@ -399,18 +408,27 @@ TEST_F(EmonLogTest, ASegfaultLeavesTheExceptionMonitorsLog) {
         << log;
 }
 
+// Each of the robot's three floating-point traps (Sony's Crash provokes the same three).
 TEST_F(EmonLogTest, AFloatingPointTrapNamesItsKind) {
-    const std::string log = Crash("fpu-denormal");
-    ASSERT_FALSE(log.empty()) << run.err;
-    EXPECT_NE(log.find("exception code:  15 Floating-point exception (denormalized operand)"),
-              std::string::npos)
-        << log;
-    EXPECT_NE(log.find("cause:$13: 0x0000003c"), std::string::npos) << log;
-    // The robot's FPU reports the unimplemented operation (cause E) with FS set.
-    EXPECT_NE(log.find(" $31:fp_csr: 0x01020000 (bit[17-0]: E---------------RN)"),
-              std::string::npos)
-        << log;
-    ExpectObject(log, "crasher");
+    const std::pair<const char*, const char*> cases[] = {
+        {"fpu-denormal", "denormalized operand"},
+        {"fpu-nan-use", "not-a-number operand"},
+        {"fpu-convert", "conversion out of range"}};
+    for (const auto& [mode, kind] : cases) {
+        const std::string log = Crash(mode);
+        ASSERT_FALSE(log.empty()) << mode << run.err;
+        EXPECT_NE(log.find(std::string("exception code:  15 Floating-point exception (") + kind +
+                           ")"),
+                  std::string::npos)
+            << log;
+        EXPECT_NE(log.find("cause:$13: 0x0000003c"), std::string::npos) << log;
+        // The robot's FPU reports the unimplemented operation (cause E) with FS set.
+        EXPECT_NE(log.find(" $31:fp_csr: 0x01020000 (bit[17-0]: E---------------RN)"),
+                  std::string::npos)
+            << log;
+        ExpectObject(log, "crasher");
+        std::filesystem::remove_all(ms);
+    }
 }
 
 // abort() is no CPU exception: the report on stderr, and no EMON.LOG.

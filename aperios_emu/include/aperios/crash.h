@@ -26,4 +26,9 @@ void SetEmonLogFile(const std::filesystem::path& host_path);
 // faults found by other means than a signal: the watchdog, an object calling exit().
 [[noreturn]] void ReportObjectFault(const char* what);
 
+// The same for a floating-point exception found without a signal (a conversion the robot's
+// FPU would trap, aperios/fpu.h): exception 15 in EMON.LOG with kind, detail after it in the
+// report; ucontext: the registers for EMON.LOG (a ucontext_t*), or null.
+[[noreturn]] void ReportFpuException(const char* kind, const char* detail, void* ucontext);
+
 }  // namespace aperios

@@ -9,17 +9,32 @@
 // and a float to integer conversion out of range; Sony's sample Crash provokes exactly
 // these ("overflow on convert", "use not-a-number source", "use denormalized number source").
 //
-// The x86 FPU traps nothing by default. RobotFpuMode gives robot code the part of the
-// robot's behaviour that x86 can give exactly: the denormal-operand trap, with results
-// flushed to zero as FS does. x86 has no trap for a quiet NaN operand, nor one for a
-// conversion out of range apart from its invalid-operation trap, and that one also fires
-// where the robot goes on: at a NaN's making (0/0, inf-inf), which the robot's FPU, its V
-// enable off, answers with a NaN. Libraries do that on purpose (libxml2's xmlXPathInit makes
-// its NaN constant as 0.0/0.0 at start-up; Tekkotsu's ERS-210 build runs it in a global
-// constructor), so with that trap on, programs that ran on the robot would stop here. So
-// Sony's Crash cases "use not-a-number source" and "overflow on convert" run through here
-// (a NaN, and the x86 conversion's 0x80000000), and "use denormalized number source" traps as
-// on the robot. Overflow and division by zero give infinity on both, untrapped.
+// The x86 FPU traps nothing by default, and x86 has no trap for a quiet NaN operand. So
+// RobotFpuMode gives robot code the robot's three traps this way:
+// - A denormalized operand: x86's denormal-operand trap, with results flushed to zero as FS
+//   does. Exact.
+// - A NaN operand: x86's invalid-operation trap (SSE only) is on, and it fires both where the robot
+//   makes a NaN (0/0, inf-inf, 0*inf, the root of a negative: the robot, its V enable off, answers
+//   with a NaN and goes on) and where an operand is a signalling NaN. The trap's handler
+//   (ResolveRobotFpuTrap) decodes the SSE instruction: where a NaN is made, it lets the instruction
+//   run once more with the trap off (single-stepped) and marks the NaN it made as signalling (on
+//   the step's SIGTRAP: InstallRobotFpuStepHandler); where an arithmetic operand is such a marked
+//   NaN, that is the robot's trap. Moves keep the mark; a NaN carried from float to double or
+//   through min/max keeps it too; comparisons with it answer "unordered" without a trap (assumed:
+//   the R4000's C.cond compares quiet NaNs itself). Libraries do make NaNs on purpose (libxml2's
+//   xmlXPathInit makes its NaN constant as 0.0/0.0 at start-up): making one goes on as on the
+//   robot; only using it stops the run. Not covered: a NaN that was never made by an instruction in
+//   robot mode (a constant, one read from a file, one made in the emulator's own code) is a quiet
+//   NaN and runs through, and x87 code (long double) traps only denormals.
+// - A float to integer conversion out of range: robot code is compiled with
+//   -fsanitize=float-cast-overflow (the SDK's compiler wrappers, openr_add_object), whose check
+//   calls __ubsan_handle_float_cast_overflow, defined by the emulator: it takes the robot's range,
+//   not C's (the robot converts to a 32-bit int in hardware: a 32-bit target traps outside [-2^31,
+//   2^31), an unsigned one outside [-2^31, 2^32), as GCC converts to unsigned where the target has
+//   only a signed conversion; long is 32 bits on the robot; long long went through libgcc's
+//   software conversion, which never trapped), and ends the run naming the source line. Host code
+//   converting out of the x86 64-bit range in robot mode takes the invalid trap, also reported.
+// Overflow and division by zero give infinity on both, untrapped.
 //
 // The emulator's own code (rendering, physics, the world link) must never trap: the kernel
 // puts robot objects' entries under RobotFpuMode and system objects' entries under
@@ -65,5 +80,21 @@ bool RobotFpuTrapsEnabled();
 // What a floating-point trap was, from the FPU state its signal handler received
 // (ucontext_t*): "invalid operation", "denormalized operand", ..., or null when unknown.
 const char* FpuTrapKind(const void* ucontext);
+
+// For a SIGFPE handler (ucontext: its ucontext_t*): true when the trap is one the robot does
+// not take (a NaN made, a marked NaN carried or compared): the instruction is set up to run
+// again with the trap off and the handler should return. False: the robot's trap; *kind
+// then says which ("not-a-number operand", "conversion out of range", "denormalized
+// operand", ...).
+bool ResolveRobotFpuTrap(void* ucontext, const char** kind);
+
+// Installs the SIGTRAP handler that ends what ResolveRobotFpuTrap began (marks the NaN, puts
+// the trap back); a SIGTRAP that is not its own is passed on to the handler found before.
+void InstallRobotFpuStepHandler();
+
+// A float to integer conversion of robot code (as -fsanitize=float-cast-overflow reports it):
+// whether the robot's FPU would trap on it. to_bits, to_signed, to_name: the target type's
+// width on the host, signedness and C name ('long int' was 32 bits on the robot).
+bool RobotConversionTraps(double value, int to_bits, bool to_signed, const char* to_name);
 
 }  // namespace aperios

@@ -42,6 +42,8 @@ static volatile float zero = 0.0f;
 static volatile float huge = 1.0e10f;
 static volatile float tiny = 1.0e-39f;  // a denormalized float
 static volatile float big = 3.0e38f;
+static volatile float minus_five = -5.0f;
+static volatile float forty_thousand = 40000.0f;
 static volatile float result;
 static volatile int converted;
 
@@ -51,11 +53,27 @@ void Crasher::Boom(void* msg)
     if (strcmp(mode_, "abort") == 0) abort();
     if (strcmp(mode_, "throw") == 0) throw std::runtime_error("thrown on purpose");
     if (strcmp(mode_, "exit2") == 0) exit(2);
-    // Floating-point faults: a denormalized operand traps (fpu-denormal); here a NaN's making
-    // and a conversion out of range run through (aperios/fpu.h); overflow and division by
-    // zero give infinity (fpu-inf).
-    if (strcmp(mode_, "fpu-nan") == 0) result = zero / zero;
+    // Floating-point faults, as the robot's FPU takes them (aperios/fpu.h): a denormalized
+    // operand, a NaN operand and a conversion out of range trap (fpu-denormal, fpu-nan-use,
+    // fpu-convert); making a NaN and comparing it (fpu-nan), conversions C leaves undefined
+    // but the robot's FPU converts (fpu-convert-ok), overflow and division by zero (fpu-inf)
+    // go on.
+    if (strcmp(mode_, "fpu-nan") == 0) {
+        result = zero / zero;
+        float made = result;
+        OSYSPRINT(("Crasher: 0/0 is %s\n", made != made ? "not a number" : "?"));
+    }
+    if (strcmp(mode_, "fpu-nan-use") == 0) {
+        result = zero / zero;
+        result = result * 3.0f;
+    }
     if (strcmp(mode_, "fpu-convert") == 0) converted = (int)huge;
+    if (strcmp(mode_, "fpu-convert-ok") == 0) {
+        unsigned int u = (unsigned int)minus_five;
+        short s = (short)forty_thousand;
+        long long ll = (long long)huge;
+        OSYSPRINT(("Crasher: converted %u %d %lld\n", u, (int)s, ll));
+    }
     if (strcmp(mode_, "fpu-denormal") == 0) result = tiny * 3.0f;
     if (strcmp(mode_, "fpu-inf") == 0) {
         result = big * big;
