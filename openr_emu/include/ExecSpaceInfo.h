@@ -1,8 +1,8 @@
 // ExecSpaceInfo.h: one execution space (the kernel's home of an object), as
 // AnalyzerGetContentsOfExecSpace describes it. Sony's members and order.
 //
-// Sony sizes the name with the registry's NAME_MAX (80, RegistryTypes.h), a name
-// this SDK leaves out because <limits.h> has its own; the figure is written here.
+// Sony sizes the name with the registry's NAME_MAX (80, RegistryTypes.h); the figure is
+// written here, since after <limits.h> NAME_MAX is the host's 255 (RegistryTypes.h).
 #ifndef _ExecSpaceInfo_h_DEFINED
 #define _ExecSpaceInfo_h_DEFINED
 

@@ -1,8 +1,9 @@
 // RegistryTypes.h: the limits, value types and entry kinds of Aperios' registry.
 //
-// Sony's values. Left out on purpose: Sony's enumerator NAME_MAX (80, a name's
-// room with its NUL), which <limits.h>'s NAME_MAX macro, seen first, would
-// turn into "255 = 80"; a program wanting the registry's figure writes 80.
+// Sony's values. Sony's enumerator NAME_MAX (80, a name's room with its NUL) is
+// declared only where <limits.h>'s NAME_MAX macro has not been seen: that macro
+// would turn the enumerator into "255 = 80"; after it, NAME_MAX is the host's 255.
+// (A <limits.h> read later defines its macro over the enumerator, which is legal.)
 #ifndef _RegistryTypes_h_DEFINED
 #define _RegistryTypes_h_DEFINED
 
@@ -11,6 +12,10 @@ enum {
     DISCRIM = '/',        // what separates the parts of an entry's name
     MAXENTRIES_PER_REGISTRY = 10000
 };
+
+#ifndef NAME_MAX
+enum { NAME_MAX = 80 };
+#endif
 
 typedef enum DataType {
     REG_DATATYPE_NONE = 1,
