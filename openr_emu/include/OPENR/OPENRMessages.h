@@ -354,7 +354,7 @@ struct OPowerStatusMessage {
     OPowerStatusMessage() : msgType(omsgPOWER_STATUS), powerStatus() {}
     OPowerStatusMessage(const OPowerStatus& ps) : msgType(omsgPOWER_STATUS), powerStatus(ps) {}
     OPowerStatusMessage(longword rs, word bs, word rc, word tmpr, word fc, word vlt, word crnt,
-                        sbyte td, byte vlm)
+                        sbyte td, word vlm)  // word, as Sony's; OPowerStatus takes a byte
         : msgType(omsgPOWER_STATUS), powerStatus(rs, bs, rc, tmpr, fc, vlt, crnt, td, vlm) {}
 };
 
