@@ -101,3 +101,10 @@ add_executable(monitor_bench monitor_bench.cpp)
 target_link_libraries(monitor_bench PRIVATE aibo::world_monitor benchmark::benchmark)
 set_target_properties(monitor_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 aibo_target_warnings(monitor_bench)
+
+# The calibration of the CPU model's factors (docs/cpu.md): colour segmentation
+# of a layer-H image, against Tekkotsu's profile of the same work on the robot.
+add_executable(segment_bench segment_bench.cpp)
+target_link_libraries(segment_bench PRIVATE aibo::camera benchmark::benchmark)
+set_target_properties(segment_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+aibo_target_warnings(segment_bench)

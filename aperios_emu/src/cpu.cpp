@@ -12,9 +12,13 @@ namespace aperios {
 
 namespace {
 
-// docs/cpu.md says where these come from and what they assume.
-constexpr double ERS210_FACTOR = 150.0;
-constexpr double ERS210A_FACTOR = ERS210_FACTOR / 2.0;
+// The calibration (docs/cpu.md, "The factors"; bench/segment_bench.cpp): the colour
+// segmentation of a 176 x 144 image took 6.884777 ms on a real ERS-210 and 2.721932 ms on an
+// ERS-210A (Tekkotsu 2.0's profiler runs), about 21.5 us on the bench machine.
+constexpr double ERS210_MS = 6.884777;
+constexpr double ERS210A_MS = 2.721932;
+constexpr double ERS210_FACTOR = 320.0;
+constexpr double ERS210A_FACTOR = ERS210_FACTOR * ERS210A_MS / ERS210_MS;
 
 }  // namespace
 

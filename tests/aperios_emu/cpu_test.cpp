@@ -225,8 +225,10 @@ TEST(CpuModels, NamesAndFactors) {
     EXPECT_EQ(ParseCpuModel("host"), CpuModel::Host);
     EXPECT_FALSE(ParseCpuModel("ers7").has_value());
     EXPECT_EQ(CpuFactor(CpuModel::Host), 1.0);
-    // The ERS-210A's core runs at twice the clock.
-    EXPECT_DOUBLE_EQ(CpuFactor(CpuModel::Ers210), 2 * CpuFactor(CpuModel::Ers210A));
+    // Both are slower than the host; the ERS-210A's core runs at twice the clock and did the
+    // calibration's work in less than half the ERS-210's time (docs/cpu.md, "The factors").
+    EXPECT_GT(CpuFactor(CpuModel::Ers210A), 1.0);
+    EXPECT_GT(CpuFactor(CpuModel::Ers210), 2 * CpuFactor(CpuModel::Ers210A));
 }
 
 TEST(CpuCosts, MeasuredScalesAndRecordsReplayGivesThemBack) {

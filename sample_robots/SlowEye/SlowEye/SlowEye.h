@@ -13,7 +13,7 @@
 #include "def.h"
 
 // About 60 ms of ERS-210 time (docs/cpu.md's factor) on the PC it was tuned on.
-const int SLOWEYE_PASSES = 80;
+const int SLOWEYE_PASSES = 38;
 const int SLOWEYE_FRAMES_PER_IMAGE = 5;
 
 class SlowEye : public OObject {

@@ -12,7 +12,8 @@
 #include <OPENR/ODataFormats.h>
 #include "def.h"
 
-const int SLOWMOVE_PASSES = 26;
+// About 20 ms of ERS-210 time (docs/cpu.md's factor) on the PC it was tuned on.
+const int SLOWMOVE_PASSES = 12;
 const int SLOWMOVE_VECTORS = 2;
 const double SLOWMOVE_AMPLITUDE_DEG = 40.0;
 
