@@ -842,6 +842,32 @@ int main(int argc, char** argv) {
                 return (*measured)(o, s, ns);
             });
     }
+    if (cpu_on && world_link) {
+        // The world shows the report beside the robot (the monitor) and in its summary.
+        const aperios::Kernel* k = &runner.kernel();
+        const std::string model = aperios::CpuModelName(cpu_model);
+        world_link->SetCpuReport([k, model, factor] {
+            world::CpuReport report;
+            report.model = model;
+            report.factor = factor;
+            report.virtual_s = static_cast<double>(k->Now()) / 1e6;
+            for (const aperios::CpuObjectStats& o : aperios::CpuObjectReport(*k, k->Now())) {
+                if (report.objects.size() == world::MAX_CPU_REPORT_OBJECTS) break;
+                world::CpuObjectLine line;
+                line.object = o.name.substr(0, world::MAX_NAME_LENGTH);
+                line.handlers = o.handlers;
+                line.cpu_percent = o.cpu_percent;
+                line.p50_us = static_cast<uint64_t>(o.p50_us);
+                line.p90_us = static_cast<uint64_t>(o.p90_us);
+                line.p99_us = static_cast<uint64_t>(o.p99_us);
+                line.max_us = static_cast<uint64_t>(o.max_us);
+                line.images_skipped = o.images_skipped;
+                line.effector_underruns = o.effector_underruns;
+                report.objects.push_back(std::move(line));
+            }
+            return report;
+        });
+    }
     if (int status = runner.Boot(); status != 0) return status;
     int status = runner.Run();
     measured->Flush();

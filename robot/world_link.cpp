@@ -165,6 +165,13 @@ void WorldLink::OnFrame() {
         if (!m_client.Send(packet)) sent = false;
     }
     m_radio_out.clear();
+    // Once a virtual second (125 ticks of 8 ms), the second's last tick.
+    constexpr uint32_t CPU_REPORT_TICKS = 125;
+    if (m_cpu_report && (m_tick + 1) % CPU_REPORT_TICKS == 0) {
+        world::CpuReport report = m_cpu_report();
+        report.tick = m_tick;
+        if (!m_client.Send(world::Message{std::move(report)})) sent = false;
+    }
     if (!world::EndsQuantum(m_tick, m_quantum)) {
         // Inside a quantum: the world answers at its end. The paws' velocities go on from
         // where this robot's own move put them.
@@ -276,7 +283,14 @@ void WorldLink::AnswerCamera(uint32_t tick) {
 }
 
 void WorldLink::Leave(const std::string& reason) {
-    if (m_client.IsConnected()) m_client.Leave(reason);
+    if (!m_client.IsConnected()) return;
+    if (m_cpu_report) {
+        world::CpuReport report = m_cpu_report();
+        report.tick = m_tick > 0 ? m_tick - 1 : 0;
+        report.last = true;
+        m_client.Send(world::Message{std::move(report)});
+    }
+    m_client.Leave(reason);
 }
 
 }  // namespace aibo_robot

@@ -13,9 +13,14 @@
 // each quantum; at the others it sends the tick and lets the robot run on: the body moves by
 // its own legs, the camera draws the ball and the other robots of the last answer, and the
 // world's packets and camera requests wait in the socket until that answer.
+//
+// A robot run with --cpu tells the world its objects' CPU report (protocol.h's CpuReport) once
+// a virtual second, before the RobotTick that ends the second, and a last time when it leaves;
+// the monitor shows it beside the robot.
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -53,10 +58,12 @@ public:
     // The robot's network stack: the UDP datagrams its programs send to other robots go to
     // the world before each tick's RobotTick, and the world's come back into it.
     void SetStack(openr::net::IpStack* stack);
+    // What the robot's CPU report says now (--cpu); unset: the link sends none.
+    void SetCpuReport(std::function<world::CpuReport()> report) { m_cpu_report = std::move(report); }
     // One motion frame: send this tick, wait for the world, apply its answer. A world that is
     // gone ends the process with a message on stderr and exit status 0.
     void OnFrame();
-    // Says Bye, at the end of the run.
+    // Says Bye, at the end of the run, after the last CPU report if there is one.
     void Leave(const std::string& reason);
     uint64_t Ticks() const { return m_ticks; }
 
@@ -76,6 +83,7 @@ private:
     openr::image::CameraImageSource* m_camera = nullptr;
     std::optional<uint32_t> m_camera_request;  // the request id the panel will answer
     openr::net::IpStack* m_stack = nullptr;
+    std::function<world::CpuReport()> m_cpu_report;
     std::vector<openr::net::RadioDatagram> m_radio_out;  // sent during this frame
     size_t m_ports_told = 0;  // the stack's port mappings the world knows of
     // The paws over the field at the last frame, for their velocities.

@@ -39,7 +39,9 @@ aibo_target_warnings(world_net)
 # world_host: the world library behind the server (SimulationHost, also the monitor's backend).
 add_library(world_host STATIC src/world_host.cpp)
 add_library(aibo::world_host ALIAS world_host)
-target_link_libraries(world_host PUBLIC world_net world_server nlohmann_json::nlohmann_json)
+# world_monitor: the JSON of a robot's CPU report, which the summary writes as the monitor does.
+target_link_libraries(world_host PUBLIC world_net world_server world_monitor
+                                        nlohmann_json::nlohmann_json)
 aibo_target_warnings(world_host)
 
 add_executable(aibo-world app/aibo_world.cpp)

@@ -101,6 +101,40 @@ Micros ReplayedCosts::operator()(const ObjectInfo& object, Selector selector,
     return m_fallback(object, selector, host_ns);
 }
 
+std::vector<CpuObjectStats> CpuObjectReport(const Kernel& kernel, Micros run_us) {
+    std::vector<CpuObjectStats> out;
+    for (OID oid : kernel.Objects()) {
+        const ObjectInfo* info = kernel.Object(oid);
+        if (info == nullptr || info->IsSystem()) continue;
+        std::vector<Micros> costs = info->cpu.costs;
+        std::sort(costs.begin(), costs.end());
+        auto percentile = [&costs](double p) -> Micros {
+            if (costs.empty()) return 0;
+            std::size_t i =
+                static_cast<std::size_t>(p * static_cast<double>(costs.size() - 1) + 0.5);
+            return costs[i];
+        };
+        auto counter = [info](const char* name) -> unsigned long long {
+            auto it = info->counters.find(name);
+            return it == info->counters.end() ? 0 : it->second;
+        };
+        CpuObjectStats stats;
+        stats.name = info->name;
+        stats.handlers = static_cast<unsigned long long>(info->cpu.handled);
+        stats.cpu_percent = run_us > 0 ? 100.0 * static_cast<double>(info->cpu.busy_us) /
+                                             static_cast<double>(run_us)
+                                       : 0.0;
+        stats.p50_us = percentile(0.5);
+        stats.p90_us = percentile(0.9);
+        stats.p99_us = percentile(0.99);
+        stats.max_us = costs.empty() ? 0 : costs.back();
+        stats.images_skipped = counter("images skipped");
+        stats.effector_underruns = counter("effector underruns");
+        out.push_back(std::move(stats));
+    }
+    return out;
+}
+
 std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, double factor) {
     std::ostringstream out;
     char line[256];
@@ -113,31 +147,13 @@ std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, doubl
                   "p50_us", "p90_us", "p99_us", "max_us", "skipped", "underruns");
     out << line;
     double total_share = 0;
-    for (OID oid : kernel.Objects()) {
-        const ObjectInfo* info = kernel.Object(oid);
-        if (info == nullptr || info->IsSystem()) continue;
-        std::vector<Micros> costs = info->cpu.costs;
-        std::sort(costs.begin(), costs.end());
-        auto percentile = [&costs](double p) -> long long {
-            if (costs.empty()) return 0;
-            std::size_t i =
-                static_cast<std::size_t>(p * static_cast<double>(costs.size() - 1) + 0.5);
-            return static_cast<long long>(costs[i]);
-        };
-        auto counter = [info](const char* name) -> unsigned long long {
-            auto it = info->counters.find(name);
-            return it == info->counters.end() ? 0 : it->second;
-        };
-        const double share = run_us > 0 ? 100.0 * static_cast<double>(info->cpu.busy_us) /
-                                              static_cast<double>(run_us)
-                                        : 0.0;
-        total_share += share;
+    for (const CpuObjectStats& o : CpuObjectReport(kernel, run_us)) {
+        total_share += o.cpu_percent;
         std::snprintf(line, sizeof(line),
                       "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n",
-                      info->name.c_str(), static_cast<unsigned long long>(info->cpu.handled), share,
-                      percentile(0.5), percentile(0.9), percentile(0.99),
-                      costs.empty() ? 0LL : static_cast<long long>(costs.back()),
-                      counter("images skipped"), counter("effector underruns"));
+                      o.name.c_str(), o.handlers, o.cpu_percent, static_cast<long long>(o.p50_us),
+                      static_cast<long long>(o.p90_us), static_cast<long long>(o.p99_us),
+                      static_cast<long long>(o.max_us), o.images_skipped, o.effector_underruns);
         out << line;
     }
     std::snprintf(line, sizeof(line), "all objects: %.1f%% of one CPU%s\n", total_share,

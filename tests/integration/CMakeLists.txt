@@ -71,7 +71,7 @@ add_dependencies(team_test aibo-robot sample_robots)
 aibo_add_test(NAME world_match_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/world_match_test.cpp
               LIBS aibo::world_net)
 add_dependencies(world_match_test aibo-robot aibo-world aibo-match Crawl_ms BallTrack_ms NetEcho_ms
-                 Chaser_ms Goalie_ms)
+                 Chaser_ms Goalie_ms SlowEye_ms)
 
 aibo_add_test(NAME net_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/net_test.cpp)
 add_dependencies(net_test aibo-robot aibo-world aibo-match NetEcho_ms Console_ms Chaser_ms Goalie_ms)

@@ -2,7 +2,9 @@
 // running the Crawl sample in lock-step both walk forward as their legs carry them, each to
 // where the same robot run alone gets; and when one robot process is killed with SIGKILL in
 // the middle of a match the world goes on and the other robot keeps ticking to the end; and the
-// monitor's GET /camera/<id>.png gets the camera panel a BallTrack robot sends on request.
+// monitor's GET /camera/<id>.png gets the camera panel a BallTrack robot sends on request; a
+// match robot run with cpu=ers210 (SlowEye) reports its objects' CPU to the world, which puts
+// it into the recorded snapshots and the summary, and aibo-match prints it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -440,6 +442,67 @@ TEST_F(WorldMatch, TheMonitorKnowsEachRobotsPortsAndRadio) {
               std::string::npos)
         << state;
     EXPECT_NE(state.find("\"radio\":{\"sent\":0,"), std::string::npos) << state;
+}
+
+// A match robot with cpu=ers210: SlowEye's image handler, too slow for the robot, misses
+// images, and the world hears of it once a virtual second: the recorded snapshots carry the
+// robot's report, the summary keeps the last, and aibo-match prints it.
+TEST_F(WorldMatch, AMatchRobotsCpuReportReachesTheSnapshotsAndTheSummary) {
+    const std::filesystem::path match = m_dir / "cpu.match";
+    const std::filesystem::path recording = m_dir / "cpu.jsonl";
+    std::ofstream(match) << "world seed=1 realtime=no duration=3 port=0 record="
+                         << recording.string() << "\n"
+                         << "robot name=slow team=red ms=" << aibo_test::BuiltTree("SlowEye").string()
+                         << " start=-1000,0,0 cpu=ers210\n";
+    const aibo_test::RunResult r = aibo_test::RunCommand(
+        BIN + "/aibo-match '" + match.string() + "' --out '" + (m_dir / "out").string() + "'",
+        m_dir, 300);
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+
+    // The summary: the robot's objects, SlowEye's images skipped.
+    const std::string summary = aibo_test::Slurp(m_dir / "out" / "summary.txt");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(summary, m,
+                                  std::regex("\ncpu slow slowEye handlers ([0-9]+) .* skipped "
+                                             "([0-9]+) underruns [0-9]+\n")))
+        << summary;
+    const int handlers = std::stoi(m[1]);
+    const int skipped = std::stoi(m[2]);
+    EXPECT_GT(handlers, 10) << summary;
+    EXPECT_GT(skipped, 10) << "SlowEye misses images on the ERS-210\n" << summary;
+    ASSERT_TRUE(std::regex_search(
+        summary, m, std::regex("\ncpu slow slowMove handlers [0-9]+ .* underruns ([0-9]+)\n")))
+        << summary;
+    EXPECT_GT(std::stoi(m[1]), 50) << "SlowMove's effector runs dry\n" << summary;
+    // aibo-match prints it under the robot's line.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\n +slowEye +" + std::to_string(handlers) +
+                                                    " +[0-9.]+% .* " + std::to_string(skipped) +
+                                                    " +[0-9]+\n")))
+        << r.out;
+
+    // The recording: snapshots carry the report, and the last one the report of the last
+    // virtual second (the same as the summary's).
+    std::ifstream lines(recording);
+    std::string line, last, first_with_cpu;
+    while (std::getline(lines, line)) {
+        if (line.find("\"cpu\":") != std::string::npos && first_with_cpu.empty()) {
+            first_with_cpu = line;
+        }
+        last = line;
+    }
+    ASSERT_FALSE(first_with_cpu.empty()) << "no snapshot carries a CPU report";
+    EXPECT_NE(first_with_cpu.find("\"model\":\"ers210\""), std::string::npos) << first_with_cpu;
+    ASSERT_TRUE(std::regex_search(
+        last, m,
+        std::regex("\\{\"object\":\"slowEye\",\"handlers\":([0-9]+),[^}]*\"images_skipped\":([0-9]+)")))
+        << last;
+    EXPECT_EQ(std::stoi(m[1]), handlers) << last;
+    EXPECT_EQ(std::stoi(m[2]), skipped) << last;
+    // The first report is a second in: fewer images skipped than at the end.
+    std::smatch early;
+    ASSERT_TRUE(std::regex_search(first_with_cpu, early,
+                                  std::regex("\"images_skipped\":([0-9]+)")));
+    EXPECT_LT(std::stoi(early[1]), skipped);
 }
 
 }  // namespace

@@ -129,6 +129,8 @@ TEST(MatchFileTest, EachMistakeNamesFileAndLine) {
         {"robot name=a/b team=red ms=x start=0,0,0\n", "bad.match:1: robot: name must be"},
         {"robot name=a team=red ms=x start=0,0,0 colour=red\n",
          "bad.match:1: robot: unknown key 'colour'"},
+        {"robot name=a team=red ms=x start=0,0,0 cpu=ers220\n",
+         "bad.match:1: robot: cpu must be ers210, ers210a, host or fixed, got 'ers220'"},
         {"robto name=a\n", "bad.match:1: unknown record 'robto' (did you mean 'robot'?)"},
         {"world seed 4\n" + ROBOT, "bad.match:1: expected key=value, got 'seed'"},
         {"world seed=1\n", "bad.match:1: no robot lines"},
@@ -180,6 +182,24 @@ TEST(MatchSummaryTest, ParsesAndRoundTrips) {
     EXPECT_EQ(again.summary->robots[1].name, "blue2");
     EXPECT_EQ(again.summary->goals[0].time_s, 4.5);
 
+    // A robot's CPU report, object by object, after its robot line.
+    const std::string cpu_line =
+        "cpu red1 slowEye handlers 37 cpu_percent 77.1 p50_us 60901 p90_us 64271 p99_us 73611 "
+        "max_us 73611 skipped 37 underruns 0\n";
+    p = world::ParseSummary(text + cpu_line, "summary.txt");
+    ASSERT_TRUE(p.summary) << p.error;
+    ASSERT_EQ(p.summary->robots[0].cpu.size(), 1u);
+    EXPECT_EQ(p.summary->robots[0].cpu[0].object, "slowEye");
+    EXPECT_EQ(p.summary->robots[0].cpu[0].p90_us, 64271);
+    EXPECT_EQ(p.summary->robots[0].cpu[0].skipped, 37);
+    EXPECT_DOUBLE_EQ(p.summary->robots[0].cpu[0].cpu_percent, 77.1);
+    EXPECT_TRUE(p.summary->robots[1].cpu.empty());
+    const std::string written = world::WriteSummaryText(*p.summary);
+    EXPECT_NE(written.find(cpu_line), std::string::npos) << written;
+    p = world::ParseSummary("cpu red1 slowEye handlers 37\n", "summary.txt");
+    EXPECT_EQ(p.error.rfind("summary.txt:1: expected 'cpu NAME OBJECT handlers H", 0), 0u)
+        << p.error;
+
     p = world::ParseSummary("ticks 3\nscore red two blue 1\n", "summary.txt");
     EXPECT_EQ(p.error, "summary.txt:2: expected 'score red A blue B'");
     p = world::ParseSummary("robot a touches 1\n", "summary.txt");
@@ -216,6 +236,18 @@ TEST(MatchArgumentsTest, TheContractsCommandLines) {
               (std::vector<std::string>{"MS", "--world", "127.0.0.1:4000", "--name", "red1",
                                         "--team", "red", "--duration", "20", "--net-ip",
                                         "10.0.1.101", "--net-port-offset", "1000"}));
+    // cpu= (docs/cpu.md) becomes the robot's --cpu; fixed, the default, passes nothing.
+    world::MatchParse cpu = world::ParseMatch(
+        "robot name=a team=red ms=x start=0,0,0 cpu=ers210\n"
+        "robot name=b team=blue ms=x start=500,0,180 cpu=fixed\n",
+        "cpu.match");
+    ASSERT_TRUE(cpu.spec) << cpu.error;
+    const std::vector<std::string> a = world::RobotArguments(cpu.spec->robots[0], "h:1", 5);
+    ASSERT_GE(a.size(), 2u);
+    EXPECT_EQ(std::vector<std::string>(a.end() - 2, a.end()),
+              (std::vector<std::string>{"--cpu", "ers210"}));
+    const std::vector<std::string> b = world::RobotArguments(cpu.spec->robots[1], "h:1", 5);
+    EXPECT_EQ(std::find(b.begin(), b.end(), "--cpu"), b.end());
     EXPECT_EQ(world::ListeningAddress("aibo-world: listening on 127.0.0.1:40123"),
               "127.0.0.1:40123");
     EXPECT_EQ(world::ListeningAddress("listening on 127.0.0.1:"), "");

@@ -1,7 +1,7 @@
 // Tests of the world protocol's codec: every message survives a round trip byte for byte,
 // the encoding is the documented little-endian layout, the decoder copes with frames split
 // anywhere, and each kind of bad frame is refused with its own error and a reason; a
-// CameraImage alone may exceed 64 KiB, up to its own limit.
+// CameraImage alone may exceed 64 KiB, up to its own limit; a CpuReport's values are checked.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,6 +44,28 @@ world::WorldTick SampleWorldTick() {
     return tick;
 }
 
+world::CpuReport SampleCpuReport() {
+    world::CpuReport report;
+    report.tick = 249;
+    report.model = "ers210";
+    report.factor = 323.5;
+    report.virtual_s = 2.0;
+    world::CpuObjectLine eye;
+    eye.object = "slowEye";
+    eye.handlers = 37;
+    eye.cpu_percent = 77.125;
+    eye.p50_us = 60901;
+    eye.p90_us = 64271;
+    eye.p99_us = 73611;
+    eye.max_us = 0x1234567890ull;
+    eye.images_skipped = 37;
+    world::CpuObjectLine move;
+    move.object = "slowMove";
+    move.effector_underruns = 246;
+    report.objects = {eye, move};
+    return report;
+}
+
 std::vector<Message> SampleMessages() {
     world::Hello hello;
     hello.robot_name = "striker-1";
@@ -66,7 +88,9 @@ std::vector<Message> SampleMessages() {
             world::CameraRequest{42},
             world::CameraImage{3, 900, std::string("\x89PNG\r\n\x1a\n\0\0x", 11)},
             world::CameraImage{},
-            world::RadioPacket{12, 0x0a000101, 5400, world::RADIO_BROADCAST, 5400, "ball at 10 20"}};
+            world::RadioPacket{12, 0x0a000101, 5400, world::RADIO_BROADCAST, 5400, "ball at 10 20"},
+            SampleCpuReport(),
+            world::CpuReport{}};
 }
 
 // Decodes one whole frame; the test fails unless it yields exactly one message.
@@ -411,4 +435,57 @@ TEST(WorldProtocol, AWelcomesQuantumOutsideItsRangeFails) {
     std::vector<uint8_t> payload(frame.begin() + world::FRAME_HEADER_SIZE, frame.end());
     payload.erase(payload.begin() + 12, payload.begin() + 16);
     EXPECT_EQ(DecodeFails(RawFrame(frame[4], payload)).kind, DecodeErrorKind::BAD_VALUE);
+}
+
+namespace {
+
+// A CpuReport's frame with one byte of its payload replaced.
+std::vector<uint8_t> CpuReportWithByte(size_t at, uint8_t value) {
+    std::vector<uint8_t> frame = world::EncodeFrame(SampleCpuReport());
+    frame[world::FRAME_HEADER_SIZE + at] = value;
+    return frame;
+}
+
+}  // namespace
+
+TEST(WorldProtocol, ACpuReportLaysOutTickModelFactorTimeAndLastFirst) {
+    std::vector<uint8_t> frame = world::EncodeFrame(SampleCpuReport());
+    ASSERT_EQ(frame[4], static_cast<uint8_t>(world::MessageType::CPU_REPORT));
+    EXPECT_STREQ(world::TypeName(frame[4]), "CpuReport");
+    const uint8_t* p = frame.data() + world::FRAME_HEADER_SIZE;
+    EXPECT_EQ(p[0] | p[1] << 8, 249);               // tick
+    EXPECT_EQ(p[4] | p[5] << 8, 6);                 // the model's length, then "ers210"
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(p + 6), 6), "ers210");
+    EXPECT_EQ(p[12 + 8 + 8], 0);                    // last (no), after factor and time
+    EXPECT_EQ(p[12 + 8 + 8 + 1], 2);                // two objects
+}
+
+TEST(WorldProtocol, ACpuReportsBadValuesFail) {
+    // The factor is the real after tick (4), the model (2 + 6): its top byte 0x80 makes it
+    // negative.
+    world::DecodeError error = DecodeFails(CpuReportWithByte(12 + 7, 0xC0));
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_VALUE);
+    EXPECT_NE(error.reason.find("factor"), std::string::npos) << error.reason;
+    error = DecodeFails(CpuReportWithByte(12 + 8 + 8, 2));  // last is 0 or 1
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_VALUE);
+    EXPECT_NE(error.reason.find("last"), std::string::npos) << error.reason;
+    // More objects than a report may list, announced in a payload that holds them.
+    world::CpuReport many = SampleCpuReport();
+    many.objects.assign(world::MAX_CPU_REPORT_OBJECTS, world::CpuObjectLine{});
+    std::vector<uint8_t> frame = world::EncodeFrame(many);
+    const size_t count_at = world::FRAME_HEADER_SIZE + 12 + 8 + 8 + 1;
+    frame[count_at] = static_cast<uint8_t>((world::MAX_CPU_REPORT_OBJECTS + 1) & 0xFF);
+    frame[count_at + 1] = static_cast<uint8_t>((world::MAX_CPU_REPORT_OBJECTS + 1) >> 8);
+    frame.insert(frame.end(), 2 + 8 * 8, 0);
+    const uint32_t length = static_cast<uint32_t>(frame.size() - world::FRAME_HEADER_SIZE);
+    for (int i = 0; i < 4; ++i) frame[i] = static_cast<uint8_t>(length >> (8 * i));
+    error = DecodeFails(frame);
+    EXPECT_EQ(error.kind, DecodeErrorKind::BAD_VALUE);
+    EXPECT_NE(error.reason.find("objects"), std::string::npos) << error.reason;
+    // And the encoder refuses what the decoder would.
+    many.objects.push_back({});
+    EXPECT_THROW(world::EncodeFrame(many), std::length_error);
+    world::CpuReport zero = SampleCpuReport();
+    zero.factor = 0.0;
+    EXPECT_THROW(world::EncodeFrame(zero), std::length_error);
 }

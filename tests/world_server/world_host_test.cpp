@@ -10,7 +10,9 @@
 // a robot that left. Hostile robots: a RobotTick no ERS-210 could send (13089 joints, a joint
 // id the model lacks, a joint twice, a move of 100 m, a contact point far off) closes that one
 // robot with a log line naming it, and the other robot goes on; a name that could break a log
-// line, or another robot's name, is refused at the Hello.
+// line, or another robot's name, is refused at the Hello. A robot's CPU report (--cpu) reaches
+// the monitor's snapshot beside that robot only, and the summary keeps its last one after it
+// left.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "world/client.h"
+#include "world/monitor.h"
 #include "world/server.h"
 #include "world/world_host.h"
 
@@ -780,4 +783,70 @@ TEST(WorldHostQuantum, ARobotThatLeavesInsideAQuantumLeavesAfterItsLastInput) {
     answer = Answer(b);
     ASSERT_TRUE(answer) << b.client->Error();
     EXPECT_TRUE(answer->others.empty());
+}
+
+namespace {
+
+world::CpuReport EyeReport(uint64_t skipped, bool last) {
+    world::CpuReport report;
+    report.model = "ers210";
+    report.factor = 300.0;
+    report.virtual_s = 1.0;
+    report.last = last;
+    world::CpuObjectLine eye;
+    eye.object = "slowEye";
+    eye.handlers = 13;
+    eye.cpu_percent = 81.5;
+    eye.p50_us = 60000;
+    eye.p90_us = 62000;
+    eye.p99_us = 70000;
+    eye.max_us = 71000;
+    eye.images_skipped = skipped;
+    report.objects = {eye};
+    return report;
+}
+
+}  // namespace
+
+TEST(WorldHost, ARobotsCpuReportReachesTheMonitorAndTheSummary) {
+    HostFixture world;
+    FakeRobot a = Join(world, "a");
+    FakeRobot b = Join(world, "b");
+    world::CpuReport first = EyeReport(12, false);
+    first.tick = a.tick;
+    ASSERT_TRUE(a.client->Send(world::Message{first}));
+    Round({&a, &b}, {Walk(0, 0), Walk(0, 0)});
+    const std::string text = world.OnWorld([](auto& h) {
+        return world::SnapshotJson(h.Snapshot(), h.RobotInfo(), false, 1.0, 0);
+    });
+    const nlohmann::json snapshot = nlohmann::json::parse(text);
+    ASSERT_EQ(snapshot["robots"].size(), 2u) << text;
+    const nlohmann::json& cpu = snapshot["robots"][0]["cpu"];
+    EXPECT_EQ(cpu["model"], "ers210") << text;
+    EXPECT_EQ(cpu["factor"], 300.0) << text;
+    EXPECT_EQ(cpu["last"], false) << text;
+    ASSERT_EQ(cpu["objects"].size(), 1u) << text;
+    EXPECT_EQ(cpu["objects"][0],
+              nlohmann::json({{"object", "slowEye"}, {"handlers", 13}, {"cpu_percent", 81.5},
+                              {"p50_us", 60000}, {"p90_us", 62000}, {"p99_us", 70000},
+                              {"max_us", 71000}, {"images_skipped", 12},
+                              {"effector_underruns", 0}}))
+        << text;
+    // A robot without --cpu sends none and shows none.
+    EXPECT_FALSE(snapshot["robots"][1].contains("cpu")) << text;
+
+    // The newest report replaces the one before; the last one stays after the robot left.
+    ASSERT_TRUE(a.client->Send(world::Message{EyeReport(25, true)}));
+    a.client->Leave("done");
+    EXPECT_FALSE(world.FindLog({"robot 1 a left"}).empty());
+    const nlohmann::json summary =
+        nlohmann::json::parse(world.OnWorld([](auto& h) { return h.SummaryJson(); }));
+    ASSERT_EQ(summary["robots"].size(), 2u);
+    EXPECT_EQ(summary["robots"][0]["left"], true);
+    EXPECT_EQ(summary["robots"][0]["cpu"]["last"], true);
+    EXPECT_EQ(summary["robots"][0]["cpu"]["objects"][0]["images_skipped"], 25);
+    EXPECT_FALSE(summary["robots"][1].contains("cpu"));
+    const auto records = world.OnWorld([](auto& h) { return h.Records(); });
+    ASSERT_TRUE(records[0].cpu.has_value());
+    EXPECT_EQ(records[0].cpu->objects[0].images_skipped, 25u);
 }

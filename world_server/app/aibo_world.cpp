@@ -2,6 +2,7 @@
 // (SimulationHost: the world library's field, ball, kicks and goals); at the end it prints a
 // line per robot and the score, and writes them as JSON with --summary.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -59,6 +60,25 @@ std::string MatchSummaryText(const world::SimulationHost& host) {
         robot.radio_sent = static_cast<long long>(r.radio_sent);
         robot.radio_received = static_cast<long long>(r.radio_received);
         robot.radio_lost = static_cast<long long>(r.radio_lost);
+        if (r.cpu) {
+            for (const world::CpuObjectLine& o : r.cpu->objects) {
+                world::CpuSummaryLine line;
+                // A summary line is words: an object's name keeps to its letters.
+                for (char c : o.object) {
+                    line.object += std::isgraph(static_cast<unsigned char>(c)) ? c : '_';
+                }
+                if (line.object.empty()) line.object = "_";
+                line.handlers = static_cast<long long>(o.handlers);
+                line.cpu_percent = o.cpu_percent;
+                line.p50_us = static_cast<long long>(o.p50_us);
+                line.p90_us = static_cast<long long>(o.p90_us);
+                line.p99_us = static_cast<long long>(o.p99_us);
+                line.max_us = static_cast<long long>(o.max_us);
+                line.skipped = static_cast<long long>(o.images_skipped);
+                line.underruns = static_cast<long long>(o.effector_underruns);
+                robot.cpu.push_back(line);
+            }
+        }
         s.robots.push_back(robot);
     }
     return world::WriteSummaryText(s);

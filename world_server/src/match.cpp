@@ -143,7 +143,7 @@ std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<s
 std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<std::string>& values,
                        MatchRobot* r) {
     static const std::vector<std::string> KNOWN = {"name", "team", "ms", "start", "ip",
-                                                   "net_port_offset"};
+                                                   "net_port_offset", "cpu"};
     std::set<std::string> seen;
     for (size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
@@ -174,6 +174,11 @@ std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<s
                 return "robot: net_port_offset must be a whole number from 0 to 60000, got '" +
                        v + "'";
             r->net_port_offset = static_cast<int>(offset);
+        } else if (k == "cpu") {
+            // aibo-robot --cpu (docs/cpu.md); fixed, the default, passes nothing.
+            if (v != "ers210" && v != "ers210a" && v != "host" && v != "fixed")
+                return "robot: cpu must be ers210, ers210a, host or fixed, got '" + v + "'";
+            if (v != "fixed") r->cpu = v;
         } else if (k == "start") {
             std::vector<std::string> parts;
             std::string part;
@@ -343,6 +348,26 @@ SummaryParse ParseSummary(const std::string& text, const std::string& file) {
                 r.radio_received = received;
                 r.radio_lost = lost;
             }
+        } else if (w[0] == "cpu") {
+            CpuSummaryLine line;
+            static const char* const KEYS[] = {"handlers", "cpu_percent", "p50_us", "p90_us",
+                                               "p99_us",   "max_us",      "skipped", "underruns"};
+            long long* integers[] = {&line.handlers, nullptr,      &line.p50_us, &line.p90_us,
+                                     &line.p99_us,   &line.max_us, &line.skipped, &line.underruns};
+            bool ok = w.size() == 3 + 2 * 8;
+            for (size_t k = 0; ok && k < 8; ++k) {
+                const std::string& value = w[4 + 2 * k];
+                ok = w[3 + 2 * k] == KEYS[k] &&
+                     (integers[k] ? ParseInteger(value, 0, LLONG_MAX, integers[k])
+                                  : ParseDouble(value, &line.cpu_percent) && line.cpu_percent >= 0);
+            }
+            if (!ok)
+                return fail("expected 'cpu NAME OBJECT handlers H cpu_percent P p50_us A p90_us B "
+                            "p99_us C max_us D skipped K underruns U'");
+            line.object = w[2];
+            for (RobotSummary& r : s.robots) {
+                if (r.name == w[1]) r.cpu.push_back(line);
+            }
         }
     }
     if (!have_virtual) s.virtual_s = s.ticks * 0.008;
@@ -365,6 +390,14 @@ std::string WriteSummaryText(const MatchSummary& s) {
         if (r.radio_sent + r.radio_received + r.radio_lost == 0) continue;
         out << "radio " << r.name << " sent " << r.radio_sent << " received " << r.radio_received
             << " lost " << r.radio_lost << "\n";
+    }
+    for (const RobotSummary& r : s.robots) {
+        for (const CpuSummaryLine& c : r.cpu) {
+            out << "cpu " << r.name << " " << c.object << " handlers " << c.handlers
+                << " cpu_percent " << FormatNumber(c.cpu_percent) << " p50_us " << c.p50_us
+                << " p90_us " << c.p90_us << " p99_us " << c.p99_us << " max_us " << c.max_us
+                << " skipped " << c.skipped << " underruns " << c.underruns << "\n";
+        }
     }
     return out.str();
 }
@@ -401,6 +434,7 @@ std::vector<std::string> RobotArguments(const MatchRobot& robot, const std::stri
     if (robot.net_port_offset != 0) {
         args.insert(args.end(), {"--net-port-offset", std::to_string(robot.net_port_offset)});
     }
+    if (!robot.cpu.empty()) args.insert(args.end(), {"--cpu", robot.cpu});
     return args;
 }
 
@@ -832,6 +866,20 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
             }
         }
         o << "\n";
+        if (found && !found->cpu.empty()) {
+            // Its robot's CPU report (cpu=), as aibo-robot prints it at the end of a run.
+            o << "    " << std::left << std::setw(22) << "object" << std::right << std::setw(9)
+              << "handlers" << std::setw(8) << "cpu%" << std::setw(10) << "p50_us"
+              << std::setw(10) << "p90_us" << std::setw(10) << "p99_us" << std::setw(10)
+              << "max_us" << std::setw(9) << "skipped" << std::setw(10) << "underruns" << "\n";
+            for (const CpuSummaryLine& c : found->cpu) {
+                o << "    " << std::left << std::setw(22) << c.object << std::right
+                  << std::setw(9) << c.handlers << std::setw(7) << c.cpu_percent << "%"
+                  << std::setw(10) << c.p50_us << std::setw(10) << c.p90_us << std::setw(10)
+                  << c.p99_us << std::setw(10) << c.max_us << std::setw(9) << c.skipped
+                  << std::setw(10) << c.underruns << "\n";
+            }
+        }
     }
     if (!spec.world.record.empty()) {
         o << "  recording: " << spec.world.record << " (watch it: aibo-world --replay "

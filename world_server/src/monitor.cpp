@@ -736,6 +736,26 @@ std::optional<nlohmann::json> ParseJson(std::string_view text, std::string* erro
     return std::nullopt;
 }
 
+nlohmann::ordered_json CpuReportJson(const CpuReport& report) {
+    OrderedJson objects = OrderedJson::array();
+    for (const CpuObjectLine& o : report.objects) {
+        objects.push_back({{"object", Displayable(o.object)},
+                           {"handlers", o.handlers},
+                           {"cpu_percent", Rounded(o.cpu_percent)},
+                           {"p50_us", o.p50_us},
+                           {"p90_us", o.p90_us},
+                           {"p99_us", o.p99_us},
+                           {"max_us", o.max_us},
+                           {"images_skipped", o.images_skipped},
+                           {"effector_underruns", o.effector_underruns}});
+    }
+    return {{"model", Displayable(report.model)},
+            {"factor", Rounded(report.factor)},
+            {"virtual_s", Rounded(report.virtual_s)},
+            {"last", report.last},
+            {"objects", std::move(objects)}};
+}
+
 std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobotInfo>& info,
                          bool paused, double speed, uint64_t t_ms) {
     OrderedJson snapshot;
@@ -783,6 +803,7 @@ std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobot
                                  {"host", port.host_port}});
             }
             r["ports"] = std::move(ports);
+            if (radio->cpu) r["cpu"] = CpuReportJson(*radio->cpu);
         }
         r["off_field"] = robot.off_field;
         robots.push_back(std::move(r));

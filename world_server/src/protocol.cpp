@@ -53,6 +53,17 @@ bool operator==(const RadioPacket& a, const RadioPacket& b) {
            a.protocol == b.protocol;
 }
 
+bool operator==(const CpuObjectLine& a, const CpuObjectLine& b) {
+    return a.object == b.object && a.handlers == b.handlers && a.cpu_percent == b.cpu_percent &&
+           a.p50_us == b.p50_us && a.p90_us == b.p90_us && a.p99_us == b.p99_us &&
+           a.max_us == b.max_us && a.images_skipped == b.images_skipped &&
+           a.effector_underruns == b.effector_underruns;
+}
+bool operator==(const CpuReport& a, const CpuReport& b) {
+    return a.tick == b.tick && a.model == b.model && a.factor == b.factor &&
+           a.virtual_s == b.virtual_s && a.last == b.last && a.objects == b.objects;
+}
+
 bool operator==(const CameraImage& a, const CameraImage& b) {
     return a.request_id == b.request_id && a.tick == b.tick && a.png == b.png;
 }
@@ -68,6 +79,7 @@ MessageType TypeOf(const Message& message) {
         MessageType operator()(const CameraRequest&) const { return MessageType::CAMERA_REQUEST; }
         MessageType operator()(const CameraImage&) const { return MessageType::CAMERA_IMAGE; }
         MessageType operator()(const RadioPacket&) const { return MessageType::RADIO_PACKET; }
+        MessageType operator()(const CpuReport&) const { return MessageType::CPU_REPORT; }
     };
     return std::visit(Visitor{}, message);
 }
@@ -92,6 +104,8 @@ const char* TypeName(uint8_t type) {
             return "CameraImage";
         case MessageType::RADIO_PACKET:
             return "RadioPacket";
+        case MessageType::CPU_REPORT:
+            return "CpuReport";
     }
     return "unknown";
 }
@@ -126,6 +140,8 @@ namespace {
 // Widths on the wire, for the size checks of lists before their elements are read.
 constexpr size_t JOINT_WIRE_SIZE = 1 + 4;
 constexpr size_t CONTACT_WIRE_SIZE = 5 * 8;
+// The smallest object line of a CpuReport: an empty name, a real and seven u64s.
+constexpr size_t CPU_LINE_MIN_WIRE_SIZE = 2 + 8 + 7 * 8;
 constexpr size_t MAX_LIST_COUNT = 0xFFFF;
 
 class Writer {
@@ -386,6 +402,34 @@ struct PayloadWriter {
         w.Str(m.payload, MAX_RADIO_PAYLOAD, "payload");
         if (m.protocol != RADIO_UDP) w.U8(m.protocol);
     }
+    void operator()(const CpuReport& m) const {
+        if (!(m.factor > 0.0) || !(m.virtual_s >= 0.0)) {
+            throw std::length_error("world protocol: CpuReport with factor " +
+                                    std::to_string(m.factor) + " and virtual time " +
+                                    std::to_string(m.virtual_s));
+        }
+        if (m.objects.size() > MAX_CPU_REPORT_OBJECTS) {
+            throw std::length_error("world protocol: CpuReport of " +
+                                    std::to_string(m.objects.size()) + " objects");
+        }
+        w.U32(m.tick);
+        w.Str(m.model, MAX_NAME_LENGTH, "cpu model");
+        w.F64(m.factor);
+        w.F64(m.virtual_s);
+        w.U8(m.last ? 1 : 0);
+        w.Count(m.objects.size(), "objects");
+        for (const CpuObjectLine& o : m.objects) {
+            w.Str(o.object, MAX_NAME_LENGTH, "object name");
+            w.U64(o.handlers);
+            w.F64(o.cpu_percent);
+            w.U64(o.p50_us);
+            w.U64(o.p90_us);
+            w.U64(o.p99_us);
+            w.U64(o.max_us);
+            w.U64(o.images_skipped);
+            w.U64(o.effector_underruns);
+        }
+    }
 };
 
 std::variant<Message, DecodeError> DecodeHello(Reader& r) {
@@ -456,6 +500,48 @@ std::variant<Message, DecodeError> DecodeWorldTick(Reader& r) {
         o.team = r.TeamField("other team");
         o.pose = ReadPose(r);
         o.joints = ReadJoints(r);
+        if (r.Failed()) break;
+    }
+    return r.Finish(std::move(m));
+}
+
+std::variant<Message, DecodeError> DecodeCpuReport(Reader& r) {
+    CpuReport m;
+    m.tick = r.U32("tick");
+    m.model = r.Str(MAX_NAME_LENGTH, "cpu model");
+    m.factor = r.F64("factor");
+    if (!r.Failed() && !(m.factor > 0.0)) {
+        r.Fail(DecodeErrorKind::BAD_VALUE, "factor " + std::to_string(m.factor) + ", not above 0");
+    }
+    m.virtual_s = r.F64("virtual time");
+    if (!r.Failed() && m.virtual_s < 0.0) {
+        r.Fail(DecodeErrorKind::BAD_VALUE, "negative virtual time");
+    }
+    const uint8_t last = r.U8("last");
+    if (!r.Failed() && last > 1) {
+        r.Fail(DecodeErrorKind::BAD_VALUE, "last is " + std::to_string(last) + ", not 0 or 1");
+    }
+    m.last = last == 1;
+    const size_t count = r.Count(CPU_LINE_MIN_WIRE_SIZE, "objects");
+    if (!r.Failed() && count > MAX_CPU_REPORT_OBJECTS) {
+        r.Fail(DecodeErrorKind::BAD_VALUE, std::to_string(count) + " objects, over the limit of " +
+                                               std::to_string(MAX_CPU_REPORT_OBJECTS));
+    }
+    if (r.Failed()) return r.Finish(std::move(m));
+    m.objects.resize(count);
+    for (CpuObjectLine& o : m.objects) {
+        o.object = r.Str(MAX_NAME_LENGTH, "object name");
+        o.handlers = r.U64("handlers");
+        o.cpu_percent = r.F64("cpu percent");
+        if (!r.Failed() && o.cpu_percent < 0.0) {
+            r.Fail(DecodeErrorKind::BAD_VALUE, "negative cpu percent");
+        }
+        o.p50_us = r.U64("p50");
+        o.p90_us = r.U64("p90");
+        o.p99_us = r.U64("p99");
+        o.max_us = r.U64("max");
+        o.images_skipped = r.U64("images skipped");
+        o.effector_underruns = r.U64("effector underruns");
         if (r.Failed()) break;
     }
     return r.Finish(std::move(m));
@@ -532,6 +618,8 @@ std::variant<Message, DecodeError> DecodePayload(uint8_t type, const uint8_t* da
             }
             return r.Finish(std::move(m));
         }
+        case MessageType::CPU_REPORT:
+            return DecodeCpuReport(r);
     }
     return DecodeError{DecodeErrorKind::UNKNOWN_TYPE,
                        "type byte " + std::to_string(type) + " names no message"};

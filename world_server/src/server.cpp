@@ -180,6 +180,8 @@ private:
             m_server.m_host.OnCameraImage(m_robot_id, *image);
         } else if (auto* radio = std::get_if<RadioPacket>(&message)) {
             m_server.m_host.OnRadio(m_robot_id, *radio);
+        } else if (auto* cpu = std::get_if<CpuReport>(&message)) {
+            m_server.m_host.OnCpuReport(m_robot_id, *cpu);
         } else if (auto* bye = std::get_if<Bye>(&message)) {
             Close("said Bye: " + bye->reason, false);
         } else {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "world/input_check.h"
+#include "world/monitor.h"
 
 #include <nlohmann/json.hpp>
 
@@ -324,6 +325,12 @@ void SimulationHost::OnRadio(uint32_t robot_id, const RadioPacket& packet) {
     sent.push_back(packet);
 }
 
+void SimulationHost::OnCpuReport(uint32_t robot_id, const CpuReport& report) {
+    const int id = static_cast<int>(robot_id);
+    if (m_records.find(id) == m_records.end()) return;
+    m_cpu[id] = report;
+}
+
 void SimulationHost::StepRadio(uint64_t tick) {
     const FieldSpec& f = m_options.field;
     const double tick_bits = f.radio_bandwidth_kbps * 1000.0 * f.tick_s;
@@ -613,6 +620,7 @@ std::vector<MonitorRobotInfo> SimulationHost::RobotInfo() const {
             info.radio_lost = r->second.lost;
             info.ports = r->second.ports;
         }
+        if (auto c = m_cpu.find(robot.id); c != m_cpu.end()) info.cpu = c->second;
         if (auto it = m_members.find(robot.id); it != m_members.end()) {
             for (const JointAngle& joint : it->second.joints) {
                 if (joint.id == JOINT_HEAD_PAN) info.head_pan_rad = joint.microrad * 1e-6;
@@ -695,6 +703,7 @@ std::vector<RobotRecord> SimulationHost::Records() const {
             out.back().radio_received = radio->second.received;
             out.back().radio_lost = radio->second.lost;
         }
+        if (auto c = m_cpu.find(id); c != m_cpu.end()) out.back().cpu = c->second;
     }
     return out;
 }
@@ -734,6 +743,7 @@ std::string SimulationHost::SummaryJson() const {
                             {"received", radio->second.received},
                             {"lost", radio->second.lost}};
         }
+        if (auto c = m_cpu.find(id); c != m_cpu.end()) one["cpu"] = CpuReportJson(c->second);
         if (robot) {
             one["x"] = Decimals(robot->x, 1);
             one["y"] = Decimals(robot->y, 1);

@@ -1,7 +1,7 @@
 // The monitor's page: draws the snapshots the monitor pushes over /ws on a canvas (the field
 // from above, world frame: mm, x to the right, y up), sends the controls' commands, places a
-// dragged robot or ball, shows the selected robot's camera image, and in replay mode plays a
-// recording from /recording.jsonl. window.__monitor exposes what tests need.
+// dragged robot or ball, shows the selected robot's camera image and the CPU report of each
+// robot run with --cpu, and in replay mode plays a recording from /recording.jsonl. window.__monitor exposes what tests need.
 (function () {
   'use strict';
 
@@ -238,6 +238,54 @@
       '<span class="blue">' + snapshot.score[1] + '</span>';
     el('tick').textContent = 'tick ' + snapshot.tick;
     updatePanel();
+    updateCpu();
+  }
+
+  // The CPU report of each robot run with --cpu (docs/cpu.md): a table per robot, a row per
+  // object, as aibo-robot prints it at the end of a run. Rebuilt from each snapshot; the
+  // robots' strings go in as text, never as markup.
+  const CPU_COLUMNS = [
+    ['object', 'object', (o) => o.object],
+    ['handlers', 'handlers measured', (o) => String(o.handlers)],
+    ['cpu', 'share of one CPU', (o) => o.cpu_percent.toFixed(1) + '%'],
+    ['p50', 'median handler time, ms on the modelled CPU', (o) => (o.p50_us / 1000).toFixed(1)],
+    ['p90', '90th percentile, ms', (o) => (o.p90_us / 1000).toFixed(1)],
+    ['p99', '99th percentile, ms', (o) => (o.p99_us / 1000).toFixed(1)],
+    ['skipped', 'images it was too busy for', (o) => String(o.images_skipped)],
+    ['underruns', '8 ms frames its effector buffers ran dry', (o) => String(o.effector_underruns)],
+  ];
+  function updateCpu() {
+    const robots = snapshot.robots.filter((r) => r.cpu);
+    const section = el('cpu');
+    section.hidden = robots.length === 0;
+    const tables = el('cpu-tables');
+    tables.textContent = '';
+    for (const robot of robots) {
+      const table = document.createElement('table');
+      table.className = 'cpu';
+      table.dataset.robot = String(robot.id);
+      const caption = table.createCaption();
+      caption.textContent = robot.name + ' (' + robot.team + '): --cpu ' + robot.cpu.model +
+        ', factor ' + robot.cpu.factor + ', ' + robot.cpu.virtual_s.toFixed(1) + ' s' +
+        (robot.cpu.last ? ', the end of its run' : '');
+      const head = table.createTHead().insertRow();
+      for (const [name, title] of CPU_COLUMNS) {
+        const th = document.createElement('th');
+        th.textContent = name;
+        th.title = title;
+        head.append(th);
+      }
+      const body = table.createTBody();
+      for (const object of robot.cpu.objects) {
+        const row = body.insertRow();
+        for (const [name, , value] of CPU_COLUMNS) {
+          const cell = row.insertCell();
+          cell.textContent = value(object);
+          cell.dataset.column = name;
+        }
+      }
+      tables.append(table);
+    }
   }
 
   function updatePanel() {
@@ -491,6 +539,15 @@
     framesReceived: () => framesReceived,
     replayFrames: () => replay.frames.length,
     selected: () => selectedId,
+    // The CPU tables as the page shows them: {robot id: [[cell, ...] per object]}.
+    cpuTables: () => {
+      const out = {};
+      for (const table of document.querySelectorAll('table.cpu')) {
+        out[table.dataset.robot] = Array.from(table.tBodies[0].rows).map((row) =>
+          Array.from(row.cells).map((c) => c.textContent));
+      }
+      return out;
+    },
     robotsOnScreen: () => (snapshot ? snapshot.robots : []).map((r) => {
       const p = clientFromWorld(r.x, r.y);
       return { id: r.id, name: r.name, team: r.team, x: p.x, y: p.y, wx: r.x, wy: r.y };

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "aperios/kernel.h"
 
@@ -61,6 +62,20 @@ private:
     unsigned long m_line = 0;
     bool m_diverged = false;
 };
+
+// One object's line of the report.
+struct CpuObjectStats {
+    std::string name;
+    unsigned long long handlers = 0;  // handlers measured
+    double cpu_percent = 0.0;         // their cost against run_us, in % of one CPU
+    Micros p50_us = 0, p90_us = 0, p99_us = 0, max_us = 0;  // their costs' percentiles
+    unsigned long long images_skipped = 0;
+    unsigned long long effector_underruns = 0;
+};
+
+// The report's lines for the tree's objects (not the emulator's own), in the kernel's order,
+// over run_us of virtual time. Also what a robot in a match sends the world (world_link.h).
+std::vector<CpuObjectStats> CpuObjectReport(const Kernel& kernel, Micros run_us);
 
 // The report at the end of a run: per object, its share of the run's time, its handlers'
 // cost percentiles, and the counts the virtual robot kept (images skipped, underruns).

@@ -6,7 +6,7 @@
 // are skipped, and every value is key=value with no spaces:
 //
 //   world seed=42 realtime=no duration=20 port=0 [record=PATH] [quantum=TICKS]
-//   robot name=red1 team=red ms=build/sample_robots/Chaser/MS start=-1000,0,0
+//   robot name=red1 team=red ms=build/sample_robots/Chaser/MS start=-1000,0,0 [cpu=ers210]
 //
 // The world line may be left out (seed 0, lock-step, 20 s, port 0, no
 // recording, quantum 1) and may appear once. quantum is the sync quantum of
@@ -23,7 +23,8 @@
 //   aibo-world --port P --seed N [--realtime] [--quantum Q] --duration S
 //              --summary FILE [--record FILE]
 //   aibo-robot MS --world 127.0.0.1:PORT --name NAME --team red|blue
-//              --start X,Y,DEG --duration S
+//              --start X,Y,DEG --duration S [--net-ip A.B.C.D] [--net-port-offset N]
+//              [--cpu MODEL]
 //
 // aibo-world prints "listening on HOST:PORT" on stdout once it accepts
 // robots (with port 0, the port it picked); the robots start after that.
@@ -45,6 +46,9 @@
 //                                             team that scored (optional)
 //   robot NAME touches N distance_mm D        per robot: ball touches, distance
 //                                             its body walked
+//   cpu NAME OBJECT handlers H cpu_percent P p50_us A p90_us B p99_us C max_us D
+//       skipped K underruns U                 per object of a robot run with cpu=
+//                                             (one line): its latest CPU report
 //
 // WriteSummaryText writes exactly this format.
 #pragma once
@@ -83,6 +87,10 @@ struct MatchRobot {
     // robots that listen on one port never meet on the host.
     std::string ip;
     int net_port_offset = 0;
+    // The robot's CPU model (cpu=, aibo-robot --cpu: ers210, ers210a or host); empty: the
+    // fixed cost of each message. The robot then reports its objects' CPU to the world, which
+    // shows it in the monitor and writes it into the summary.
+    std::string cpu;
     int line = 0;
 };
 
@@ -105,12 +113,23 @@ MatchParse LoadMatch(const std::filesystem::path& path);
 // OPEN-R/MW/CONF/OBJECT.CFG. "" when all do, else "FILE:LINE: ...".
 std::string CheckMatchTrees(const MatchSpec& spec);
 
+// One object's line of a robot's CPU report (docs/cpu.md), as the summary keeps it.
+struct CpuSummaryLine {
+    std::string object;
+    long long handlers = 0;
+    double cpu_percent = 0.0;
+    long long p50_us = 0, p90_us = 0, p99_us = 0, max_us = 0;
+    long long skipped = 0, underruns = 0;
+};
+
 struct RobotSummary {
     std::string name;
     int touches = 0;
     double distance_mm = 0.0;
     // Its datagrams on the radio ("radio NAME sent N received M lost K"; absent: none).
     long long radio_sent = 0, radio_received = 0, radio_lost = 0;
+    // Its objects' CPU report ("cpu NAME OBJECT ..."; empty: it ran without cpu=).
+    std::vector<CpuSummaryLine> cpu;
 };
 
 struct GoalRecord {

@@ -20,9 +20,14 @@
 //   {"type":"snapshot","t_ms":T,"tick":N,"paused":B,"speed":S,"score":[RED,BLUE],
 //    "last_touch":ID,"ball":{"x":X,"y":Y,"vx":VX,"vy":VY},
 //    "robots":[{"id":I,"name":"..","team":"red"|"blue","x":X,"y":Y,"heading":H,
-//               "head_pan":P,"length":L,"width":W,"frozen":B,"off_field":B}, ...]}
+//               "head_pan":P,"length":L,"width":W,"frozen":B,"off_field":B,
+//               "cpu":{...} (a robot run with --cpu only, below)}, ...]}
 // with millimetres and radians in the world's frame (field.h); t_ms counts wall-clock
 // milliseconds since the monitor started. The head looks along heading + head_pan.
+// A robot run with --cpu (docs/cpu.md) carries its latest CPU report:
+//   "cpu":{"model":"ers210","factor":F,"virtual_s":S,"last":B,
+//          "objects":[{"object":"..","handlers":N,"cpu_percent":P,"p50_us":A,"p90_us":B,
+//                      "p99_us":C,"max_us":D,"images_skipped":K,"effector_underruns":U}, ...]}
 //
 // Commands, one JSON object per WebSocket text message:
 //   {"cmd":"pause"} {"cmd":"resume"} {"cmd":"step"} {"cmd":"speed","value":F}
@@ -129,6 +134,9 @@ private:
 // *error set ("at byte N: ...", or "nested too deeply") when it is not JSON or nests deeper
 // than 32 levels, deeper than any message of ours.
 std::optional<nlohmann::json> ParseJson(std::string_view text, std::string* error);
+
+// A robot's CPU report as the snapshot and the summary write it (the "cpu" object above).
+nlohmann::ordered_json CpuReportJson(const CpuReport& report);
 
 // The snapshot format above for this world, t_ms given.
 std::string SnapshotJson(const WorldState& state, const std::vector<MonitorRobotInfo>& info,

@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "world/cpu_report.h"
 #include "world/state.h"
 
 namespace world {
@@ -29,6 +31,8 @@ struct MonitorRobotInfo {
         int host_port = 0;
     };
     std::vector<Port> ports = {};
+    // The latest CPU report of a robot run with --cpu (cpu_report.h); none from the others.
+    std::optional<CpuReport> cpu = {};
 };
 
 class MonitorBackend {

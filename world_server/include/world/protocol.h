@@ -30,6 +30,13 @@
 // same rule): a robot sends the UDP datagrams its program sent during a tick before that
 // tick's RobotTick; the world applies the link model and hands each to the robots it reaches
 // before the WorldTick of the tick it arrives in. Nothing else passes between robots.
+//
+// A robot run with --cpu (docs/cpu.md) sends a CpuReport (a new type byte, the same rule) once
+// a virtual second, before the RobotTick that ends the second, and a last one before its Bye:
+// per object of its tree, the cost of its handlers on the modelled CPU, the images it missed
+// and the effector frames it left dry. The world keeps the latest for the monitor and the
+// summary. A robot without --cpu never sends one, so it plays with a world of any build; a
+// world built before the type existed closes the connection of a robot that sends one.
 #pragma once
 
 #include <cstddef>
@@ -39,6 +46,7 @@
 #include <variant>
 #include <vector>
 
+#include "world/cpu_report.h"
 #include "world/state.h"
 
 namespace world {
@@ -71,6 +79,7 @@ enum class MessageType : uint8_t {
     CAMERA_REQUEST = 7,
     CAMERA_IMAGE = 8,
     RADIO_PACKET = 9,
+    CPU_REPORT = 10,
 };
 
 // Team is the world's (state.h): red defends the goal at -x. It travels as one byte.
@@ -219,7 +228,7 @@ struct RadioPacket {
 };
 
 using Message = std::variant<Hello, Welcome, Reject, RobotTick, WorldTick, Bye, CameraRequest,
-                             CameraImage, RadioPacket>;
+                             CameraImage, RadioPacket, CpuReport>;
 
 bool operator==(const Pose& a, const Pose& b);
 bool operator==(const JointAngle& a, const JointAngle& b);
@@ -236,6 +245,8 @@ bool operator==(const Bye& a, const Bye& b);
 bool operator==(const CameraRequest& a, const CameraRequest& b);
 bool operator==(const CameraImage& a, const CameraImage& b);
 bool operator==(const RadioPacket& a, const RadioPacket& b);
+bool operator==(const CpuObjectLine& a, const CpuObjectLine& b);
+bool operator==(const CpuReport& a, const CpuReport& b);
 
 // The type byte a message travels with.
 MessageType TypeOf(const Message& message);

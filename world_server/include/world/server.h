@@ -50,6 +50,9 @@ public:
     virtual void OnCameraImage(uint32_t robot_id, const CameraImage& image) {}
     // A UDP datagram a robot's program sent to other robots (the radio).
     virtual void OnRadio(uint32_t robot_id, const RadioPacket& packet) {}
+    // A robot run with --cpu reported its objects' CPU (protocol.h). A host that does not
+    // show it ignores it.
+    virtual void OnCpuReport(uint32_t robot_id, const CpuReport& report) {}
     // A joined robot is gone: it closed, its frames were garbled, or the server dropped it.
     // Its id is no longer valid for Send. Not called for a robot that never joined.
     virtual void OnLeave(uint32_t robot_id, const std::string& reason) = 0;

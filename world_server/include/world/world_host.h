@@ -44,6 +44,10 @@
 // match the robots stop inside a quantum); until then it stands on the field. At quantum 1 it
 // leaves at once, as in the exact lock-step, its input for the open tick unused.
 //
+// CPU reports. A robot run with --cpu sends its objects' CPU report once a virtual second and
+// at its end (protocol.h); the host keeps each robot's latest, shows it in the monitor beside
+// the robot and writes it into the summary, also for a robot that has left.
+//
 // Pause holds the world: no tick is stepped (in lock-step the robots wait for their
 // WorldTick), and late robots are not dropped while paused.
 #pragma once
@@ -63,6 +67,7 @@
 #include "world/clock.h"
 #include "world/field.h"
 #include "world/monitor_backend.h"
+#include "world/protocol.h"
 #include "world/rng.h"
 #include "world/server.h"
 #include "world/state.h"
@@ -127,6 +132,8 @@ struct RobotRecord {
     bool dropped_late = false;
     // Its datagrams on the radio: sent, delivered to it, lost (to it, or over its bandwidth).
     uint64_t radio_sent = 0, radio_received = 0, radio_lost = 0;
+    // Its latest CPU report (a robot run with --cpu), the last of its run once it has left.
+    std::optional<CpuReport> cpu;
 };
 
 class SimulationHost : public WorldHost, public MonitorBackend {
@@ -141,6 +148,7 @@ public:
     void OnLeave(uint32_t robot_id, const std::string& reason) override;
     void OnCameraImage(uint32_t robot_id, const CameraImage& image) override;
     void OnRadio(uint32_t robot_id, const RadioPacket& packet) override;
+    void OnCpuReport(uint32_t robot_id, const CpuReport& report) override;
     void OnStop() override;
 
     // MonitorBackend.
@@ -247,6 +255,7 @@ private:
     std::map<int, std::string> m_leaving;  // gone, with inputs still to step: why
     uint32_t m_next_camera_request = 1;
     std::map<int, RobotRecord> m_records;
+    std::map<int, CpuReport> m_cpu;  // each robot's latest, kept when it leaves
     std::string m_place_refusal;
     int m_next_id = 1;
     size_t m_joined = 0;
