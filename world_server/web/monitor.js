@@ -248,9 +248,9 @@
     ['object', 'object', (o) => o.object],
     ['handlers', 'handlers measured', (o) => String(o.handlers)],
     ['cpu', 'share of one CPU', (o) => o.cpu_percent.toFixed(1) + '%'],
-    ['p50', 'median handler time, ms on the modelled CPU', (o) => (o.p50_us / 1000).toFixed(1)],
-    ['p90', '90th percentile, ms', (o) => (o.p90_us / 1000).toFixed(1)],
-    ['p99', '99th percentile, ms', (o) => (o.p99_us / 1000).toFixed(1)],
+    ['p50 ms', 'median handler time, ms on the modelled CPU', (o) => (o.p50_us / 1000).toFixed(1)],
+    ['p90 ms', '90th percentile, ms', (o) => (o.p90_us / 1000).toFixed(1)],
+    ['p99 ms', '99th percentile, ms', (o) => (o.p99_us / 1000).toFixed(1)],
     ['skipped', 'images it was too busy for', (o) => String(o.images_skipped)],
     ['underruns', '8 ms frames its effector buffers ran dry', (o) => String(o.effector_underruns)],
   ];
