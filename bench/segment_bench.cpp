@@ -52,7 +52,8 @@ camera::YCrCbImage Scene(unsigned seed) {
             const double cr = ball ? 190.0 : 130.0;
             const double cb = ball ? 140.0 : 120.0;
             const auto level = [&](double v) {
-                return static_cast<std::uint8_t>(std::lround(std::fmin(255.0, std::fmax(0.0, v + noise(random)))));
+                return static_cast<std::uint8_t>(
+                    std::lround(std::fmin(255.0, std::fmax(0.0, v + noise(random)))));
             };
             const std::size_t i = static_cast<std::size_t>(row) * w + col;
             image.y.data[i] = level(y);
@@ -67,11 +68,14 @@ void BM_SegmentLayerH(benchmark::State& state) {
     const int width = camera::LAYER_H_WIDTH;
     const int height = camera::LAYER_H_HEIGHT;
     std::vector<std::vector<std::uint8_t>> layers;
-    std::vector<std::uint8_t> m(camera::MultiresLayerBytes(camera::LAYER_M_WIDTH, camera::LAYER_M_HEIGHT));
-    std::vector<std::uint8_t> l(camera::MultiresLayerBytes(camera::LAYER_L_WIDTH, camera::LAYER_L_HEIGHT));
+    std::vector<std::uint8_t> m(
+        camera::MultiresLayerBytes(camera::LAYER_M_WIDTH, camera::LAYER_M_HEIGHT));
+    std::vector<std::uint8_t> l(
+        camera::MultiresLayerBytes(camera::LAYER_L_WIDTH, camera::LAYER_L_HEIGHT));
     for (int k = 0; k < IMAGES; ++k) {
         layers.emplace_back(camera::MultiresLayerBytes(width, height));
-        camera::MultiresFilter(Scene(static_cast<unsigned>(k + 1)), layers.back().data(), m.data(), l.data());
+        camera::MultiresFilter(Scene(static_cast<unsigned>(k + 1)), layers.back().data(), m.data(),
+                               l.data());
     }
     // Eight colour classes in boxes of the chroma plane, as a threshold file holds.
     std::vector<std::uint8_t> table(bench::SEGMENT_TABLE_SIZE);

@@ -20,8 +20,8 @@
 #pragma once
 
 #include <chrono>
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +59,9 @@ public:
     // the world before each tick's RobotTick, and the world's come back into it.
     void SetStack(openr::net::IpStack* stack);
     // What the robot's CPU report says now (--cpu); unset: the link sends none.
-    void SetCpuReport(std::function<world::CpuReport()> report) { m_cpu_report = std::move(report); }
+    void SetCpuReport(std::function<world::CpuReport()> report) {
+        m_cpu_report = std::move(report);
+    }
     // One motion frame: send this tick, wait for the world, apply its answer. A world that is
     // gone ends the process with a message on stderr and exit status 0.
     void OnFrame();

@@ -150,8 +150,8 @@ std::string CpuReport(const Kernel& kernel, Micros run_us, CpuModel model, doubl
     for (const CpuObjectStats& o : CpuObjectReport(kernel, run_us)) {
         total_share += o.cpu_percent;
         std::snprintf(line, sizeof(line),
-                      "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n",
-                      o.name.c_str(), o.handlers, o.cpu_percent, static_cast<long long>(o.p50_us),
+                      "%-22s %9llu %6.1f%% %9lld %9lld %9lld %9lld %8llu %10llu\n", o.name.c_str(),
+                      o.handlers, o.cpu_percent, static_cast<long long>(o.p50_us),
                       static_cast<long long>(o.p90_us), static_cast<long long>(o.p99_us),
                       static_cast<long long>(o.max_us), o.images_skipped, o.effector_underruns);
         out << line;

@@ -452,7 +452,8 @@ TEST_F(WorldMatch, AMatchRobotsCpuReportReachesTheSnapshotsAndTheSummary) {
     const std::filesystem::path recording = m_dir / "cpu.jsonl";
     std::ofstream(match) << "world seed=1 realtime=no duration=3 port=0 record="
                          << recording.string() << "\n"
-                         << "robot name=slow team=red ms=" << aibo_test::BuiltTree("SlowEye").string()
+                         << "robot name=slow team=red ms="
+                         << aibo_test::BuiltTree("SlowEye").string()
                          << " start=-1000,0,0 cpu=ers210\n";
     const aibo_test::RunResult r = aibo_test::RunCommand(
         BIN + "/aibo-match '" + match.string() + "' --out '" + (m_dir / "out").string() + "'",
@@ -475,9 +476,9 @@ TEST_F(WorldMatch, AMatchRobotsCpuReportReachesTheSnapshotsAndTheSummary) {
         << summary;
     EXPECT_GT(std::stoi(m[1]), 50) << "SlowMove's effector runs dry\n" << summary;
     // aibo-match prints it under the robot's line.
-    EXPECT_TRUE(std::regex_search(r.out, std::regex("\n +slowEye +" + std::to_string(handlers) +
-                                                    " +[0-9.]+% .* " + std::to_string(skipped) +
-                                                    " +[0-9]+\n")))
+    EXPECT_TRUE(std::regex_search(
+        r.out, std::regex("\n +slowEye +" + std::to_string(handlers) + " +[0-9.]+% .* " +
+                          std::to_string(skipped) + " +[0-9]+\n")))
         << r.out;
 
     // The recording: snapshots carry the report, and the last one the report of the last
@@ -494,14 +495,15 @@ TEST_F(WorldMatch, AMatchRobotsCpuReportReachesTheSnapshotsAndTheSummary) {
     EXPECT_NE(first_with_cpu.find("\"model\":\"ers210\""), std::string::npos) << first_with_cpu;
     ASSERT_TRUE(std::regex_search(
         last, m,
-        std::regex("\\{\"object\":\"slowEye\",\"handlers\":([0-9]+),[^}]*\"images_skipped\":([0-9]+)")))
+        std::regex(
+            "\\{\"object\":\"slowEye\",\"handlers\":([0-9]+),[^}]*\"images_skipped\":([0-9]+)")))
         << last;
     EXPECT_EQ(std::stoi(m[1]), handlers) << last;
     EXPECT_EQ(std::stoi(m[2]), skipped) << last;
     // The first report is a second in: fewer images skipped than at the end.
     std::smatch early;
-    ASSERT_TRUE(std::regex_search(first_with_cpu, early,
-                                  std::regex("\"images_skipped\":([0-9]+)")));
+    ASSERT_TRUE(
+        std::regex_search(first_with_cpu, early, std::regex("\"images_skipped\":([0-9]+)")));
     EXPECT_LT(std::stoi(early[1]), skipped);
 }
 

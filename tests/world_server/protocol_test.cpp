@@ -453,11 +453,11 @@ TEST(WorldProtocol, ACpuReportLaysOutTickModelFactorTimeAndLastFirst) {
     ASSERT_EQ(frame[4], static_cast<uint8_t>(world::MessageType::CPU_REPORT));
     EXPECT_STREQ(world::TypeName(frame[4]), "CpuReport");
     const uint8_t* p = frame.data() + world::FRAME_HEADER_SIZE;
-    EXPECT_EQ(p[0] | p[1] << 8, 249);               // tick
-    EXPECT_EQ(p[4] | p[5] << 8, 6);                 // the model's length, then "ers210"
+    EXPECT_EQ(p[0] | p[1] << 8, 249);  // tick
+    EXPECT_EQ(p[4] | p[5] << 8, 6);    // the model's length, then "ers210"
     EXPECT_EQ(std::string(reinterpret_cast<const char*>(p + 6), 6), "ers210");
-    EXPECT_EQ(p[12 + 8 + 8], 0);                    // last (no), after factor and time
-    EXPECT_EQ(p[12 + 8 + 8 + 1], 2);                // two objects
+    EXPECT_EQ(p[12 + 8 + 8], 0);      // last (no), after factor and time
+    EXPECT_EQ(p[12 + 8 + 8 + 1], 2);  // two objects
 }
 
 TEST(WorldProtocol, ACpuReportsBadValuesFail) {

@@ -816,9 +816,8 @@ TEST(WorldHost, ARobotsCpuReportReachesTheMonitorAndTheSummary) {
     first.tick = a.tick;
     ASSERT_TRUE(a.client->Send(world::Message{first}));
     Round({&a, &b}, {Walk(0, 0), Walk(0, 0)});
-    const std::string text = world.OnWorld([](auto& h) {
-        return world::SnapshotJson(h.Snapshot(), h.RobotInfo(), false, 1.0, 0);
-    });
+    const std::string text = world.OnWorld(
+        [](auto& h) { return world::SnapshotJson(h.Snapshot(), h.RobotInfo(), false, 1.0, 0); });
     const nlohmann::json snapshot = nlohmann::json::parse(text);
     ASSERT_EQ(snapshot["robots"].size(), 2u) << text;
     const nlohmann::json& cpu = snapshot["robots"][0]["cpu"];
@@ -826,11 +825,15 @@ TEST(WorldHost, ARobotsCpuReportReachesTheMonitorAndTheSummary) {
     EXPECT_EQ(cpu["factor"], 300.0) << text;
     EXPECT_EQ(cpu["last"], false) << text;
     ASSERT_EQ(cpu["objects"].size(), 1u) << text;
-    EXPECT_EQ(cpu["objects"][0],
-              nlohmann::json({{"object", "slowEye"}, {"handlers", 13}, {"cpu_percent", 81.5},
-                              {"p50_us", 60000}, {"p90_us", 62000}, {"p99_us", 70000},
-                              {"max_us", 71000}, {"images_skipped", 12},
-                              {"effector_underruns", 0}}))
+    EXPECT_EQ(cpu["objects"][0], nlohmann::json({{"object", "slowEye"},
+                                                 {"handlers", 13},
+                                                 {"cpu_percent", 81.5},
+                                                 {"p50_us", 60000},
+                                                 {"p90_us", 62000},
+                                                 {"p99_us", 70000},
+                                                 {"max_us", 71000},
+                                                 {"images_skipped", 12},
+                                                 {"effector_underruns", 0}}))
         << text;
     // A robot without --cpu sends none and shows none.
     EXPECT_FALSE(snapshot["robots"][1].contains("cpu")) << text;

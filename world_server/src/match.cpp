@@ -142,8 +142,8 @@ std::string ParseWorld(const std::vector<std::string>& keys, const std::vector<s
 
 std::string ParseRobot(const std::vector<std::string>& keys, const std::vector<std::string>& values,
                        MatchRobot* r) {
-    static const std::vector<std::string> KNOWN = {"name", "team", "ms", "start", "ip",
-                                                   "net_port_offset", "cpu"};
+    static const std::vector<std::string> KNOWN = {
+        "name", "team", "ms", "start", "ip", "net_port_offset", "cpu"};
     std::set<std::string> seen;
     for (size_t i = 0; i < keys.size(); ++i) {
         const std::string& k = keys[i];
@@ -350,9 +350,9 @@ SummaryParse ParseSummary(const std::string& text, const std::string& file) {
             }
         } else if (w[0] == "cpu") {
             CpuSummaryLine line;
-            static const char* const KEYS[] = {"handlers", "cpu_percent", "p50_us", "p90_us",
+            static const char* const KEYS[] = {"handlers", "cpu_percent", "p50_us",  "p90_us",
                                                "p99_us",   "max_us",      "skipped", "underruns"};
-            long long* integers[] = {&line.handlers, nullptr,      &line.p50_us, &line.p90_us,
+            long long* integers[] = {&line.handlers, nullptr,      &line.p50_us,  &line.p90_us,
                                      &line.p99_us,   &line.max_us, &line.skipped, &line.underruns};
             bool ok = w.size() == 3 + 2 * 8;
             for (size_t k = 0; ok && k < 8; ++k) {
@@ -362,8 +362,9 @@ SummaryParse ParseSummary(const std::string& text, const std::string& file) {
                                   : ParseDouble(value, &line.cpu_percent) && line.cpu_percent >= 0);
             }
             if (!ok)
-                return fail("expected 'cpu NAME OBJECT handlers H cpu_percent P p50_us A p90_us B "
-                            "p99_us C max_us D skipped K underruns U'");
+                return fail(
+                    "expected 'cpu NAME OBJECT handlers H cpu_percent P p50_us A p90_us B "
+                    "p99_us C max_us D skipped K underruns U'");
             line.object = w[2];
             for (RobotSummary& r : s.robots) {
                 if (r.name == w[1]) r.cpu.push_back(line);
@@ -869,15 +870,15 @@ int RunMatch(const MatchSpec& spec, const LaunchOptions& options, std::ostream& 
         if (found && !found->cpu.empty()) {
             // Its robot's CPU report (cpu=), as aibo-robot prints it at the end of a run.
             o << "    " << std::left << std::setw(22) << "object" << std::right << std::setw(9)
-              << "handlers" << std::setw(8) << "cpu%" << std::setw(10) << "p50_us"
-              << std::setw(10) << "p90_us" << std::setw(10) << "p99_us" << std::setw(10)
-              << "max_us" << std::setw(9) << "skipped" << std::setw(10) << "underruns" << "\n";
+              << "handlers" << std::setw(8) << "cpu%" << std::setw(10) << "p50_us" << std::setw(10)
+              << "p90_us" << std::setw(10) << "p99_us" << std::setw(10) << "max_us" << std::setw(9)
+              << "skipped" << std::setw(10) << "underruns"
+              << "\n";
             for (const CpuSummaryLine& c : found->cpu) {
-                o << "    " << std::left << std::setw(22) << c.object << std::right
-                  << std::setw(9) << c.handlers << std::setw(7) << c.cpu_percent << "%"
-                  << std::setw(10) << c.p50_us << std::setw(10) << c.p90_us << std::setw(10)
-                  << c.p99_us << std::setw(10) << c.max_us << std::setw(9) << c.skipped
-                  << std::setw(10) << c.underruns << "\n";
+                o << "    " << std::left << std::setw(22) << c.object << std::right << std::setw(9)
+                  << c.handlers << std::setw(7) << c.cpu_percent << "%" << std::setw(10) << c.p50_us
+                  << std::setw(10) << c.p90_us << std::setw(10) << c.p99_us << std::setw(10)
+                  << c.max_us << std::setw(9) << c.skipped << std::setw(10) << c.underruns << "\n";
             }
         }
     }

@@ -15,9 +15,9 @@ constexpr size_t MAX_CPU_REPORT_OBJECTS = 256;
 
 // One object's line of a CpuReport: what `aibo-robot --cpu` prints at the end of a run.
 struct CpuObjectLine {
-    std::string object;  // its name in OBJECT.CFG's tree (MAX_NAME_LENGTH)
-    uint64_t handlers = 0;       // handlers measured
-    double cpu_percent = 0.0;    // their cost against the virtual time so far, in % of one CPU
+    std::string object;        // its name in OBJECT.CFG's tree (MAX_NAME_LENGTH)
+    uint64_t handlers = 0;     // handlers measured
+    double cpu_percent = 0.0;  // their cost against the virtual time so far, in % of one CPU
     // Their costs on the modelled CPU (microseconds): median, 90th, 99th percentile, largest.
     uint64_t p50_us = 0, p90_us = 0, p99_us = 0, max_us = 0;
     uint64_t images_skipped = 0;      // images it was too busy for
