@@ -258,7 +258,8 @@ int main(int argc, char** argv) {
         "--cpu", "MODEL",
         "ers210, ers210a or host: each handler's CPU time on the host,\n"
         "scaled for the model, keeps its object busy (its messages wait,\n"
-        "images it was too busy for are skipped); a report at the end\n"
+        "images it was too busy for are skipped); a report at the end,\n"
+        "and with --world to the world once a virtual second (the monitor)\n"
         "(default: every message costs --message-cost, deterministic)",
         [&](const std::string& text) -> std::string {
             std::optional<aperios::CpuModel> model = aperios::ParseCpuModel(text.c_str());
