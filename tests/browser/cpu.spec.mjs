@@ -11,17 +11,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 
-const SKIP = 77;
-const CHROMIUM = process.env.AIBO_CHROMIUM || '/usr/bin/chromium';
-
-function option(name, fallback) {
-  const i = process.argv.indexOf(name);
-  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
-}
-
-function fail(message) {
-  throw new Error(message);
-}
+import { CHROMIUM, SKIP, chromiumOrSkip, fail, option, worldPorts } from './common.mjs';
 
 // The page's cells for one object of the report, as monitor.js writes them.
 function expectedCells(o) {
@@ -30,35 +20,9 @@ function expectedCells(o) {
           (o.p99_us / 1000).toFixed(1), String(o.images_skipped), String(o.effector_underruns)];
 }
 
-// The world's ports, from its "listening on" and "monitor at" lines.
-function ports(world) {
-  return new Promise((resolve, reject) => {
-    let worldPort = null;
-    let monitorUrl = null;
-    world.stdout.on('data', (d) => {
-      const s = String(d);
-      let m = /listening on [0-9.]+:(\d+)/.exec(s);
-      if (m) worldPort = m[1];
-      m = /monitor at (http:\/\/[0-9.:]+\/)/.exec(s);
-      if (m) monitorUrl = m[1];
-      if (worldPort && monitorUrl) resolve({ worldPort, monitorUrl });
-    });
-    world.on('exit', (code) => reject(new Error(`aibo-world ended (${code})`)));
-  });
-}
-
 async function main() {
-  if (!fs.existsSync(CHROMIUM)) {
-    console.log(`SKIP: no chromium at ${CHROMIUM} (apt-get install chromium)`);
-    return SKIP;
-  }
-  let chromium;
-  try {
-    ({ chromium } = await import('playwright-core'));
-  } catch (e) {
-    console.log('SKIP: playwright-core is not installed (cd tests/browser && npm ci)');
-    return SKIP;
-  }
+  const chromium = await chromiumOrSkip();
+  if (!chromium) return SKIP;
   const bin = option('--bin', null);
   const samples = option('--ms', null);
   if (!bin || !fs.existsSync(path.join(bin, 'aibo-world'))) fail(`no aibo-world in ${bin}`);
@@ -75,7 +39,7 @@ async function main() {
   const robots = [];
   let browser = null;
   try {
-    const { worldPort, monitorUrl } = await ports(world);
+    const { worldPort, monitorUrl } = await worldPorts(world);
     const robot = (name, tree, extra) => spawn(path.join(bin, 'aibo-robot'),
       [path.join(samples, tree, 'MS'), '--world', `127.0.0.1:${worldPort}`, '--name', name,
        '--realtime', '--duration', '60', ...extra], { stdio: 'ignore' });

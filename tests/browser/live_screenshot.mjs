@@ -7,6 +7,8 @@
 import { chromium } from 'playwright-core';
 import { spawn } from 'node:child_process';
 
+import { worldPorts } from './common.mjs';
+
 const [build, out] = process.argv.slice(2);
 if (!out) {
   console.error('usage: live_screenshot.mjs BUILD_DIR OUT.png');
@@ -16,18 +18,7 @@ const bin = `${build}/bin`;
 const chaser = `${build}/sample_robots/Chaser/MS`;
 const world = spawn(`${bin}/aibo-world`, ['--port', '0', '--monitor', '0', '--wait-for', '2',
   '--duration', '60', '--realtime', '--place', 'red1=-600,-200,20', '--place', 'blue1=900,300,200']);
-const ports = await new Promise((resolve, reject) => {
-  let worldPort, monitorUrl;
-  world.stdout.on('data', (d) => {
-    const s = String(d);
-    let m = /listening on [0-9.]+:(\d+)/.exec(s);
-    if (m) worldPort = m[1];
-    m = /monitor at (http:\/\/[0-9.:]+\/)/.exec(s);
-    if (m) monitorUrl = m[1];
-    if (worldPort && monitorUrl) resolve({ worldPort, monitorUrl });
-  });
-  world.on('exit', (code) => reject(new Error(`aibo-world ended (${code})`)));
-});
+const ports = await worldPorts(world);
 const robots = ['red1', 'blue1'].map((name) => spawn(`${bin}/aibo-robot`, [chaser, '--world',
   `127.0.0.1:${ports.worldPort}`, '--name', name, '--team', name.slice(0, -1), '--realtime']));
 const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: ['--no-sandbox'] });

@@ -13,34 +13,16 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-const SKIP = 77;
-const CHROMIUM = process.env.AIBO_CHROMIUM || '/usr/bin/chromium';
+import { CHROMIUM, SKIP, chromiumOrSkip, fail, option } from './common.mjs';
+
 // Within a few pixels: the canvas draws about 5 mm per pixel.
 const PLACE_TOLERANCE_MM = 30;
 const CAMERA_FIXTURE = new URL('../../docs/images/camera_robot_view.png', import.meta.url);
 const TEAM_RGB = { red: [0xe5, 0x39, 0x35], blue: [0x1e, 0x88, 0xe5] };
 
-function option(name, fallback) {
-  const i = process.argv.indexOf(name);
-  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
-}
-
-function fail(message) {
-  throw new Error(message);
-}
-
 async function main() {
-  if (!fs.existsSync(CHROMIUM)) {
-    console.log(`SKIP: no chromium at ${CHROMIUM} (apt-get install chromium)`);
-    return SKIP;
-  }
-  let chromium;
-  try {
-    ({ chromium } = await import('playwright-core'));
-  } catch (e) {
-    console.log('SKIP: playwright-core is not installed (cd tests/browser && npm ci)');
-    return SKIP;
-  }
+  const chromium = await chromiumOrSkip();
+  if (!chromium) return SKIP;
   const demoPath = option('--demo', null);
   if (!demoPath || !fs.existsSync(demoPath)) fail(`no aibo-monitor-demo at ${demoPath}`);
   const screenshot = option('--screenshot', null);
