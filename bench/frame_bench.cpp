@@ -64,6 +64,16 @@ Renderer& SharedRenderer() {
     return renderer;
 }
 
+// The reference: every face drawn, back faces too.
+Renderer& AllFacesRenderer() {
+    static Renderer renderer(Field(), SENSOR_WIDTH, SENSOR_HEIGHT, [] {
+        RenderOptions all;
+        all.cull_back_faces = false;
+        return all;
+    }());
+    return renderer;
+}
+
 // The head camera with the neck's pan `pan_offset` radians from the
 // scenario's: the pose a panning head has at one band's time.
 CameraPose HeadPose(double pan_offset) {
@@ -172,6 +182,67 @@ void Render(benchmark::State& state) {
 }
 BENCHMARK(Render)->Arg(1)->Arg(8)->Arg(15)->Arg(42)->MeasureProcessCPUTime()->Unit(
     benchmark::kMicrosecond);
+
+// The 4 v 4's kick-off (data/matches/full_4v4.match) from red1's camera, level head looking
+// down the field at the blue half: the render alone in 1 or 4 bands (a moving head's usual
+// plan in that match), with the seven other robots or with its own body only, by the
+// emulator's renderer or by the reference that draws every face (third argument 0).
+const WorldState& KickOff() {
+    static const WorldState state = [] {
+        WorldState w;
+        w.has_ball = true;
+        w.ball.colour = BallColour::ORANGE;
+        w.ball.position[0] = 0;
+        w.ball.position[1] = 0;
+        w.ball.position[2] = 42;
+        const double at[8][3] = {{-1000, 0, 0},     {-1900, 0, 0},    {-1200, 700, 0},
+                                 {-1200, -700, 0},  {1000, 0, 180},   {1900, 0, 180},
+                                 {1200, 700, 180},  {1200, -700, 180}};
+        for (int i = 0; i < 8; ++i) {
+            RobotState r;
+            r.team = i < 4 ? Team::RED : Team::BLUE;
+            r.x = at[i][0];
+            r.y = at[i][1];
+            r.heading = at[i][2] * DEG;
+            r.joints.tilt = -10 * DEG;
+            w.robots.push_back(r);
+        }
+        return w;
+    }();
+    return state;
+}
+
+void RenderMatch(benchmark::State& state) {
+    const int bands = static_cast<int>(state.range(0));
+    WorldState world = KickOff();
+    if (state.range(1) == 0) world.robots.resize(1);
+    Renderer& renderer = state.range(2) == 0 ? AllFacesRenderer() : SharedRenderer();
+    RgbImage image(SENSOR_WIDTH, SENSOR_HEIGHT);
+    std::uint64_t frame = 0;
+    int robots = 0;
+    for (auto _ : state) {
+        RobotState self = world.robots[0];
+        self.joints.pan = (frame++ & 1) ? 1e-9 : 0.0;
+        const CameraPose pose = RobotCameraPose(self);
+        robots = 0;
+        for (int b = 0; b < bands; ++b) {
+            renderer.RenderRows(pose, world, b * SENSOR_HEIGHT / bands,
+                                (b + 1) * SENSOR_HEIGHT / bands, image, 0);
+            robots += renderer.LastStats().robots_drawn;
+        }
+        benchmark::DoNotOptimize(image.rgb.data());
+    }
+    state.counters["robots_drawn"] = robots;
+}
+BENCHMARK(RenderMatch)
+    ->Args({1, 0, 1})
+    ->Args({1, 1, 1})
+    ->Args({4, 0, 1})
+    ->Args({4, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({4, 1, 0})
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMicrosecond);
 
 // The stages after the render, on one rendered frame: Process (full) and the
 // filters, each alone.

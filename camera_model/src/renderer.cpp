@@ -66,18 +66,26 @@ public:
                 ch(c.b),
                 255};
     }
-    void Triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+    // A triangle wound counter-clockwise seen from the side `outward`
+    // points to (OpenGL's front face), whichever order its corners come in:
+    // every shape is closed or seen from one side only, so the renderer
+    // culls the faces turned away from the camera.
+    void Triangle(const Vertex& a, const Vertex& b, const Vertex& c, const Vec3d& outward) {
+        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+        const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+        const double facing = (uy * vz - uz * vy) * outward.x + (uz * vx - ux * vz) * outward.y +
+                              (ux * vy - uy * vx) * outward.z;
         vertices.push_back(a);
-        vertices.push_back(b);
-        vertices.push_back(c);
+        vertices.push_back(facing < 0.0 ? c : b);
+        vertices.push_back(facing < 0.0 ? b : c);
     }
-    // A flat quad a b c d (either winding; nothing is back-face culled).
+    // A flat quad a b c d (either winding), its front on the side of n.
     void Quad(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& n,
               const Rgb& colour) {
         const Vertex va = Lit(a, n, colour), vb = Lit(b, n, colour), vc = Lit(c, n, colour),
                      vd = Lit(d, n, colour);
-        Triangle(va, vb, vc);
-        Triangle(va, vc, vd);
+        Triangle(va, vb, vc, n);
+        Triangle(va, vc, vd, n);
     }
     void OrientedBoxFaces(const OrientedBox& box, const Rgb& colour) {
         for (int axis = 0; axis < 3; ++axis) {
@@ -118,12 +126,13 @@ public:
             const Vec3d t0{b0.x, b0.y, c.z1}, t1{b1.x, b1.y, c.z1};
             const Vertex vb0 = Lit(b0, n0, colour), vb1 = Lit(b1, n1, colour),
                          vt0 = Lit(t0, n0, colour), vt1 = Lit(t1, n1, colour);
-            Triangle(vb0, vb1, vt1);
-            Triangle(vb0, vt1, vt0);
+            const Vec3d side{n0.x + n1.x, n0.y + n1.y, 0};
+            Triangle(vb0, vb1, vt1, side);
+            Triangle(vb0, vt1, vt0, side);
             Triangle(Lit({c.x, c.y, c.z1}, {0, 0, 1}, colour), Lit(t0, {0, 0, 1}, colour),
-                     Lit(t1, {0, 0, 1}, colour));
+                     Lit(t1, {0, 0, 1}, colour), {0, 0, 1});
             Triangle(Lit({c.x, c.y, c.z0}, {0, 0, -1}, colour), Lit(b0, {0, 0, -1}, colour),
-                     Lit(b1, {0, 0, -1}, colour));
+                     Lit(b1, {0, 0, -1}, colour), {0, 0, -1});
         }
     }
     void FlatRing(const Ring& r, const Rgb& colour) {
@@ -149,8 +158,10 @@ public:
                 const Vec3d a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
                 const Vertex va = Lit(a, a, colour), vb = Lit(b, b, colour), vc = Lit(c, c, colour),
                              vd = Lit(d, d, colour);
-                Triangle(va, vb, vc);
-                Triangle(va, vc, vd);
+                const Vec3d out{a.x + b.x + c.x + d.x, a.y + b.y + c.y + d.y,
+                                a.z + b.z + c.z + d.z};
+                Triangle(va, vb, vc, out);
+                Triangle(va, vc, vd, out);
             }
         }
     }
@@ -270,6 +281,7 @@ Intrinsics Ers210Intrinsics(int width, int height) {
 struct Renderer::Impl {
     FieldScene scene;
     Intrinsics k;
+    RenderOptions options;
     // The context of each buffer height, the first (the whole image's) made
     // by the constructor, the others as bands need them, sharing its lists.
     std::vector<std::pair<int, OSMesaContext>> contexts;
@@ -376,7 +388,17 @@ struct Renderer::Impl {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_LIGHTING);
-        glDisable(GL_CULL_FACE);
+        // Every triangle is wound counter-clockwise seen from outside its
+        // shape (Mesh::Triangle): the faces turned away are hidden behind
+        // the shape's front ones, and skipping them halves what llvmpipe
+        // sets up and rasterises.
+        if (options.cull_back_faces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            glFrontFace(GL_CCW);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
         glShadeModel(GL_SMOOTH);
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
@@ -552,13 +574,15 @@ struct Renderer::Impl {
     }
 };
 
-Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new Impl) {
+Renderer::Renderer(const FieldScene& scene, int width, int height, const RenderOptions& options)
+    : m_impl(new Impl) {
     if (width <= 0 || height <= 0) throw std::runtime_error("renderer size must be positive");
     // One llvmpipe thread unless the user chose otherwise: the emulator runs
     // one renderer per robot, and its frames are small.
     setenv("LP_NUM_THREADS", "0", 0);
     Impl& m = *m_impl;
     m.scene = scene;
+    m.options = options;
     m.k = Ers210Intrinsics(width, height);
     m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
     m.MakeCurrent(height);

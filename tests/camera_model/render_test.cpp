@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -360,6 +361,65 @@ TEST_F(RenderTest, RenderersTakeTurnsInOneThread) {
     small.Render(pose, state, small_again);
     EXPECT_EQ(alone.rgb, again.rgb);
     EXPECT_EQ(small_alone.rgb, small_again.rgb);
+}
+
+TEST_F(RenderTest, BackFacesCulledChangeAlmostNoPixel) {
+    // The renderer skips the faces turned away from the camera; the reference
+    // draws every face. Views of the field, the ball near and far, robots near
+    // and far in both colours and the robot's own legs: the same pixels but
+    // for a few on outlines, each the colour of a neighbour (CompareRows).
+    camera::RenderOptions all_faces;
+    all_faces.cull_back_faces = false;
+    camera::Renderer reference(*s_scene, camera::SENSOR_WIDTH, camera::SENSOR_HEIGHT, all_faces);
+    camera::WorldState kick_off;
+    kick_off.has_ball = true;
+    kick_off.ball.position[2] = 42;
+    const double at[8][3] = {{-1000, 0, 0},    {-1900, 0, 0},   {-1200, 700, 0},
+                             {-1200, -700, 0}, {1000, 0, 180},  {1900, 0, 180},
+                             {-700, 150, 150}, {1200, -700, 180}};
+    for (int i = 0; i < 8; ++i) {
+        camera::RobotState r;
+        r.team = i < 4 || i == 6 ? camera::Team::RED : camera::Team::BLUE;
+        r.x = at[i][0];
+        r.y = at[i][1];
+        r.heading = at[i][2] * DEG;
+        kick_off.robots.push_back(r);
+    }
+    camera::RobotState looking_down = kick_off.robots[0];
+    looking_down.joints.tilt = -80 * DEG;
+    looking_down.joints.pan = 30 * DEG;
+    looking_down.joints.legs[0] = {30 * DEG, 10 * DEG, 30 * DEG};
+    struct View {
+        camera::CameraPose pose;
+        camera::WorldState state;
+    };
+    const camera::WorldState pink = camera::LoadScenario(DATA + "scenarios/pink_ball.scenario");
+    const camera::WorldState two = camera::LoadScenario(DATA + "scenarios/match_2v2.scenario");
+    camera::WorldState down = kick_off;
+    down.robots[0] = looking_down;
+    const View views[] = {
+        {camera::RobotCameraPose(pink.robots[0]), pink},
+        {camera::MakeCameraPose(-1000, 200, 150, 0, -5 * DEG, 0), two},
+        {camera::RobotCameraPose(kick_off.robots[0]), kick_off},
+        {camera::RobotCameraPose(looking_down), down},
+        {camera::MakeCameraPose(2200, -600, 300, 150 * DEG, -15 * DEG, 0), kick_off},
+        {camera::MakeCameraPose(0, -300, 100, 90 * DEG, -10 * DEG, 0), kick_off},
+    };
+    int changed = 0, total = 0, robots = 0;
+    for (const View& v : views) {
+        camera::RgbImage culled, every;
+        s_renderer->Render(v.pose, v.state, culled, &v == &views[2] || &v == &views[3] ? 0 : -1);
+        robots += s_renderer->LastStats().robots_drawn;
+        reference.Render(v.pose, v.state, every, &v == &views[2] || &v == &views[3] ? 0 : -1);
+        const Differences d = CompareRows(every, culled, 0, every.height, 0);
+        EXPECT_EQ(d.other, 0) << "view " << (&v - views);
+        changed += d.shaded;
+        total += every.width * every.height;
+    }
+    std::printf("back faces culled: %d of %d pixels changed, %d robots drawn\n", changed, total,
+                robots);
+    EXPECT_GE(robots, 12);
+    EXPECT_LE(changed, total / 10000);  // 0.01 %
 }
 
 TEST(RobotCamera, HeadCameraFollowsTheJoints) {

@@ -65,6 +65,18 @@ struct RenderStats {
     bool reused = false;
 };
 
+// How much of the scene a renderer draws. The defaults are the emulator's;
+// the others give the reference the tests and benchmarks compare against.
+struct RenderOptions {
+    // Skip the faces of the field's shapes, the ball and the robots that are
+    // turned away from the camera. Each shape is closed (or, the field's
+    // flat rings, seen from above only), so its front faces hide its back
+    // ones: the pixels are those of drawing both but for a few on a shape's
+    // outline, where a back face's depth rounds level with the front's
+    // (RenderTest.BackFacesCulledChangeAlmostNoPixel).
+    bool cull_back_faces = true;
+};
+
 // A renderer owns its OSMesa contexts (one for each height of band buffer,
 // made on first use) and is used from one thread at a time; several
 // renderers may take turns in one thread (each call makes its own context
@@ -75,7 +87,7 @@ public:
     // once. Throws std::runtime_error if OSMesa cannot make a context (so may
     // a band of a new height, the first time).
     explicit Renderer(const FieldScene& scene, int width = SENSOR_WIDTH,
-                      int height = SENSOR_HEIGHT);
+                      int height = SENSOR_HEIGHT, const RenderOptions& options = {});
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
