@@ -81,28 +81,37 @@ void KelvinRgb(double kelvin, double rgb[3]) {
     rgb[2] = b / g;
 }
 
-// Box blur of `length` pixels along a row (step 3) or a column (step
-// 3 * width) of one channel, edges repeated: a running sum over a padded
-// copy, O(1) per pixel whatever the length.
-void BoxLine(std::uint8_t* base, int count, int step, int length, std::vector<int>& pad) {
+// Box blur of `length` rows down every column of an interleaved image,
+// edge rows repeated: a running sum per byte of the row, whole rows added and
+// taken off at a time (so the loops run along the rows and vectorise).
+// `source` keeps the rows before they are overwritten.
+void BoxColumns(RgbImage& image, int length, std::vector<std::uint8_t>& source,
+                std::vector<int>& sums) {
+    const int h = image.height, row_len = image.width * 3;
     const int before = (length - 1) / 2, after = length - 1 - before;
-    pad.resize(static_cast<std::size_t>(count + length));
-    int* p = pad.data();
-    for (int i = 0; i < before; ++i) *p++ = base[0];
-    for (int i = 0; i < count; ++i) *p++ = base[i * step];
-    for (int i = 0; i < after; ++i) *p++ = base[(count - 1) * step];
-    int sum = 0;
-    for (int i = 0; i < length; ++i) sum += pad[static_cast<std::size_t>(i)];
+    source.assign(image.rgb.begin(), image.rgb.end());
+    auto row = [&](int y) {
+        return source.data() + static_cast<std::size_t>(std::clamp(y, 0, h - 1)) * row_len;
+    };
+    sums.assign(static_cast<std::size_t>(row_len), 0);
+    int* sum = sums.data();
+    for (int k = -before; k <= after; ++k) {
+        const std::uint8_t* r = row(k);
+        for (int i = 0; i < row_len; ++i) sum[i] += r[i];
+    }
     // Division by the length as a Q16 reciprocal: sum <= 255 * length keeps
     // sum * inverse within 32 bits.
     const std::uint32_t inverse =
         (65536u + static_cast<std::uint32_t>(length) / 2) / static_cast<std::uint32_t>(length);
-    for (int i = 0; i < count; ++i) {
-        std::uint32_t v = (static_cast<std::uint32_t>(sum) * inverse + 32768u) >> 16;
-        base[i * step] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
-        if (i + 1 < count) {
-            sum += pad[static_cast<std::size_t>(i + length)] - pad[static_cast<std::size_t>(i)];
+    for (int y = 0; y < h; ++y) {
+        std::uint8_t* out = image.Row(y);
+        for (int i = 0; i < row_len; ++i) {
+            std::uint32_t v = (static_cast<std::uint32_t>(sum[i]) * inverse + 32768u) >> 16;
+            out[i] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
         }
+        if (y + 1 == h) break;
+        const std::uint8_t *in = row(y + 1 + after), *gone = row(y - before);
+        for (int i = 0; i < row_len; ++i) sum[i] += in[i] - gone[i];
     }
 }
 
@@ -147,40 +156,6 @@ CmosModel::CmosModel(const CmosProfile& profile, int width, int height)
     m_mm_y = profile.MmPerPixelY() * SENSOR_HEIGHT / h;
     m_focal_px = profile.focal_mm / m_mm_x;
 
-    // The remap: output pixel p of the distorted image samples the ideal
-    // image where the division model puts it, u = u~ / (1 + k r~^2), the
-    // exact inverse of the paper's u~ = 2u / (1 + sqrt(1 - 4k r^2)).
-    m_src_offset.resize(n);
-    std::vector<double> frac(n * 4);  // the four bilinear weights, before vignetting
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            double sx, sy;
-            SourcePosition(x, y, sx, sy);
-            std::size_t i = static_cast<std::size_t>(y) * w + x;
-            double* f = &frac[i * 4];
-            if (!profile.distortion_bilinear) {
-                int ix = std::clamp(static_cast<int>(std::floor(sx)), 0, w - 2);
-                int iy = std::clamp(static_cast<int>(std::floor(sy)), 0, h - 2);
-                int nx = std::clamp(static_cast<int>(std::floor(sx)), 0, w - 1) - ix;
-                int ny = std::clamp(static_cast<int>(std::floor(sy)), 0, h - 1) - iy;
-                m_src_offset[i] = (iy * w + ix) * 3;
-                f[0] = f[1] = f[2] = f[3] = 0.0;
-                f[ny * 2 + nx] = 1.0;
-                continue;
-            }
-            // Bilinear between pixel centres, edges clamped.
-            double fx = std::clamp(sx - 0.5, 0.0, w - 1.0), fy = std::clamp(sy - 0.5, 0.0, h - 1.0);
-            int x0 = std::min(static_cast<int>(fx), w - 2),
-                y0 = std::min(static_cast<int>(fy), h - 2);
-            double ax = fx - x0, ay = fy - y0;
-            m_src_offset[i] = (y0 * w + x0) * 3;
-            f[0] = (1 - ax) * (1 - ay);
-            f[1] = ax * (1 - ay);
-            f[2] = (1 - ax) * ay;
-            f[3] = ax * ay;
-        }
-    }
-
     // Vignetting gain, radial profile times a seeded per-pixel factor whose
     // spread grows with the distance from the centre.
     std::uint64_t rng = profile.seed * 0x2545F4914F6CDD1Dull + 1;
@@ -197,24 +172,55 @@ CmosModel::CmosModel(const CmosProfile& profile, int width, int height)
         }
     }
 
-    // The remap's weights in Q12, with and without the vignetting gain
-    // folded in, each rounded so that their sum is the gain exactly.
-    auto weights = [&](bool vignette, std::vector<std::uint16_t>& out) {
-        out.resize(n * 4);
-        for (std::size_t i = 0; i < n; ++i) {
-            int total = vignette ? m_vignette_q12[i] : 4096;
-            int sum = 0, big = 0;
-            for (int k = 0; k < 4; ++k) {
-                int q = static_cast<int>(std::lround(frac[i * 4 + k] * total));
-                out[i * 4 + k] = static_cast<std::uint16_t>(q);
-                sum += q;
-                if (frac[i * 4 + k] > frac[i * 4 + big]) big = k;
-            }
-            out[i * 4 + big] = static_cast<std::uint16_t>(out[i * 4 + big] + total - sum);
+    // The remap: output pixel p of the distorted image samples the ideal
+    // image where the division model puts it, u = u~ / (1 + k r~^2), the
+    // exact inverse of the paper's u~ = 2u / (1 + sqrt(1 - 4k r^2)). Its four
+    // bilinear weights in Q12, with and without the vignetting gain folded
+    // in, each rounded so that their sum is the gain exactly.
+    m_src_offset.resize(n);
+    m_weights_plain.resize(n * 4);
+    m_weights_vignette.resize(n * 4);
+    auto weights = [&](const double f[4], int total, std::uint16_t* out) {
+        int sum = 0, big = 0;
+        for (int k = 0; k < 4; ++k) {
+            int q = static_cast<int>(std::lround(f[k] * total));
+            out[k] = static_cast<std::uint16_t>(q);
+            sum += q;
+            if (f[k] > f[big]) big = k;
         }
+        out[big] = static_cast<std::uint16_t>(out[big] + total - sum);
     };
-    weights(false, m_weights_plain);
-    weights(profile.vignetting, m_weights_vignette);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            double sx, sy;
+            SourcePosition(x, y, sx, sy);
+            std::size_t i = static_cast<std::size_t>(y) * w + x;
+            double f[4];
+            if (!profile.distortion_bilinear) {
+                int ix = std::clamp(static_cast<int>(std::floor(sx)), 0, w - 2);
+                int iy = std::clamp(static_cast<int>(std::floor(sy)), 0, h - 2);
+                int nx = std::clamp(static_cast<int>(std::floor(sx)), 0, w - 1) - ix;
+                int ny = std::clamp(static_cast<int>(std::floor(sy)), 0, h - 1) - iy;
+                m_src_offset[i] = (iy * w + ix) * 3;
+                f[0] = f[1] = f[2] = f[3] = 0.0;
+                f[ny * 2 + nx] = 1.0;
+            } else {
+                // Bilinear between pixel centres, edges clamped.
+                double fx = std::clamp(sx - 0.5, 0.0, w - 1.0),
+                       fy = std::clamp(sy - 0.5, 0.0, h - 1.0);
+                int x0 = std::min(static_cast<int>(fx), w - 2),
+                    y0 = std::min(static_cast<int>(fy), h - 2);
+                double ax = fx - x0, ay = fy - y0;
+                m_src_offset[i] = (y0 * w + x0) * 3;
+                f[0] = (1 - ax) * (1 - ay);
+                f[1] = ax * (1 - ay);
+                f[2] = (1 - ax) * ay;
+                f[3] = ax * ay;
+            }
+            weights(f, 4096, &m_weights_plain[i * 4]);
+            weights(f, profile.vignetting ? m_vignette_q12[i] : 4096, &m_weights_vignette[i * 4]);
+        }
+    }
     m_vignette3_q12.resize(n * 3);
     for (std::size_t i = 0; i < n * 3; ++i) m_vignette3_q12[i] = m_vignette_q12[i / 3];
 
@@ -379,6 +385,12 @@ void CmosModel::MotionBlurLength(const FrameMotion& motion, const CameraSettings
 
 void CmosModel::MotionBlur(const FrameMotion& motion, const CameraSettings& settings,
                            RgbImage& image) const {
+    std::vector<std::uint8_t> scratch;
+    MotionBlur(motion, settings, image, scratch);
+}
+
+void CmosModel::MotionBlur(const FrameMotion& motion, const CameraSettings& settings,
+                           RgbImage& image, std::vector<std::uint8_t>& scratch) const {
     double lx, ly;
     MotionBlurLength(motion, settings, lx, ly);
     if (!std::isfinite(lx) || !std::isfinite(ly)) return;
@@ -414,13 +426,7 @@ void CmosModel::MotionBlur(const FrameMotion& motion, const CameraSettings& sett
             }
         }
     }
-    if (ny > 1) {
-        for (int x = 0; x < image.width; ++x) {
-            for (int c = 0; c < 3; ++c) {
-                BoxLine(image.rgb.data() + x * 3 + c, image.height, image.width * 3, ny, line);
-            }
-        }
-    }
+    if (ny > 1) BoxColumns(image, ny, scratch, line);
 }
 
 void CmosModel::ChannelGains(const CameraSettings& settings, double gains[3]) const {
@@ -657,7 +663,7 @@ void CmosModel::Process(const RgbImage& exposed, const CameraSettings& settings,
     const RgbImage* src = &exposed;
     if (std::lround(lx) > 1 || std::lround(ly) > 1) {
         buffers.a = exposed;
-        MotionBlur(motion, settings, buffers.a);
+        MotionBlur(motion, settings, buffers.a, buffers.pad);
         src = &buffers.a;
     }
     double gains[3];

@@ -461,6 +461,49 @@ TEST(CmosMotionBlur, BoxOfTheShutterLength) {
     EXPECT_EQ(lit, static_cast<int>(std::lround(lx)));
 }
 
+TEST(CmosMotionBlur, TiltIsTheBoxDownEachColumn) {
+    // Under a tilt every byte becomes the rounded mean of the `ny` bytes
+    // around it down its column, edge rows repeated: compared with that sum
+    // taken plainly, pixel by pixel, on a seeded random image, for lengths
+    // from 2 rows to longer than the image.
+    CmosProfile p = Bare();
+    p.motion_blur = true;
+    CmosModel model(p);
+    CameraSettings s;
+    s.shutter = Shutter::SLOW;  // 20 ms
+    const double px_per_deg = model.FocalPx() * PI / 180.0;
+    RgbImage img(SENSOR_WIDTH, SENSOR_HEIGHT);
+    std::uint32_t state = 12345;
+    for (std::uint8_t& v : img.rgb) {
+        state = state * 1664525u + 1013904223u;
+        v = static_cast<std::uint8_t>(state >> 24);
+    }
+    for (double rows : {2.0, 3.0, 8.0, 21.0, 400.0}) {
+        FrameMotion motion;
+        motion.tilt_deg_per_ms = rows / (20.0 * px_per_deg);
+        double lx, ly;
+        model.MotionBlurLength(motion, s, lx, ly);
+        const int n = static_cast<int>(std::lround(ly));
+        ASSERT_EQ(n, std::min(static_cast<int>(rows), SENSOR_HEIGHT));
+        RgbImage out = img;
+        model.MotionBlur(motion, s, out);
+        const int before = (n - 1) / 2;
+        const std::uint32_t inverse = (65536u + n / 2) / n;
+        int wrong = 0;
+        for (int y = 0; y < SENSOR_HEIGHT; ++y) {
+            for (int i = 0; i < SENSOR_WIDTH * 3; ++i) {
+                std::uint32_t sum = 0;
+                for (int k = 0; k < n; ++k) {
+                    sum += img.Row(std::clamp(y - before + k, 0, SENSOR_HEIGHT - 1))[i];
+                }
+                const std::uint32_t v = std::min((sum * inverse + 32768u) >> 16, 255u);
+                wrong += out.Row(y)[i] != v;
+            }
+        }
+        EXPECT_EQ(wrong, 0) << n << " rows";
+    }
+}
+
 TEST(CmosBlur, FlatStaysFlatAndAnImpulseSpreadsBySigma) {
     CmosProfile p = Bare();
     p.blur = true;

@@ -254,6 +254,9 @@ public:
     double FixedPattern(int x, int y) const;  // levels of Y at gain 0 dB
 
 private:
+    // MotionBlur with `scratch` for the rows the vertical pass overwrites.
+    void MotionBlur(const FrameMotion& motion, const CameraSettings& settings, RgbImage& image,
+                    std::vector<std::uint8_t>& scratch) const;
     void AddChromaNoise(double gain, std::uint64_t frame_index, YCrCbImage& out) const;
     void ApplyGainsAndVignetting(const RgbImage& in, const double gains[3], bool vignette,
                                  RgbImage& out) const;
