@@ -192,6 +192,16 @@ struct StaticObject {
     double radius = 0.0;
 };
 
+// A robot's triangles as last built, and what they were built from.
+struct PosedRobot {
+    bool valid = false;
+    bool own = false;
+    RobotState robot;
+    std::vector<Vertex> vertices;
+    Vec3d bound_centre;
+    double bound_radius = 0.0;
+};
+
 // Draws by every renderer of the process: a band is reused only if no
 // renderer has drawn since (Mesa may keep one framebuffer for all contexts
 // of one size, so another renderer's draw can overwrite this one's rows).
@@ -291,7 +301,8 @@ struct Renderer::Impl {
     std::vector<std::uint8_t> readback;  // rows read back, bottom row first
     std::vector<StaticObject> statics;
     GLuint ball_lists[2] = {0, 0};  // orange, pink
-    std::vector<Vertex> robot_vertices;
+    std::vector<Vertex> robot_vertices;  // the robots drawn in the band
+    std::vector<PosedRobot> figures;      // each robot's last triangles
     RenderStats stats;
     const char* driver = "";
     // The inputs of the last band drawn, for ReusesLast().
@@ -404,6 +415,37 @@ struct Renderer::Impl {
         glEnableClientState(GL_COLOR_ARRAY);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         return context;
+    }
+
+    // Robot i's triangles, built again only when its pose, team or ownership
+    // changed since the last band (the other robots stand still through a
+    // frame's bands).
+    const PosedRobot& Posed(std::size_t i, const RobotState& robot, bool own) {
+        if (figures.size() <= i) figures.resize(i + 1);
+        PosedRobot& f = figures[i];
+        const RobotState& was = f.robot;
+        if (f.valid && f.own == own && was.team == robot.team && was.x == robot.x &&
+            was.y == robot.y && was.heading == robot.heading && was.joints.tilt == robot.joints.tilt &&
+            was.joints.pan == robot.joints.pan && was.joints.roll == robot.joints.roll &&
+            was.joints.legs == robot.joints.legs) {
+            return f;
+        }
+        const RobotFigure fig = PoseRobot(robot);
+        const Rgb colour =
+            scene.materials[scene.FindMaterial(robot.team == Team::RED ? ROBOT_RED : ROBOT_BLUE)]
+                .colour;
+        Mesh mesh(scene);
+        for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
+            if (own && fig.parts[b] == RobotPart::HEAD) continue;
+            mesh.OrientedBoxFaces(fig.boxes[b], colour);
+        }
+        f.vertices.swap(mesh.vertices);
+        f.bound_centre = fig.bound_centre;
+        f.bound_radius = fig.bound_radius;
+        f.robot = robot;
+        f.own = own;
+        f.valid = true;
+        return f;
     }
 
     // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
@@ -538,24 +580,19 @@ struct Renderer::Impl {
             }
         }
 
-        Mesh mesh(scene);
-        const Rgb red = scene.materials[scene.FindMaterial(ROBOT_RED)].colour;
-        const Rgb blue = scene.materials[scene.FindMaterial(ROBOT_BLUE)].colour;
+        if (figures.size() > state.robots.size()) figures.resize(state.robots.size());
+        robot_vertices.clear();
         for (std::size_t i = 0; i < state.robots.size(); ++i) {
-            const RobotState& robot = state.robots[i];
-            const RobotFigure fig = PoseRobot(robot);
-            if (!Visible(pose, fig.bound_centre, fig.bound_radius, row_begin, row_end)) {
+            const PosedRobot& figure = Posed(i, state.robots[i], static_cast<int>(i) == own_robot);
+            if (!Visible(pose, figure.bound_centre, figure.bound_radius, row_begin, row_end)) {
                 ++stats.objects_culled;
                 continue;
             }
-            for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
-                if (static_cast<int>(i) == own_robot && fig.parts[b] == RobotPart::HEAD) continue;
-                mesh.OrientedBoxFaces(fig.boxes[b], robot.team == Team::RED ? red : blue);
-            }
+            robot_vertices.insert(robot_vertices.end(), figure.vertices.begin(),
+                                  figure.vertices.end());
             ++stats.objects_drawn;
             ++stats.robots_drawn;
         }
-        robot_vertices.swap(mesh.vertices);
         DrawVertices(robot_vertices);
         // No glFinish: glReadPixels waits for the drawing it reads.
     }
