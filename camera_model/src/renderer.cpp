@@ -245,12 +245,13 @@ void RgbaToRgb(const std::uint8_t* src, std::uint8_t* dst, int width) {
 
 // The height of the colour buffer a band of `rows` rows is drawn into: the
 // next power of two, or the whole image. A few sizes serve every band plan,
-// each with a context of its own (making one context current with another
-// height makes llvmpipe build its framebuffer anew: it cost a Chaser in a
-// 4 v 4 a fifth of its CPU, bands of 16 and 17 rows taking turns), and a
-// small buffer is cleared, rasterised and read back whole. Nothing under 16
-// rows: a context costs its shaders' compilation, and clearing 16 rows
-// instead of 4 costs nothing.
+// each a framebuffer object of the renderer's one context (making a context
+// current with another height makes llvmpipe build its framebuffer anew: it
+// cost a Chaser in a 4 v 4 a fifth of its CPU, bands of 16 and 17 rows
+// taking turns; a context per height compiled every shader once per context,
+// 0.1 s of a robot's boot), and a small buffer is cleared, rasterised and
+// read back whole. Nothing under 16 rows: clearing 16 rows instead of 4
+// costs nothing.
 int BandBufferHeight(int rows, int height) {
     int h = 16;
     while (h < rows) h *= 2;
@@ -292,11 +293,17 @@ struct Renderer::Impl {
     FieldScene scene;
     Intrinsics k;
     RenderOptions options;
-    // The context of each buffer height, the first (the whole image's) made
-    // by the constructor, the others as bands need them, sharing its lists.
-    std::vector<std::pair<int, OSMesaContext>> contexts;
+    // The one context, its window-system framebuffer the whole image's
+    // size, and a framebuffer object for each band buffer height, made as
+    // bands need them.
+    OSMesaContext context = nullptr;
+    struct Target {
+        int height = 0;
+        GLuint framebuffer = 0, colour = 0, depth = 0;
+    };
+    std::vector<Target> targets;
+    GLuint bound = 0;                    // the framebuffer bound in the context
     std::vector<std::uint8_t> buffer;    // OSMesa's RGBA colour buffer
-    OSMesaContext current = nullptr;     // the context made current last
     int buffer_height = 0;               // the buffer height of the band being drawn
     std::vector<std::uint8_t> readback;  // rows read back, bottom row first
     std::vector<StaticObject> statics;
@@ -353,26 +360,51 @@ struct Renderer::Impl {
         last_end = row_end;
     }
 
-    // Makes the context of `height` current with a colour buffer that many
-    // rows high (OSMesa only writes the user memory on glFinish, which is
-    // never called: every size shares `buffer`, the rows are read with
-    // glReadPixels).
+    // Makes the context current, drawing into a colour buffer `height` rows
+    // high: the window-system one for the whole image (OSMesa only writes
+    // the user memory on glFinish, which is never called: the rows are read
+    // with glReadPixels), a framebuffer object for a band.
     void MakeCurrent(int height) {
-        OSMesaContext context = nullptr;
-        for (const auto& [h, c] : contexts) {
-            if (h == height) context = c;
-        }
-        if (context == nullptr) context = NewContext(height);
-        if (OSMesaGetCurrentContext() == context && current == context) return;
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
+        if (OSMesaGetCurrentContext() != context &&
+            !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, k.height)) {
             throw std::runtime_error("OSMesaMakeCurrent failed");
         }
-        current = context;
+        const GLuint framebuffer = height == k.height ? 0 : TargetOf(height).framebuffer;
+        if (framebuffer != bound) {
+            glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+            bound = framebuffer;
+        }
     }
 
-    // A context for buffers of `height` rows, with the first one's display
-    // lists and the state every draw assumes.
-    OSMesaContext NewContext(int height) {
+    // The framebuffer object of `height` rows (RGBA and a 24-bit depth
+    // buffer, as the window-system one), made the first time it is asked for.
+    const Target& TargetOf(int height) {
+        for (const Target& t : targets) {
+            if (t.height == height) return t;
+        }
+        Target t;
+        t.height = height;
+        glGenFramebuffers(1, &t.framebuffer);
+        glGenRenderbuffers(1, &t.colour);
+        glGenRenderbuffers(1, &t.depth);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.colour);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, k.width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, k.width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.colour);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glBindFramebuffer(GL_FRAMEBUFFER, bound);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            throw std::runtime_error("OSMesa cannot make a framebuffer object for a band");
+        }
+        targets.push_back(t);
+        return targets.back();
+    }
+
+    // The context, current, with the state every draw assumes.
+    void NewContext() {
         const int attribs[] = {OSMESA_FORMAT,
                                OSMESA_RGBA,
                                OSMESA_DEPTH_BITS,
@@ -388,14 +420,9 @@ struct Renderer::Impl {
                                OSMESA_CONTEXT_MINOR_VERSION,
                                1,
                                0};
-        OSMesaContext share = contexts.empty() ? nullptr : contexts.front().second;
-        OSMesaContext context = OSMesaCreateContextAttribs(attribs, share);
+        context = OSMesaCreateContextAttribs(attribs, nullptr);
         if (context == nullptr) throw std::runtime_error("OSMesa cannot make a GL 2.1 context");
-        contexts.emplace_back(height, context);
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
-            throw std::runtime_error("OSMesaMakeCurrent failed");
-        }
-        current = context;
+        MakeCurrent(k.height);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_LIGHTING);
@@ -414,7 +441,6 @@ struct Renderer::Impl {
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        return context;
     }
 
     // Robot i's triangles, built again only when its pose, team or ownership
@@ -622,7 +648,7 @@ Renderer::Renderer(const FieldScene& scene, int width, int height, const RenderO
     m.options = options;
     m.k = Ers210Intrinsics(width, height);
     m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
-    m.MakeCurrent(height);
+    m.NewContext();
     m.driver = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (m.driver == nullptr) m.driver = "";
 
@@ -651,10 +677,8 @@ Renderer::Renderer(const FieldScene& scene, int width, int height, const RenderO
 }
 
 Renderer::~Renderer() {
-    // The lists' owner last.
-    for (auto it = m_impl->contexts.rbegin(); it != m_impl->contexts.rend(); ++it) {
-        OSMesaDestroyContext(it->second);
-    }
+    // The framebuffer objects and lists go with it.
+    OSMesaDestroyContext(m_impl->context);
 }
 
 void Renderer::Render(const CameraPose& pose, const WorldState& state, RgbImage& out,
