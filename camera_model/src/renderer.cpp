@@ -200,7 +200,14 @@ struct PosedRobot {
     std::vector<Vertex> vertices;
     Vec3d bound_centre;
     double bound_radius = 0.0;
+    std::vector<std::pair<Vec3d, double>> boxes;  // a sphere round each box drawn
 };
+
+bool SameRobot(const RobotState& a, const RobotState& b) {
+    return a.team == b.team && a.x == b.x && a.y == b.y && a.heading == b.heading &&
+           a.joints.tilt == b.joints.tilt && a.joints.pan == b.joints.pan &&
+           a.joints.roll == b.joints.roll && a.joints.legs == b.joints.legs;
+}
 
 // Draws by every renderer of the process: a band is reused only if no
 // renderer has drawn since (Mesa may keep one framebuffer for all contexts
@@ -317,13 +324,18 @@ struct Renderer::Impl {
     std::uint64_t last_draw = 0;
     CameraPose last_pose;
     WorldState last_state;
+    bool last_ball_drawn = false;
+    std::vector<bool> last_robots_drawn;  // per robot of last_state
     int last_own = -1, last_begin = 0, last_end = 0;
 
     // Whether the colour buffer already holds exactly this band drawn from
-    // these inputs: the last draw was the same band from an equal pose,
-    // world and own robot, and no renderer has drawn since.
+    // these inputs: the last draw was the same band from an equal pose and
+    // own robot, no renderer has drawn since, and the ball and every robot
+    // that is in the band now or was then are where they were (one in
+    // neither adds no pixel: a Goalie watching a still ball while the others
+    // run behind it draws once).
     bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
-                    int own_robot) const {
+                    int own_robot) {
         if (!last_valid || last_draw != g_draws.load() || row_begin != last_begin ||
             row_end != last_end || own_robot != last_own) {
             return false;
@@ -332,22 +344,31 @@ struct Renderer::Impl {
             !std::equal(pose.rotation, pose.rotation + 9, last_pose.rotation)) {
             return false;
         }
-        if (state.has_ball != last_state.has_ball ||
-            (state.has_ball && (state.ball.colour != last_state.ball.colour ||
-                                !std::equal(state.ball.position, state.ball.position + 3,
-                                            last_state.ball.position)))) {
+        if ((last_ball_drawn || BallInBand(pose, state, row_begin, row_end)) &&
+            (state.has_ball != last_state.has_ball ||
+             (state.has_ball && (state.ball.colour != last_state.ball.colour ||
+                                 !std::equal(state.ball.position, state.ball.position + 3,
+                                             last_state.ball.position))))) {
             return false;
         }
         if (state.robots.size() != last_state.robots.size()) return false;
         for (std::size_t i = 0; i < state.robots.size(); ++i) {
             const RobotState &a = state.robots[i], &b = last_state.robots[i];
-            if (a.team != b.team || a.x != b.x || a.y != b.y || a.heading != b.heading ||
-                a.joints.tilt != b.joints.tilt || a.joints.pan != b.joints.pan ||
-                a.joints.roll != b.joints.roll || a.joints.legs != b.joints.legs) {
+            if (SameRobot(a, b)) continue;
+            if (last_robots_drawn[i]) return false;
+            if (InBand(pose, Posed(i, a, static_cast<int>(i) == own_robot), row_begin, row_end)) {
                 return false;
             }
         }
         return true;
+    }
+    // Whether the ball covers the lens or lies in the band.
+    bool BallInBand(const CameraPose& pose, const WorldState& state, int row_begin,
+                    int row_end) const {
+        if (!state.has_ball) return false;
+        const Vec3d c{state.ball.position[0], state.ball.position[1], state.ball.position[2]};
+        return LensInBall(pose, state.ball) ||
+               Visible(pose, c, scene.ball_radius, row_begin, row_end);
     }
     void Remember(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                   int own_robot) {
@@ -449,21 +470,20 @@ struct Renderer::Impl {
     const PosedRobot& Posed(std::size_t i, const RobotState& robot, bool own) {
         if (figures.size() <= i) figures.resize(i + 1);
         PosedRobot& f = figures[i];
-        const RobotState& was = f.robot;
-        if (f.valid && f.own == own && was.team == robot.team && was.x == robot.x &&
-            was.y == robot.y && was.heading == robot.heading && was.joints.tilt == robot.joints.tilt &&
-            was.joints.pan == robot.joints.pan && was.joints.roll == robot.joints.roll &&
-            was.joints.legs == robot.joints.legs) {
-            return f;
-        }
+        if (f.valid && f.own == own && SameRobot(f.robot, robot)) return f;
         const RobotFigure fig = PoseRobot(robot);
         const Rgb colour =
             scene.materials[scene.FindMaterial(robot.team == Team::RED ? ROBOT_RED : ROBOT_BLUE)]
                 .colour;
         Mesh mesh(scene);
+        f.boxes.clear();
         for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
             if (own && fig.parts[b] == RobotPart::HEAD) continue;
-            mesh.OrientedBoxFaces(fig.boxes[b], colour);
+            const OrientedBox& box = fig.boxes[b];
+            mesh.OrientedBoxFaces(box, colour);
+            f.boxes.emplace_back(box.centre, std::sqrt(box.half[0] * box.half[0] +
+                                                       box.half[1] * box.half[1] +
+                                                       box.half[2] * box.half[2]));
         }
         f.vertices.swap(mesh.vertices);
         f.bound_centre = fig.bound_centre;
@@ -472,6 +492,21 @@ struct Renderer::Impl {
         f.own = own;
         f.valid = true;
         return f;
+    }
+
+    // Whether a robot may add pixels to the band: its bounding sphere and
+    // the sphere of one of its boxes in view (the robot whose head holds the
+    // camera has the camera inside its bounding sphere, and mostly none of
+    // its body in view).
+    bool InBand(const CameraPose& pose, const PosedRobot& figure, int row_begin,
+                int row_end) const {
+        if (!Visible(pose, figure.bound_centre, figure.bound_radius, row_begin, row_end)) {
+            return false;
+        }
+        for (const auto& [centre, radius] : figure.boxes) {
+            if (Visible(pose, centre, radius, row_begin, row_end)) return true;
+        }
+        return false;
     }
 
     // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
@@ -530,6 +565,8 @@ struct Renderer::Impl {
         // is drawn as a quad), then the scissor keeps the drawing to the
         // band's rows at its top.
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        last_robots_drawn.assign(state.robots.size(), false);
+        last_ball_drawn = lens_covered;
         if (lens_covered) {
             stats.ball_drawn = true;
             stats.objects_drawn = 1;
@@ -601,6 +638,7 @@ struct Renderer::Impl {
                 glPopMatrix();
                 ++stats.objects_drawn;
                 stats.ball_drawn = true;
+                last_ball_drawn = true;
             } else {
                 ++stats.objects_culled;
             }
@@ -610,12 +648,13 @@ struct Renderer::Impl {
         robot_vertices.clear();
         for (std::size_t i = 0; i < state.robots.size(); ++i) {
             const PosedRobot& figure = Posed(i, state.robots[i], static_cast<int>(i) == own_robot);
-            if (!Visible(pose, figure.bound_centre, figure.bound_radius, row_begin, row_end)) {
+            if (!InBand(pose, figure, row_begin, row_end)) {
                 ++stats.objects_culled;
                 continue;
             }
             robot_vertices.insert(robot_vertices.end(), figure.vertices.begin(),
                                   figure.vertices.end());
+            last_robots_drawn[i] = true;
             ++stats.objects_drawn;
             ++stats.robots_drawn;
         }

@@ -247,6 +247,60 @@ TEST_F(FramePipeline, ReusedBandIsTheSameAsADrawnOne) {
     EXPECT_FALSE(s_renderer->LastStats().reused);  // another band
 }
 
+TEST_F(FramePipeline, BandReusedWhileOnlyWhatIsOutOfItMoves) {
+    // A robot or ball outside the band adds no pixel: one that moves there
+    // (or leaves the view) keeps the band's draw; one that moves in view, or
+    // comes into it, draws it again. Each reused band is what a fresh
+    // renderer draws from the same inputs.
+    camera::WorldState state = camera::LoadScenario(DATA + "scenarios/pink_ball.scenario");
+    camera::RobotState behind;  // 1 m behind the camera, facing it
+    behind.team = camera::Team::BLUE;
+    behind.x = state.robots[0].x + 1000;
+    behind.y = state.robots[0].y;
+    behind.heading = 180 * DEG;
+    state.robots.push_back(behind);
+    camera::RobotState ahead = behind;  // 1 m ahead, in view
+    ahead.x = state.robots[0].x - 1000;
+    state.robots.push_back(ahead);
+    const camera::CameraPose pose = camera::RobotCameraPose(state.robots[0]);
+    camera::RgbImage image, fresh;
+    s_renderer->Render(pose, state, image, 0);
+    ASSERT_FALSE(s_renderer->LastStats().reused);
+    ASSERT_EQ(s_renderer->LastStats().robots_drawn, 1);  // the one ahead; its own body is not in view
+    auto same_as_fresh = [&](const camera::WorldState& w) {
+        camera::Renderer other(*s_scene);
+        other.Render(pose, w, fresh, 0);
+        return image.rgb == fresh.rgb;
+    };
+    camera::WorldState moved = state;
+    moved.robots[1].y += 300;  // still behind
+    moved.robots[1].joints.pan = 0.5;
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_TRUE(s_renderer->LastStats().reused);
+    EXPECT_TRUE(same_as_fresh(moved));
+    moved.ball.position[0] += 3000;  // the ball rolls behind the camera
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_FALSE(s_renderer->LastStats().reused);  // it was in view: it leaves a hole
+    moved.ball.position[1] += 100;                 // and rolls on, out of view
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_TRUE(s_renderer->LastStats().reused);
+    EXPECT_TRUE(same_as_fresh(moved));
+    moved.robots[2].joints.tilt = -0.3;  // the robot in view nods
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_FALSE(s_renderer->LastStats().reused);
+    moved.robots[1].x = ahead.x + 200;  // the one behind comes into view
+    moved.robots[1].y = ahead.y + 400;
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_FALSE(s_renderer->LastStats().reused);
+    EXPECT_EQ(s_renderer->LastStats().robots_drawn, 2);
+    EXPECT_TRUE(same_as_fresh(moved));
+    s_renderer->Render(pose, moved, image, 0);  // drawn again: another renderer drew since
+    EXPECT_FALSE(s_renderer->LastStats().reused);
+    moved.robots[0].joints.legs[1][0] += 0.05;  // its own hind leg, out of view, moves
+    s_renderer->Render(pose, moved, image, 0);
+    EXPECT_TRUE(s_renderer->LastStats().reused);
+}
+
 TEST(CdtTableFile, FieldTableNamesItsChannels) {
     const camera::CdtColours c = camera::LoadCdtTable(DATA + "camera/field_colours.cdt");
     EXPECT_EQ(c.Find("pink"), 0);

@@ -182,6 +182,7 @@ TEST(WorldServer, NoTickUntilEveryRobotsInputIsIn) {
     auto b = Join(world, "bravo");
     ASSERT_TRUE(a->Send(Input(welcome.first_tick)));
     EXPECT_FALSE(a->ReceiveTick(100ms).has_value());
+    EXPECT_NE(a->Error().find("timed out waiting for the world"), std::string::npos) << a->Error();
     EXPECT_TRUE(a->IsConnected());
     ASSERT_TRUE(b->Send(Input(welcome.first_tick)));
     EXPECT_TRUE(a->ReceiveTick(WAIT).has_value()) << a->Error();

@@ -58,10 +58,12 @@ struct RenderStats {
     int objects_culled = 0;
     bool ball_drawn = false;
     int robots_drawn = 0;
-    // The last call asked for the same rows from an equal pose, world and
-    // own robot as the call before it: the context's colour buffer still
-    // held them, so nothing was drawn and the other counts are those of
-    // that earlier draw. A still camera in a still world renders once.
+    // The last call asked for the same rows from an equal pose and own robot
+    // as the call before it, and the ball and every robot in those rows then
+    // or now were where they were (what lies outside the rows adds no pixel
+    // and may have moved): the context's colour buffer still held the rows,
+    // so nothing was drawn and the other counts are those of that earlier
+    // draw. A still camera renders once while nothing in its view moves.
     bool reused = false;
 };
 
@@ -106,9 +108,10 @@ public:
     // model's line exposure renders each band of rows from the pose and
     // state at that band's exposure time. The rows are clamped to the image;
     // an empty band draws nothing. `out` must be the renderer's size (it is
-    // resized, losing its rows, if not). A call whose band, pose, state and
-    // own robot equal the last call's reads the rows back without drawing
-    // them again (RenderStats::reused): the pixels are the same.
+    // resized, losing its rows, if not). A call whose band, pose and own
+    // robot equal the last call's, with nothing moved in the band, reads the
+    // rows back without drawing them again (RenderStats::reused): the pixels
+    // are the same.
     void RenderRows(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                     RgbImage& out, int own_robot = -1);
 
