@@ -1,7 +1,8 @@
-// The OSMesa renderer: one context per colour-buffer height it draws bands
-// into (sharing one set of display lists), the field's shapes in one
-// display list each, the ball as two prebuilt spheres (orange and pink), the
-// robots rebuilt from their joint angles every frame.
+// The OSMesa renderer: one context with a framebuffer object per
+// colour-buffer height it draws bands into, the field's shapes in one display
+// list each, the ball as two prebuilt spheres (orange and pink), the robots
+// built from their joint angles when these change; the faces turned away from
+// the camera culled.
 #include "camera/renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1

@@ -79,15 +79,15 @@ struct RenderOptions {
     bool cull_back_faces = true;
 };
 
-// A renderer owns its OSMesa contexts (one for each height of band buffer,
-// made on first use) and is used from one thread at a time; several
-// renderers may take turns in one thread (each call makes its own context
-// current).
+// A renderer owns its OSMesa context (with a framebuffer object for each
+// height of band buffer, made on first use) and is used from one thread at a
+// time; several renderers may take turns in one thread (each call makes its
+// own context current).
 class Renderer {
 public:
-    // Makes the first OSMesa context and uploads the field's static geometry
-    // once. Throws std::runtime_error if OSMesa cannot make a context (so may
-    // a band of a new height, the first time).
+    // Makes the OSMesa context and uploads the field's static geometry once.
+    // Throws std::runtime_error if OSMesa cannot make a context (so may a
+    // band of a new height, the first time, if it cannot make its buffer).
     explicit Renderer(const FieldScene& scene, int width = SENSOR_WIDTH,
                       int height = SENSOR_HEIGHT, const RenderOptions& options = {});
     ~Renderer();
