@@ -5,9 +5,11 @@
 // exposure asks, then the model's Process, the multiresolution filter and the
 // colour detection engine with the field's colour table
 // (data/camera/field_colours.cdt). Per preset (ideal, paper, full), head
-// still and panning at 0.1 and 0.3 deg/ms; the render alone; and, in the same
-// run, the same frame with a straightforward OpenCV chain of the CMOS effects
-// in place of Process, for the ratio.
+// still and panning at 0.1 and 0.3 deg/ms; the render alone; the render of a
+// 4 v 4's kick-off with the other robots in view (RenderMatch, against the
+// reference that draws every face); and, in the same run, the same frame with
+// a straightforward OpenCV chain of the CMOS effects in place of Process, for
+// the ratio.
 //
 // Run on one core: taskset -c 0 build/bench/frame_bench. The "still" cases
 // render a new frame every iteration (the pose is nudged by 1e-9 rad so that
