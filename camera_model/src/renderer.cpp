@@ -1,7 +1,8 @@
-// The OSMesa renderer: one context per colour-buffer height it draws bands
-// into (sharing one set of display lists), the field's shapes in one
-// display list each, the ball as two prebuilt spheres (orange and pink), the
-// robots rebuilt from their joint angles every frame.
+// The OSMesa renderer: one context with a framebuffer object per
+// colour-buffer height it draws bands into, the field's shapes in one display
+// list each, the ball as two prebuilt spheres (orange and pink), the robots
+// built from their joint angles when these change; the faces turned away from
+// the camera culled.
 #include "camera/renderer.h"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -66,18 +67,26 @@ public:
                 ch(c.b),
                 255};
     }
-    void Triangle(const Vertex& a, const Vertex& b, const Vertex& c) {
+    // A triangle wound counter-clockwise seen from the side `outward`
+    // points to (OpenGL's front face), whichever order its corners come in:
+    // every shape is closed or seen from one side only, so the renderer
+    // culls the faces turned away from the camera.
+    void Triangle(const Vertex& a, const Vertex& b, const Vertex& c, const Vec3d& outward) {
+        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+        const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+        const double facing = (uy * vz - uz * vy) * outward.x + (uz * vx - ux * vz) * outward.y +
+                              (ux * vy - uy * vx) * outward.z;
         vertices.push_back(a);
-        vertices.push_back(b);
-        vertices.push_back(c);
+        vertices.push_back(facing < 0.0 ? c : b);
+        vertices.push_back(facing < 0.0 ? b : c);
     }
-    // A flat quad a b c d (either winding; nothing is back-face culled).
+    // A flat quad a b c d (either winding), its front on the side of n.
     void Quad(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d, const Vec3d& n,
               const Rgb& colour) {
         const Vertex va = Lit(a, n, colour), vb = Lit(b, n, colour), vc = Lit(c, n, colour),
                      vd = Lit(d, n, colour);
-        Triangle(va, vb, vc);
-        Triangle(va, vc, vd);
+        Triangle(va, vb, vc, n);
+        Triangle(va, vc, vd, n);
     }
     void OrientedBoxFaces(const OrientedBox& box, const Rgb& colour) {
         for (int axis = 0; axis < 3; ++axis) {
@@ -118,12 +127,13 @@ public:
             const Vec3d t0{b0.x, b0.y, c.z1}, t1{b1.x, b1.y, c.z1};
             const Vertex vb0 = Lit(b0, n0, colour), vb1 = Lit(b1, n1, colour),
                          vt0 = Lit(t0, n0, colour), vt1 = Lit(t1, n1, colour);
-            Triangle(vb0, vb1, vt1);
-            Triangle(vb0, vt1, vt0);
+            const Vec3d side{n0.x + n1.x, n0.y + n1.y, 0};
+            Triangle(vb0, vb1, vt1, side);
+            Triangle(vb0, vt1, vt0, side);
             Triangle(Lit({c.x, c.y, c.z1}, {0, 0, 1}, colour), Lit(t0, {0, 0, 1}, colour),
-                     Lit(t1, {0, 0, 1}, colour));
+                     Lit(t1, {0, 0, 1}, colour), {0, 0, 1});
             Triangle(Lit({c.x, c.y, c.z0}, {0, 0, -1}, colour), Lit(b0, {0, 0, -1}, colour),
-                     Lit(b1, {0, 0, -1}, colour));
+                     Lit(b1, {0, 0, -1}, colour), {0, 0, -1});
         }
     }
     void FlatRing(const Ring& r, const Rgb& colour) {
@@ -149,8 +159,10 @@ public:
                 const Vec3d a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
                 const Vertex va = Lit(a, a, colour), vb = Lit(b, b, colour), vc = Lit(c, c, colour),
                              vd = Lit(d, d, colour);
-                Triangle(va, vb, vc);
-                Triangle(va, vc, vd);
+                const Vec3d out{a.x + b.x + c.x + d.x, a.y + b.y + c.y + d.y,
+                                a.z + b.z + c.z + d.z};
+                Triangle(va, vb, vc, out);
+                Triangle(va, vc, vd, out);
             }
         }
     }
@@ -180,6 +192,23 @@ struct StaticObject {
     Vec3d centre;
     double radius = 0.0;
 };
+
+// A robot's triangles as last built, and what they were built from.
+struct PosedRobot {
+    bool valid = false;
+    bool own = false;
+    RobotState robot;
+    std::vector<Vertex> vertices;
+    Vec3d bound_centre;
+    double bound_radius = 0.0;
+    std::vector<std::pair<Vec3d, double>> boxes;  // a sphere round each box drawn
+};
+
+bool SameRobot(const RobotState& a, const RobotState& b) {
+    return a.team == b.team && a.x == b.x && a.y == b.y && a.heading == b.heading &&
+           a.joints.tilt == b.joints.tilt && a.joints.pan == b.joints.pan &&
+           a.joints.roll == b.joints.roll && a.joints.legs == b.joints.legs;
+}
 
 // Draws by every renderer of the process: a band is reused only if no
 // renderer has drawn since (Mesa may keep one framebuffer for all contexts
@@ -224,12 +253,13 @@ void RgbaToRgb(const std::uint8_t* src, std::uint8_t* dst, int width) {
 
 // The height of the colour buffer a band of `rows` rows is drawn into: the
 // next power of two, or the whole image. A few sizes serve every band plan,
-// each with a context of its own (making one context current with another
-// height makes llvmpipe build its framebuffer anew: it cost a Chaser in a
-// 4 v 4 a fifth of its CPU, bands of 16 and 17 rows taking turns), and a
-// small buffer is cleared, rasterised and read back whole. Nothing under 16
-// rows: a context costs its shaders' compilation, and clearing 16 rows
-// instead of 4 costs nothing.
+// each a framebuffer object of the renderer's one context (making a context
+// current with another height makes llvmpipe build its framebuffer anew: it
+// cost a Chaser in a 4 v 4 a fifth of its CPU, bands of 16 and 17 rows
+// taking turns; a context per height compiled every shader once per context,
+// 0.1 s of a robot's boot), and a small buffer is cleared, rasterised and
+// read back whole. Nothing under 16 rows: clearing 16 rows instead of 4
+// costs nothing.
 int BandBufferHeight(int rows, int height) {
     int h = 16;
     while (h < rows) h *= 2;
@@ -270,16 +300,24 @@ Intrinsics Ers210Intrinsics(int width, int height) {
 struct Renderer::Impl {
     FieldScene scene;
     Intrinsics k;
-    // The context of each buffer height, the first (the whole image's) made
-    // by the constructor, the others as bands need them, sharing its lists.
-    std::vector<std::pair<int, OSMesaContext>> contexts;
+    RenderOptions options;
+    // The one context, its window-system framebuffer the whole image's
+    // size, and a framebuffer object for each band buffer height, made as
+    // bands need them.
+    OSMesaContext context = nullptr;
+    struct Target {
+        int height = 0;
+        GLuint framebuffer = 0, colour = 0, depth = 0;
+    };
+    std::vector<Target> targets;
+    GLuint bound = 0;                    // the framebuffer bound in the context
     std::vector<std::uint8_t> buffer;    // OSMesa's RGBA colour buffer
-    OSMesaContext current = nullptr;     // the context made current last
     int buffer_height = 0;               // the buffer height of the band being drawn
     std::vector<std::uint8_t> readback;  // rows read back, bottom row first
     std::vector<StaticObject> statics;
     GLuint ball_lists[2] = {0, 0};  // orange, pink
-    std::vector<Vertex> robot_vertices;
+    std::vector<Vertex> robot_vertices;  // the robots drawn in the band
+    std::vector<PosedRobot> figures;      // each robot's last triangles
     RenderStats stats;
     const char* driver = "";
     // The inputs of the last band drawn, for ReusesLast().
@@ -287,13 +325,18 @@ struct Renderer::Impl {
     std::uint64_t last_draw = 0;
     CameraPose last_pose;
     WorldState last_state;
+    bool last_ball_drawn = false;
+    std::vector<bool> last_robots_drawn;  // per robot of last_state
     int last_own = -1, last_begin = 0, last_end = 0;
 
     // Whether the colour buffer already holds exactly this band drawn from
-    // these inputs: the last draw was the same band from an equal pose,
-    // world and own robot, and no renderer has drawn since.
+    // these inputs: the last draw was the same band from an equal pose and
+    // own robot, no renderer has drawn since, and the ball and every robot
+    // that is in the band now or was then are where they were (one in
+    // neither adds no pixel: a Goalie watching a still ball while the others
+    // run behind it draws once).
     bool ReusesLast(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
-                    int own_robot) const {
+                    int own_robot) {
         if (!last_valid || last_draw != g_draws.load() || row_begin != last_begin ||
             row_end != last_end || own_robot != last_own) {
             return false;
@@ -302,22 +345,31 @@ struct Renderer::Impl {
             !std::equal(pose.rotation, pose.rotation + 9, last_pose.rotation)) {
             return false;
         }
-        if (state.has_ball != last_state.has_ball ||
-            (state.has_ball && (state.ball.colour != last_state.ball.colour ||
-                                !std::equal(state.ball.position, state.ball.position + 3,
-                                            last_state.ball.position)))) {
+        if ((last_ball_drawn || BallInBand(pose, state, row_begin, row_end)) &&
+            (state.has_ball != last_state.has_ball ||
+             (state.has_ball && (state.ball.colour != last_state.ball.colour ||
+                                 !std::equal(state.ball.position, state.ball.position + 3,
+                                             last_state.ball.position))))) {
             return false;
         }
         if (state.robots.size() != last_state.robots.size()) return false;
         for (std::size_t i = 0; i < state.robots.size(); ++i) {
             const RobotState &a = state.robots[i], &b = last_state.robots[i];
-            if (a.team != b.team || a.x != b.x || a.y != b.y || a.heading != b.heading ||
-                a.joints.tilt != b.joints.tilt || a.joints.pan != b.joints.pan ||
-                a.joints.roll != b.joints.roll || a.joints.legs != b.joints.legs) {
+            if (SameRobot(a, b)) continue;
+            if (last_robots_drawn[i]) return false;
+            if (InBand(pose, Posed(i, a, static_cast<int>(i) == own_robot), row_begin, row_end)) {
                 return false;
             }
         }
         return true;
+    }
+    // Whether the ball covers the lens or lies in the band.
+    bool BallInBand(const CameraPose& pose, const WorldState& state, int row_begin,
+                    int row_end) const {
+        if (!state.has_ball) return false;
+        const Vec3d c{state.ball.position[0], state.ball.position[1], state.ball.position[2]};
+        return LensInBall(pose, state.ball) ||
+               Visible(pose, c, scene.ball_radius, row_begin, row_end);
     }
     void Remember(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                   int own_robot) {
@@ -330,26 +382,51 @@ struct Renderer::Impl {
         last_end = row_end;
     }
 
-    // Makes the context of `height` current with a colour buffer that many
-    // rows high (OSMesa only writes the user memory on glFinish, which is
-    // never called: every size shares `buffer`, the rows are read with
-    // glReadPixels).
+    // Makes the context current, drawing into a colour buffer `height` rows
+    // high: the window-system one for the whole image (OSMesa only writes
+    // the user memory on glFinish, which is never called: the rows are read
+    // with glReadPixels), a framebuffer object for a band.
     void MakeCurrent(int height) {
-        OSMesaContext context = nullptr;
-        for (const auto& [h, c] : contexts) {
-            if (h == height) context = c;
-        }
-        if (context == nullptr) context = NewContext(height);
-        if (OSMesaGetCurrentContext() == context && current == context) return;
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
+        if (OSMesaGetCurrentContext() != context &&
+            !OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, k.height)) {
             throw std::runtime_error("OSMesaMakeCurrent failed");
         }
-        current = context;
+        const GLuint framebuffer = height == k.height ? 0 : TargetOf(height).framebuffer;
+        if (framebuffer != bound) {
+            glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+            bound = framebuffer;
+        }
     }
 
-    // A context for buffers of `height` rows, with the first one's display
-    // lists and the state every draw assumes.
-    OSMesaContext NewContext(int height) {
+    // The framebuffer object of `height` rows (RGBA and a 24-bit depth
+    // buffer, as the window-system one), made the first time it is asked for.
+    const Target& TargetOf(int height) {
+        for (const Target& t : targets) {
+            if (t.height == height) return t;
+        }
+        Target t;
+        t.height = height;
+        glGenFramebuffers(1, &t.framebuffer);
+        glGenRenderbuffers(1, &t.colour);
+        glGenRenderbuffers(1, &t.depth);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.colour);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, k.width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.depth);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, k.width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.colour);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glBindFramebuffer(GL_FRAMEBUFFER, bound);
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            throw std::runtime_error("OSMesa cannot make a framebuffer object for a band");
+        }
+        targets.push_back(t);
+        return targets.back();
+    }
+
+    // The context, current, with the state every draw assumes.
+    void NewContext() {
         const int attribs[] = {OSMESA_FORMAT,
                                OSMESA_RGBA,
                                OSMESA_DEPTH_BITS,
@@ -365,23 +442,72 @@ struct Renderer::Impl {
                                OSMESA_CONTEXT_MINOR_VERSION,
                                1,
                                0};
-        OSMesaContext share = contexts.empty() ? nullptr : contexts.front().second;
-        OSMesaContext context = OSMesaCreateContextAttribs(attribs, share);
+        context = OSMesaCreateContextAttribs(attribs, nullptr);
         if (context == nullptr) throw std::runtime_error("OSMesa cannot make a GL 2.1 context");
-        contexts.emplace_back(height, context);
-        if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, k.width, height)) {
-            throw std::runtime_error("OSMesaMakeCurrent failed");
-        }
-        current = context;
+        MakeCurrent(k.height);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         glDisable(GL_LIGHTING);
-        glDisable(GL_CULL_FACE);
+        // Every triangle is wound counter-clockwise seen from outside its
+        // shape (Mesh::Triangle): the faces turned away are hidden behind
+        // the shape's front ones, and skipping them halves what llvmpipe
+        // sets up and rasterises.
+        if (options.cull_back_faces) {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            glFrontFace(GL_CCW);
+        } else {
+            glDisable(GL_CULL_FACE);
+        }
         glShadeModel(GL_SMOOTH);
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        return context;
+    }
+
+    // Robot i's triangles, built again only when its pose, team or ownership
+    // changed since the last band (the other robots stand still through a
+    // frame's bands).
+    const PosedRobot& Posed(std::size_t i, const RobotState& robot, bool own) {
+        if (figures.size() <= i) figures.resize(i + 1);
+        PosedRobot& f = figures[i];
+        if (f.valid && f.own == own && SameRobot(f.robot, robot)) return f;
+        const RobotFigure fig = PoseRobot(robot);
+        const Rgb colour =
+            scene.materials[scene.FindMaterial(robot.team == Team::RED ? ROBOT_RED : ROBOT_BLUE)]
+                .colour;
+        Mesh mesh(scene);
+        f.boxes.clear();
+        for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
+            if (own && fig.parts[b] == RobotPart::HEAD) continue;
+            const OrientedBox& box = fig.boxes[b];
+            mesh.OrientedBoxFaces(box, colour);
+            f.boxes.emplace_back(box.centre, std::sqrt(box.half[0] * box.half[0] +
+                                                       box.half[1] * box.half[1] +
+                                                       box.half[2] * box.half[2]));
+        }
+        f.vertices.swap(mesh.vertices);
+        f.bound_centre = fig.bound_centre;
+        f.bound_radius = fig.bound_radius;
+        f.robot = robot;
+        f.own = own;
+        f.valid = true;
+        return f;
+    }
+
+    // Whether a robot may add pixels to the band: its bounding sphere and
+    // the sphere of one of its boxes in view (the robot whose head holds the
+    // camera has the camera inside its bounding sphere, and mostly none of
+    // its body in view).
+    bool InBand(const CameraPose& pose, const PosedRobot& figure, int row_begin,
+                int row_end) const {
+        if (!Visible(pose, figure.bound_centre, figure.bound_radius, row_begin, row_end)) {
+            return false;
+        }
+        for (const auto& [centre, radius] : figure.boxes) {
+            if (Visible(pose, centre, radius, row_begin, row_end)) return true;
+        }
+        return false;
     }
 
     // Is a sphere (field frame) inside the view of rows [row_begin, row_end)?
@@ -440,6 +566,8 @@ struct Renderer::Impl {
         // is drawn as a quad), then the scissor keeps the drawing to the
         // band's rows at its top.
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        last_robots_drawn.assign(state.robots.size(), false);
+        last_ball_drawn = lens_covered;
         if (lens_covered) {
             stats.ball_drawn = true;
             stats.objects_drawn = 1;
@@ -511,29 +639,26 @@ struct Renderer::Impl {
                 glPopMatrix();
                 ++stats.objects_drawn;
                 stats.ball_drawn = true;
+                last_ball_drawn = true;
             } else {
                 ++stats.objects_culled;
             }
         }
 
-        Mesh mesh(scene);
-        const Rgb red = scene.materials[scene.FindMaterial(ROBOT_RED)].colour;
-        const Rgb blue = scene.materials[scene.FindMaterial(ROBOT_BLUE)].colour;
+        if (figures.size() > state.robots.size()) figures.resize(state.robots.size());
+        robot_vertices.clear();
         for (std::size_t i = 0; i < state.robots.size(); ++i) {
-            const RobotState& robot = state.robots[i];
-            const RobotFigure fig = PoseRobot(robot);
-            if (!Visible(pose, fig.bound_centre, fig.bound_radius, row_begin, row_end)) {
+            const PosedRobot& figure = Posed(i, state.robots[i], static_cast<int>(i) == own_robot);
+            if (!InBand(pose, figure, row_begin, row_end)) {
                 ++stats.objects_culled;
                 continue;
             }
-            for (std::size_t b = 0; b < fig.boxes.size(); ++b) {
-                if (static_cast<int>(i) == own_robot && fig.parts[b] == RobotPart::HEAD) continue;
-                mesh.OrientedBoxFaces(fig.boxes[b], robot.team == Team::RED ? red : blue);
-            }
+            robot_vertices.insert(robot_vertices.end(), figure.vertices.begin(),
+                                  figure.vertices.end());
+            last_robots_drawn[i] = true;
             ++stats.objects_drawn;
             ++stats.robots_drawn;
         }
-        robot_vertices.swap(mesh.vertices);
         DrawVertices(robot_vertices);
         // No glFinish: glReadPixels waits for the drawing it reads.
     }
@@ -552,16 +677,18 @@ struct Renderer::Impl {
     }
 };
 
-Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new Impl) {
+Renderer::Renderer(const FieldScene& scene, int width, int height, const RenderOptions& options)
+    : m_impl(new Impl) {
     if (width <= 0 || height <= 0) throw std::runtime_error("renderer size must be positive");
     // One llvmpipe thread unless the user chose otherwise: the emulator runs
     // one renderer per robot, and its frames are small.
     setenv("LP_NUM_THREADS", "0", 0);
     Impl& m = *m_impl;
     m.scene = scene;
+    m.options = options;
     m.k = Ers210Intrinsics(width, height);
     m.buffer.resize(static_cast<std::size_t>(width) * height * 4);
-    m.MakeCurrent(height);
+    m.NewContext();
     m.driver = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (m.driver == nullptr) m.driver = "";
 
@@ -590,10 +717,8 @@ Renderer::Renderer(const FieldScene& scene, int width, int height) : m_impl(new 
 }
 
 Renderer::~Renderer() {
-    // The lists' owner last.
-    for (auto it = m_impl->contexts.rbegin(); it != m_impl->contexts.rend(); ++it) {
-        OSMesaDestroyContext(it->second);
-    }
+    // The framebuffer objects and lists go with it.
+    OSMesaDestroyContext(m_impl->context);
 }
 
 void Renderer::Render(const CameraPose& pose, const WorldState& state, RgbImage& out,

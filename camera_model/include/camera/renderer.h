@@ -58,24 +58,38 @@ struct RenderStats {
     int objects_culled = 0;
     bool ball_drawn = false;
     int robots_drawn = 0;
-    // The last call asked for the same rows from an equal pose, world and
-    // own robot as the call before it: the context's colour buffer still
-    // held them, so nothing was drawn and the other counts are those of
-    // that earlier draw. A still camera in a still world renders once.
+    // The last call asked for the same rows from an equal pose and own robot
+    // as the call before it, and the ball and every robot in those rows then
+    // or now were where they were (what lies outside the rows adds no pixel
+    // and may have moved): the context's colour buffer still held the rows,
+    // so nothing was drawn and the other counts are those of that earlier
+    // draw. A still camera renders once while nothing in its view moves.
     bool reused = false;
 };
 
-// A renderer owns its OSMesa contexts (one for each height of band buffer,
-// made on first use) and is used from one thread at a time; several
-// renderers may take turns in one thread (each call makes its own context
-// current).
+// How much of the scene a renderer draws. The defaults are the emulator's;
+// the others give the reference the tests and benchmarks compare against.
+struct RenderOptions {
+    // Skip the faces of the field's shapes, the ball and the robots that are
+    // turned away from the camera. Each shape is closed (or, the field's
+    // flat rings, seen from above only), so its front faces hide its back
+    // ones: the pixels are those of drawing both but for a few on a shape's
+    // outline, where a back face's depth rounds level with the front's
+    // (RenderTest.BackFacesCulledChangeAlmostNoPixel).
+    bool cull_back_faces = true;
+};
+
+// A renderer owns its OSMesa context (with a framebuffer object for each
+// height of band buffer, made on first use) and is used from one thread at a
+// time; several renderers may take turns in one thread (each call makes its
+// own context current).
 class Renderer {
 public:
-    // Makes the first OSMesa context and uploads the field's static geometry
-    // once. Throws std::runtime_error if OSMesa cannot make a context (so may
-    // a band of a new height, the first time).
+    // Makes the OSMesa context and uploads the field's static geometry once.
+    // Throws std::runtime_error if OSMesa cannot make a context (so may a
+    // band of a new height, the first time, if it cannot make its buffer).
     explicit Renderer(const FieldScene& scene, int width = SENSOR_WIDTH,
-                      int height = SENSOR_HEIGHT);
+                      int height = SENSOR_HEIGHT, const RenderOptions& options = {});
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -94,9 +108,10 @@ public:
     // model's line exposure renders each band of rows from the pose and
     // state at that band's exposure time. The rows are clamped to the image;
     // an empty band draws nothing. `out` must be the renderer's size (it is
-    // resized, losing its rows, if not). A call whose band, pose, state and
-    // own robot equal the last call's reads the rows back without drawing
-    // them again (RenderStats::reused): the pixels are the same.
+    // resized, losing its rows, if not). A call whose band, pose and own
+    // robot equal the last call's, with nothing moved in the band, reads the
+    // rows back without drawing them again (RenderStats::reused): the pixels
+    // are the same.
     void RenderRows(const CameraPose& pose, const WorldState& state, int row_begin, int row_end,
                     RgbImage& out, int own_robot = -1);
 
