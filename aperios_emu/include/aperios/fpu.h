@@ -34,6 +34,8 @@
 //   only a signed conversion; long is 32 bits on the robot; long long went through libgcc's
 //   software conversion, which never trapped), and ends the run naming the source line. Host code
 //   converting out of the x86 64-bit range in robot mode takes the invalid trap, also reported.
+//   The wrappers add the flag to compiles only (`-c`), so that no sanitizer runtime is linked:
+//   a command that compiles and links at once gets no conversion checks.
 // Overflow and division by zero give infinity on both, untrapped.
 //
 // The emulator's own code (rendering, physics, the world link) must never trap: the kernel
