@@ -157,6 +157,86 @@ TEST(RobotFpuModeDeathTest, UsingAMadeNanTraps) {
                 ::testing::ExitedWithCode(1), "trap: not-a-number operand");
 }
 
+// The trap's handler reads a memory operand where the instruction says: base, index and scale,
+// displacement, RIP-relative, the REX registers. Each operation multiplies 3 by a signalling
+// NaN held in memory, so it traps only if the handler found the NaN there.
+const std::uint32_t SIGNALLING_BITS = 0x7f800001u;
+alignas(16) std::uint32_t g_memory_nan[4] = {SIGNALLING_BITS, SIGNALLING_BITS, SIGNALLING_BITS,
+                                             SIGNALLING_BITS};
+// A signalling NaN at index 4 of numbers, for base + index * 4 + 8 with index 2.
+alignas(16) std::uint32_t g_memory_mixed[8] = {0x40400000u, 0x40400000u, 0x40400000u,
+                                               0x40400000u, SIGNALLING_BITS, 0x40400000u,
+                                               0x40400000u, 0x40400000u};
+alignas(16) double g_memory_double_nan[2];
+alignas(16) float g_memory_operands[8] = {3, 3, 3, 3, 3, 3, 3, 3};
+
+TEST(RobotFpuModeDeathTest, AMarkedNanInMemoryTrapsWhereverTheOperandSays) {
+    // (%rax)
+    EXPECT_EXIT(Trap([] {
+                    float x = 3.0f;
+                    asm volatile("mulss (%1), %0" : "+x"(x) : "r"(g_memory_nan) : "memory");
+                    g_result = x;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // 8(%base,%index,4): index 2 and 8 bytes on, element 4, the NaN (element 2 is 3.0).
+    EXPECT_EXIT(Trap([] {
+                    float x = 3.0f;
+                    long index = 2;
+                    asm volatile("mulss 8(%1,%2,4), %0"
+                                 : "+x"(x)
+                                 : "r"(g_memory_mixed), "r"(index)
+                                 : "memory");
+                    g_result = x;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // RIP-relative, and REX: xmm9 multiplied by memory through r9.
+    EXPECT_EXIT(Trap([] {
+                    float x = 3.0f;
+                    asm volatile("mulss %1, %0" : "+x"(x) : "m"(g_memory_nan[0]));
+                    g_result = x;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    EXPECT_EXIT(Trap([] {
+                    float out;
+                    asm volatile(
+                        "movss %1, %%xmm9\n\t"
+                        "movq %2, %%r9\n\t"
+                        "mulss (%%r9), %%xmm9\n\t"
+                        "movss %%xmm9, %0"
+                        : "=m"(out)
+                        : "m"(g_memory_operands[0]), "r"(g_memory_nan)
+                        : "xmm9", "r9", "memory");
+                    g_result = out;
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // Packed doubles (0x66 prefix), the NaN in the second lane.
+    EXPECT_EXIT(Trap([] {
+                    const std::uint64_t bits = 0x7ff0000000000001ull;
+                    g_memory_double_nan[0] = 1.0;
+                    std::memcpy(&g_memory_double_nan[1], &bits, 8);
+                    __m128d x = _mm_set1_pd(3.0);
+                    asm volatile("mulpd (%1), %0" : "+x"(x) : "r"(g_memory_double_nan) : "memory");
+                    g_vector = _mm_castpd_ps(x);
+                    return 0;
+                }),
+                ::testing::ExitedWithCode(1), "trap: not-a-number operand");
+    // And the same operand read right does not trap where it holds a number.
+    EXPECT_EXIT(Trap([] {
+                    float x = 2.0f;
+                    long index = 2;
+                    asm volatile("mulss 8(%1,%2,4), %0"
+                                 : "+x"(x)
+                                 : "r"(g_memory_operands), "r"(index)
+                                 : "memory");
+                    return x == 6.0f ? 0 : 7;
+                }),
+                ::testing::ExitedWithCode(0), "");
+}
+
 TEST(RobotFpuModeDeathTest, ComparingAMadeNanAnswersUnordered) {
     EXPECT_EXIT(Trap([] {
                     g_result = g_zero / g_zero;
