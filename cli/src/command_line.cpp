@@ -296,4 +296,11 @@ std::optional<int> CommandLine::Parse(int argc, const char* const* argv, std::os
     return std::nullopt;
 }
 
+std::filesystem::path OwnDir(const char* argv0) {
+    std::error_code ec;
+    auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) self = std::filesystem::absolute(argv0, ec);
+    return self.parent_path();
+}
+
 }  // namespace cli

@@ -17,13 +17,6 @@
 
 namespace {
 
-std::filesystem::path OwnDir(const char* argv0) {
-    std::error_code ec;
-    auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) self = std::filesystem::absolute(argv0, ec);
-    return self.parent_path();
-}
-
 std::string Clock(double s) {
     const int t = int(s + 0.5);
     char text[32];
@@ -37,7 +30,7 @@ int main(int argc, char** argv) {
     std::string file, out_dir;
     int jobs = 1;
     bool quick = false, list_jobs = false, collect = false;
-    const std::filesystem::path bin_dir = OwnDir(argv[0]);
+    const std::filesystem::path bin_dir = cli::OwnDir(argv[0]);
     experiment::Paths paths;
     paths.bin_dir = bin_dir;
     paths.sticks_dir = bin_dir.parent_path() / "sample_robots";

@@ -1,6 +1,6 @@
 // ColourTable: loads a colour detection table for the camera from a design
-// data file, as the samples that see colours do (Chaser, Goalie, BallDist,
-// Localise). The file has one line per Y range: "Y_MIN Y_MAX CR_MIN CR_MAX
+// data file, as the samples that see colours do (BallTrack, Chaser, Goalie,
+// BallDist, Localise). The file has one line per Y range: "Y_MIN Y_MAX CR_MIN CR_MAX
 // CB_MIN CB_MAX" for channel 0, or the same with the channel first, "CHANNEL
 // Y_MIN ..."; '#' starts a comment line. Every Y segment (Y/8) a line covers
 // gets its Cr and Cb ranges in that channel; the segments no line names hold

@@ -1,6 +1,6 @@
 // What the browser tests and screenshot scripts share: options, failing, finding Debian's
-// chromium and playwright-core (or saying why the test is skipped), and the ports a world
-// announces.
+// chromium and playwright-core (or saying why the test is skipped), the ports a world
+// announces, polling until something holds.
 export const SKIP = 77;
 export const CHROMIUM = process.env.AIBO_CHROMIUM || '/usr/bin/chromium';
 
@@ -45,4 +45,14 @@ export function worldPorts(world) {
     });
     world.on('exit', (code) => reject(new Error(`aibo-world ended (${code})`)));
   });
+}
+
+// Polls fn until pred holds (the value) or 5 s pass (null).
+export async function waitFor(fn, pred) {
+  for (let i = 0; i < 50; ++i) {
+    const value = await fn();
+    if (pred(value)) return value;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  return null;
 }

@@ -11,7 +11,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 
-import { CHROMIUM, SKIP, chromiumOrSkip, fail, option, worldPorts } from './common.mjs';
+import { CHROMIUM, SKIP, chromiumOrSkip, fail, option, waitFor, worldPorts } from './common.mjs';
 
 // The page's cells for one object of the report, as monitor.js writes them.
 function expectedCells(o) {
@@ -111,16 +111,6 @@ async function main() {
     for (const r of robots) r.kill();
     world.kill();
   }
-}
-
-// Polls fn until pred holds (the value) or 5 s pass (null).
-async function waitFor(fn, pred) {
-  for (let i = 0; i < 50; ++i) {
-    const value = await fn();
-    if (pred(value)) return value;
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  return null;
 }
 
 main().then((code) => process.exit(code), (e) => {

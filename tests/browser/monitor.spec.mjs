@@ -13,7 +13,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-import { CHROMIUM, SKIP, chromiumOrSkip, fail, option } from './common.mjs';
+import { CHROMIUM, SKIP, chromiumOrSkip, fail, option, waitFor } from './common.mjs';
 
 // Within a few pixels: the canvas draws about 5 mm per pixel.
 const PLACE_TOLERANCE_MM = 30;
@@ -244,16 +244,6 @@ function stopped(demo) {
     demo.on('exit', () => resolve());
     demo.kill('SIGTERM');
   });
-}
-
-// Polls fn until pred holds (the value) or 5 s pass (null).
-async function waitFor(fn, pred) {
-  for (let i = 0; i < 50; ++i) {
-    const value = await fn();
-    if (pred(value)) return value;
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  return null;
 }
 
 main().then((code) => process.exit(code), (e) => {

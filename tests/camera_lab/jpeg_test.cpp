@@ -19,6 +19,7 @@
 #include "camera_lab/image_set.h"
 #include "camera_lab/jpeg.h"
 #include "camera_lab/tool_images.h"
+#include "import_images.h"
 #include "integration/robot_run.h"
 #include "sense_log/log.h"
 
@@ -174,9 +175,7 @@ TEST_F(Jpeg, W3aiboLayerHComesIntoTheLogWithinJpegsLoss) {
     EXPECT_GT(h.cr.At(176 / 3, 72), 170);
 
     const fs::path log = scratch / "w3aibo.slog";
-    const auto r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" +
-                                             file.string() + "' --out '" + log.string() + "'",
-                                         scratch, 60);
+    const auto r = camera_lab_test::ImportImages(file, log, scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // Layer H of the log's image vector as aibo-compare reads it.
     const camera_lab::ImageSet logged =
@@ -246,18 +245,9 @@ TEST_F(Jpeg, TekkotsuJpegLogComesInAtItsTimes) {
         << notes[0];
 
     const fs::path log = scratch / "tekkotsu.slog";
-    const auto r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" +
-                                             dir.string() + "' --out '" + log.string() + "'",
-                                         scratch, 60);
+    const auto r = camera_lab_test::ImportImages(dir, log, scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    sense_log::Reader reader;
-    std::string error;
-    ASSERT_TRUE(reader.Open(log.string(), &error)) << error;
-    std::vector<std::int64_t> image_times;
-    for (const sense_log::IndexEntry& e : reader.Index()) {
-        if (e.kind == sense_log::KIND_IMAGE) image_times.push_back(e.time_us);
-    }
-    EXPECT_EQ(image_times, (std::vector<std::int64_t>{0, 33000, 66000}));
+    EXPECT_EQ(camera_lab_test::ImageTimes(log), (std::vector<std::int64_t>{0, 33000, 66000}));
 }
 
 // A JPEG cut short, one with garbage after its start, one of another size.
@@ -288,10 +278,8 @@ TEST_F(Jpeg, BadJpegsAreRefusedNamingTheFile) {
         (scratch / "small.jpg").string() + ": expected 352 x 288 or 176 x 144, found 160 x 120");
 
     // aibo-import-images: exit status 2, the file named.
-    const auto r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" +
-                                             (scratch / "cut.jpg").string() + "' --out '" +
-                                             (scratch / "cut.slog").string() + "'",
-                                         scratch, 60);
+    const auto r =
+        camera_lab_test::ImportImages(scratch / "cut.jpg", scratch / "cut.slog", scratch);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("cut.jpg: byte " + std::to_string(half) + ": the file ends before"),
               std::string::npos)

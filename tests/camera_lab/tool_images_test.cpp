@@ -22,6 +22,7 @@
 #include "camera_lab/image_set.h"
 #include "camera_lab/round_trip.h"
 #include "camera_lab/tool_images.h"
+#include "import_images.h"
 #include "integration/robot_run.h"
 #include "sense_log/log.h"
 
@@ -81,7 +82,8 @@ camera::RgbImage SonyBmpColours(const camera::YCrCbImage& image) {
     const double k = 255.0 / 128.0;
     auto byte = [](double v) { return static_cast<std::uint8_t>(v < 0 ? 0 : v > 255 ? 255 : v); };
     for (std::size_t i = 0; i < image.y.data.size(); ++i) {
-        const double y = image.y.data[i], cr = image.cr.data[i] - 128.0, cb = image.cb.data[i] - 128.0;
+        const double y = image.y.data[i], cr = image.cr.data[i] - 128.0,
+                     cb = image.cb.data[i] - 128.0;
         rgb.rgb[3 * i] = byte(y + k * cr);
         rgb.rgb[3 * i + 1] = byte(y - 0.51 * k * cr - 0.19 * k * cb);
         rgb.rgb[3 * i + 2] = byte(y + k * cb);
@@ -90,8 +92,8 @@ camera::RgbImage SonyBmpColours(const camera::YCrCbImage& image) {
 }
 
 std::vector<std::uint8_t> LayerH(const camera::YCrCbImage& sensor) {
-    std::vector<std::uint8_t> h(camera::MultiresLayerBytes(176, 144)), m(camera::MultiresLayerBytes(88, 72)),
-        l(camera::MultiresLayerBytes(44, 36));
+    std::vector<std::uint8_t> h(camera::MultiresLayerBytes(176, 144)),
+        m(camera::MultiresLayerBytes(88, 72)), l(camera::MultiresLayerBytes(44, 36));
     camera::MultiresFilter(sensor, h.data(), m.data(), l.data());
     return h;
 }
@@ -99,8 +101,8 @@ std::vector<std::uint8_t> LayerH(const camera::YCrCbImage& sensor) {
 camera::YCrCbImage Frame(std::uint64_t index) {
     const camera::CmosModel model(camera::Preset("full"));
     // A checkerboard in colour-ish greys: edges for the high-pass bands.
-    return camera_lab::RenderThroughModel(model, camera_lab::Checkerboard(352, 288, 24, 3, 7, 60, 190),
-                                          1, index, "board")
+    return camera_lab::RenderThroughModel(
+               model, camera_lab::Checkerboard(352, 288, 24, 3, 7, 60, 190), 1, index, "board")
         .frames[0];
 }
 
@@ -113,7 +115,8 @@ protected:
 
 TEST_F(ToolImages, BmpDecodesPaddedRowsBothWaysUpAndPalettes) {
     camera::RgbImage image(5, 3);
-    for (std::size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = static_cast<std::uint8_t>(i * 7);
+    for (std::size_t i = 0; i < image.rgb.size(); ++i)
+        image.rgb[i] = static_cast<std::uint8_t>(i * 7);
     for (bool top_down : {false, true}) {
         const camera::RgbImage back = camera::DecodeImage(Bmp(image, top_down), "x.bmp");
         EXPECT_EQ(back.width, 5);
@@ -122,7 +125,8 @@ TEST_F(ToolImages, BmpDecodesPaddedRowsBothWaysUpAndPalettes) {
     }
     camera::RgbImage grey(6, 2);
     for (int i = 0; i < 12; ++i) {
-        for (int k = 0; k < 3; ++k) grey.rgb[static_cast<std::size_t>(3 * i + k)] = static_cast<std::uint8_t>(20 * i);
+        for (int k = 0; k < 3; ++k)
+            grey.rgb[static_cast<std::size_t>(3 * i + k)] = static_cast<std::uint8_t>(20 * i);
     }
     EXPECT_EQ(camera::DecodeImage(Bmp(grey, false, 8), "g.bmp").rgb, grey.rgb);
     const std::string cut = Bmp(image, false).substr(0, 60);
@@ -130,7 +134,8 @@ TEST_F(ToolImages, BmpDecodesPaddedRowsBothWaysUpAndPalettes) {
         camera::DecodeImage(cut, "cut.bmp");
         ADD_FAILURE() << "a cut BMP was read";
     } catch (const std::runtime_error& e) {
-        EXPECT_EQ(std::string(e.what()), "cut.bmp: byte 54: expected 48 bytes of pixels, the file ends sooner");
+        EXPECT_EQ(std::string(e.what()),
+                  "cut.bmp: byte 54: expected 48 bytes of pixels, the file ends sooner");
     }
 }
 
@@ -162,9 +167,7 @@ TEST_F(ToolImages, SonyLayerHDumpComesIntoTheLogByteForByte) {
     EXPECT_LE(worst, 1);
 
     const fs::path log = scratch / "capture.slog";
-    const auto r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" +
-                                             dir.string() + "' --out '" + log.string() + "'",
-                                         scratch, 60);
+    const auto r = camera_lab_test::ImportImages(dir, log, scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("left out"), std::string::npos) << r.err;
     sense_log::Reader reader;
@@ -222,7 +225,8 @@ TEST_F(ToolImages, SonyThreeBandDumpAndBmpsComeInAtLayerHsPixels) {
         camera_lab::LoadImageSet((scratch / "odd.raw").string());
         ADD_FAILURE() << "a raw file of no layer's size was read";
     } catch (const camera_lab::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("odd.raw: expected a raw layer dump"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("odd.raw: expected a raw layer dump"),
+                  std::string::npos)
             << e.what();
         EXPECT_NE(std::string(e.what()).find("found 1000 bytes"), std::string::npos) << e.what();
     }
@@ -257,11 +261,13 @@ TEST_F(ToolImages, TekkotsuLogComesInAtItsTimes) {
     aibo_test::WriteFile(dir / "log.txt", index);
     EXPECT_TRUE(camera_lab::IsTekkotsuLog(dir.string()));
     std::vector<std::string> notes;
-    const auto images = camera_lab::ReadToolImages(dir.string(), camera_lab::ToolImageOptions(), &notes);
+    const auto images =
+        camera_lab::ReadToolImages(dir.string(), camera_lab::ToolImageOptions(), &notes);
     ASSERT_EQ(images.size(), 3u);
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(images[static_cast<std::size_t>(i)].time_us, times[i] * 1000);
-        const camera::YCrCbImage h = camera_lab::ToLayerH(images[static_cast<std::size_t>(i)].sensor, "h");
+        const camera::YCrCbImage h =
+            camera_lab::ToLayerH(images[static_cast<std::size_t>(i)].sensor, "h");
         EXPECT_EQ(h.y.data, planes[static_cast<std::size_t>(i)].y.data);
         EXPECT_EQ(h.cr.data, planes[static_cast<std::size_t>(i)].cr.data);
     }
@@ -269,37 +275,22 @@ TEST_F(ToolImages, TekkotsuLogComesInAtItsTimes) {
     EXPECT_NE(notes[0].find("3 sensor file(s) (.pos) left out"), std::string::npos);
 
     const fs::path log = scratch / "tekkotsu.slog";
-    auto r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" +
-                                       dir.string() + "' --out '" + log.string() + "'",
-                                   scratch, 60);
+    auto r = camera_lab_test::ImportImages(dir, log, scratch);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    sense_log::Reader reader;
-    std::string error;
-    ASSERT_TRUE(reader.Open(log.string(), &error)) << error;
-    std::vector<std::int64_t> image_times;
-    for (const sense_log::IndexEntry& e : reader.Index()) {
-        if (e.kind == sense_log::KIND_IMAGE) image_times.push_back(e.time_us);
-    }
-    EXPECT_EQ(image_times, (std::vector<std::int64_t>{0, 33000, 66000}));
+    EXPECT_EQ(camera_lab_test::ImageTimes(log), (std::vector<std::int64_t>{0, 33000, 66000}));
 
     // A bad line of the index, and a file listed in it that is not there.
     aibo_test::WriteFile(dir / "log.txt", index + "log000099.png\t9\tnine\n");
-    r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" + dir.string() +
-                                  "' --out '" + log.string() + "'",
-                              scratch, 60);
+    r = camera_lab_test::ImportImages(dir, log, scratch);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find((dir / "log.txt").string() +
                          ":7: expected FILE<tab>COUNT<tab>FRAME<tab>TIME_MS"),
               std::string::npos)
         << r.err;
     aibo_test::WriteFile(dir / "log.txt", index + "log000099.jpg\t9\t9\t99\n");
-    r = aibo_test::RunCommand(std::string(AIBO_BIN_DIR) + "/aibo-import-images '" + dir.string() +
-                                  "' --out '" + log.string() + "'",
-                              scratch, 60);
+    r = camera_lab_test::ImportImages(dir, log, scratch);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find(":7: log000099.jpg: no such file in"),
-              std::string::npos)
-        << r.err;
+    EXPECT_NE(r.err.find(":7: log000099.jpg: no such file in"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -83,6 +83,22 @@ struct Sample {
     double camera_z = 0.0;
 };
 
+// The rows of a body trace (--trace body=FILE): time, x, y, heading, height, pitch, roll,
+// contacts, falls, camera z; one per 8 ms frame.
+std::vector<Sample> ReadBodyTrace(const std::filesystem::path& csv) {
+    std::vector<Sample> rows;
+    std::istringstream in(Slurp(csv));
+    std::regex row(
+        R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),\d{4},(\d),(-?[\d.]+))");
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (!std::regex_match(line, m, row)) continue;
+        rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]),
+                        std::stod(m[5]), std::stod(m[6]), m[7] == "1", std::stod(m[8])});
+    }
+    return rows;
+}
+
 class LocomotionTest : public ::testing::Test {
 protected:
     void SetUp() override { scratch = ScratchDir("locomotion"); }
@@ -97,18 +113,7 @@ protected:
                                    csv.string() + "' " + extra,
                                scratch);
         EXPECT_EQ(r.exit_code, 0) << r.err;
-        std::vector<Sample> rows;
-        std::istringstream in(Slurp(csv));
-        // time, x, y, heading, height, pitch, roll, contacts, falls, camera z
-        std::regex row(
-            R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),\d{4},(\d),(-?[\d.]+))");
-        for (std::string line; std::getline(in, line);) {
-            std::smatch m;
-            if (!std::regex_match(line, m, row)) continue;
-            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]),
-                            std::stod(m[5]), std::stod(m[6]), m[7] == "1", std::stod(m[8])});
-        }
-        return rows;
+        return ReadBodyTrace(csv);
     }
 
     std::filesystem::path scratch;
@@ -264,18 +269,7 @@ TEST_F(LocomotionTest, EachFallIsToldOnceWithItsTime) {
     EXPECT_NEAR(read[5][1], 0.0, 0.5);
     // The body trace agrees: rolled right side down while it lies, and the
     // roll takes a while (it tips over as a pendulum, not in one frame).
-    std::vector<Sample> rows;
-    {
-        std::istringstream in(Slurp(csv));
-        std::regex row(
-            R"([\d.]+,(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),(-?[\d.]+),\d{4},(\d),(-?[\d.]+))");
-        for (std::string line; std::getline(in, line);) {
-            std::smatch m;
-            if (!std::regex_match(line, m, row)) continue;
-            rows.push_back({std::stod(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]),
-                            std::stod(m[5]), std::stod(m[6]), m[7] == "1", std::stod(m[8])});
-        }
-    }
+    const std::vector<Sample> rows = ReadBodyTrace(csv);
     ASSERT_GT(rows.size(), 700u);
     EXPECT_GT(rows[375].roll_deg, 40.0);
     EXPECT_TRUE(rows[375].falls);

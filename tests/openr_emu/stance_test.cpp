@@ -87,9 +87,9 @@ TEST(StanceTest, OneLegLiftedStandsOnThree) {
     EXPECT_NEAR(stance.pitch_rad, standing.pitch_rad, 1e-9);
 }
 
-TEST(StanceTest, SleepingPoseIsLowerThanStanding) {
-    // Sony's MovingLegs SLEEPING_ANGLE: fore J1 60, J2 0, J3 30; hind J1
-    // -117, J2 0, J3 147 (degrees).
+// Sony's MovingLegs SLEEPING_ANGLE: fore J1 60, J2 0, J3 30; hind J1 -117, J2 0, J3 147
+// (degrees).
+Pose Sleeping() {
     Pose pose;
     for (int i : {LF, RF}) {
         pose.joints[i][0] = 60 * DEG;
@@ -99,6 +99,11 @@ TEST(StanceTest, SleepingPoseIsLowerThanStanding) {
         pose.joints[i][0] = -117 * DEG;
         pose.joints[i][2] = 147 * DEG;
     }
+    return pose;
+}
+
+TEST(StanceTest, SleepingPoseIsLowerThanStanding) {
+    Pose pose = Sleeping();
     const Stance sleeping = StanceOf(pose);
     const Stance standing = StanceOf(Pose{});
     EXPECT_LT(sleeping.height_mm, standing.height_mm - 30.0);
@@ -495,19 +500,6 @@ FloorRest Settle(const Pose& pose, FloorRest rest, int frames, int* tipping_fram
         if (tipping_frames && rest.stance.tipping) ++*tipping_frames;
     }
     return rest;
-}
-
-Pose Sleeping() {
-    Pose pose;
-    for (int i : {LF, RF}) {
-        pose.joints[i][0] = 60 * DEG;
-        pose.joints[i][2] = 30 * DEG;
-    }
-    for (int i : {LH, RH}) {
-        pose.joints[i][0] = -117 * DEG;
-        pose.joints[i][2] = 147 * DEG;
-    }
-    return pose;
 }
 
 TEST(FloorRestTest, StandingOnThePawsIsThePawsOwnStance) {

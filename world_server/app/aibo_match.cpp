@@ -11,24 +11,12 @@
 #include "cli/command_line.h"
 #include "world/match.h"
 
-namespace {
-
-// The directory this executable is in, from /proc/self/exe.
-std::filesystem::path OwnDir(const char* argv0) {
-    std::error_code ec;
-    auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) self = std::filesystem::absolute(argv0, ec);
-    return self.parent_path();
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     std::string file;
     world::LaunchOptions options;
     options.out_dir = "match-out";
     bool check_only = false;
-    const std::filesystem::path bin_dir = OwnDir(argv[0]);
+    const std::filesystem::path bin_dir = cli::OwnDir(argv[0]);
     options.world_bin = (bin_dir / "aibo-world").string();
     options.robot_bin = (bin_dir / "aibo-robot").string();
     cli::CommandLine command_line("aibo-match", "usage: aibo-match MATCH_FILE [options]\n", 2);

@@ -8,6 +8,7 @@
 // bad value is reported in the option's own words. --help and -h are always known.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <optional>
@@ -89,5 +90,9 @@ private:
     std::string m_epilogue;
     std::vector<std::pair<std::string, std::string>> m_missing_words;
 };
+
+// The folder this executable is in (from /proc/self/exe, else argv0 made absolute): where a
+// tool finds the other programs of its build.
+std::filesystem::path OwnDir(const char* argv0);
 
 }  // namespace cli

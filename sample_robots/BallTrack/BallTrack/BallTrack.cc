@@ -5,6 +5,7 @@
 #include <OPENR/OUnits.h>
 #include <OPENR/core_macro.h>
 #include "BallTrack.h"
+#include "ColourTable.h"
 #include "FreeRegion.h"
 
 static const char* const LOCATORS[BALLTRACK_JOINTS] = {
@@ -47,58 +48,9 @@ OStatus BallTrack::DoInit(const OSystemEvent& event)
         region_[v] = new RCRegion(vec->vectorInfo.memRegionID, vec->vectorInfo.offset, (void*)vec,
                                   vec->vectorInfo.totalSize);
     }
-    if (!LoadColourTable()) return oFAIL;
+    // The ball's table (BALL.CDT, ColourTable.h's format) into channel 0.
+    if (!LoadColourTable("BallTrack", "BALL_COLOUR", camera_, 1)) return oFAIL;
     return oSUCCESS;
-}
-
-// The table file has lines "y_min y_max cr_min cr_max cb_min cb_max"; every
-// Y segment (Y/8) that a line covers gets its Cr and Cb ranges.
-bool BallTrack::LoadColourTable()
-{
-    ODesignDataID dataID;
-    byte* addr;
-    size_t size;
-    if (OPENR::FindDesignData("BALL_COLOUR", &dataID, &addr, &size) != oSUCCESS) {
-        OSYSLOG1((osyslogERROR, "BallTrack: no BALL_COLOUR in DESIGNDB.CFG"));
-        return false;
-    }
-    MemoryRegionID cdtID;
-    OCdtVectorData* cdt;
-    if (OPENR::NewCdtVectorData(&cdtID, &cdt) != oSUCCESS) {
-        OSYSLOG1((osyslogERROR, "BallTrack: NewCdtVectorData failed"));
-        OPENR::DeleteDesignData(dataID);
-        return false;
-    }
-    cdt->SetNumData(1);
-    OCdtInfo* info = cdt->GetInfo(0);
-    info->Init(camera_, ocdtCHANNEL0);
-    char line[128];
-    size_t pos = 0;
-    int ranges = 0;
-    while (pos < size) {
-        size_t n = 0;
-        while (pos < size && addr[pos] != '\n' && n + 1 < sizeof(line)) line[n++] = addr[pos++];
-        while (pos < size && addr[pos] != '\n') pos++;
-        pos++;
-        line[n] = '\0';
-        int y0, y1, cr0, cr1, cb0, cb1;
-        if (line[0] == '#') continue;
-        if (sscanf(line, "%d %d %d %d %d %d", &y0, &y1, &cr0, &cr1, &cb0, &cb1) != 6) continue;
-        for (int seg = y0 / 8; seg <= y1 / 8 && seg < ocdtMAX_Y_SEGMENT; seg++) {
-            info->Set(seg, cr1, cr0, cb1, cb0);
-        }
-        ranges++;
-    }
-    OPENR::DeleteDesignData(dataID);
-    OStatus result = OPENR::SetCdtVectorData(cdtID);
-    OPENR::DeleteCdtVectorData(cdtID);
-    if (ranges == 0 || result != oSUCCESS) {
-        OSYSLOG1((osyslogERROR, "BallTrack: colour table not set (%d ranges, status %d)", ranges,
-                  result));
-        return false;
-    }
-    OSYSPRINT(("BallTrack: colour table of %d ranges set\n", ranges));
-    return true;
 }
 
 OStatus BallTrack::DoStart(const OSystemEvent& event)

@@ -39,7 +39,6 @@ public:
     void Notify(const ONotifyEvent& event);
 
 private:
-    bool LoadColourTable();
     void SendNext();
 
     OPrimitiveID joint_[BALLTRACK_JOINTS];
